@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(naokick VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Dynamic omnidirectional kick engine for the NAO humanoid")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(NAOKICK_BUILD_TESTS "Build the ctest suite" ON)
+option(NAOKICK_BUILD_SIM "Build kick_sim (needs MuJoCo 2.2)" ON)
+option(NAOKICK_BUILD_LCM "Build the LCM bridge (needs LCM 1.3)" ON)
+option(NAOKICK_BUILD_BENCHMARKS "Build Google Benchmark binaries" ON)
+option(NAOKICK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(NaokickDependencies)
+include(NaokickWarnings)
+
+if(NAOKICK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(NAOKICK_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
+
+add_subdirectory(src)
+
+if(NAOKICK_BUILD_SIM)
+  add_subdirectory(sim)
+endif()
+
+if(NAOKICK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+if(NAOKICK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# ---- install and export: find_package(naokick) + naokick::naokick --------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/naokick DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES models/nao.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/naokick/models)
+install(TARGETS naokick EXPORT naokickTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT naokickTargets NAMESPACE naokick::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/naokick)
+configure_package_config_file(cmake/naokickConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/naokickConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/naokick)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/naokickConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/naokickConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/naokickConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/naokick)

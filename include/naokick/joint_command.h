@@ -1,0 +1,46 @@
+#pragma once
+/// @file joint_command.h
+/// What the engine outputs each tick: joint targets plus what it planned (for logs and plots).
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "naokick/joints.h"
+#include "naokick/kick_phase.h"
+
+namespace naokick {
+
+/// Internal quantities of one tick, in the kick's ground frame [m], for logging and tests.
+struct KickDiagnostics {
+  Eigen::Vector2d zmp_ref_m = Eigen::Vector2d::Zero();       ///< ZMP reference p_ref(k)
+  Eigen::Vector2d zmp_model_m = Eigen::Vector2d::Zero();     ///< ZMP of the cart-table model
+  Eigen::Vector2d zmp_measured_m = Eigen::Vector2d::Zero();  ///< ZMP from the FSRs
+  Eigen::Vector2d com_ref_m = Eigen::Vector2d::Zero();       ///< CoM target of this tick
+  Eigen::Vector3d com_measured_m = Eigen::Vector3d::Zero();  ///< CoM from FK of measured joints + IMU
+  Eigen::Vector3d kick_foot_m = Eigen::Vector3d::Zero();     ///< kicking sole target
+  Eigen::Vector3d support_foot_m = Eigen::Vector3d::Zero();  ///< support sole (ground frame)
+  Eigen::Vector3d swing_back_m = Eigen::Vector3d::Zero();    ///< swing-back point (P0)
+  Eigen::Vector3d contact_m = Eigen::Vector3d::Zero();       ///< contact point on the ball
+  int num_control_points = 0;                                ///< Bézier control points in use
+  Eigen::Vector3d control_points_m[4] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                         Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  bool ik_clamped = false;  ///< a leg target was unreachable this tick and was clamped
+  int replans = 0;          ///< times the kick curve was (re)built in this kick
+};
+
+/// The command of one tick: all 26 joint targets (within position limits; changed per tick no
+/// more than velocity limit × Δt), stiffness per joint (0..1), and what the engine is doing.
+struct JointCommand {
+  std::uint64_t tick = 0;  ///< echo of RobotState::tick
+  JointArray angles_rad{};
+  JointArray stiffness{};
+  Phase phase = Phase::kStand;
+  KickStatus status = KickStatus::kIdle;
+  bool kick_left = false;   ///< kicking leg of the current/last kick (true: left)
+  bool strong = false;      ///< strength of the current/last kick (true: strong)
+  double phase_progress = 0.0;  ///< 0..1 within the current phase
+  KickDiagnostics diag;
+};
+
+}  // namespace naokick

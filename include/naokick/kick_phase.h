@@ -1,0 +1,63 @@
+#pragma once
+/// @file kick_phase.h
+/// The phases of a kick (DESIGN §1) and the engine's per-tick status.
+
+#include <string_view>
+
+namespace naokick {
+
+/// Kick phases, executed in series. kStand before a kick and after it (and while balancing).
+enum class Phase : int {
+  kStand = 0,   ///< both feet down, CoM centred (idle)
+  kLean,        ///< shift the CoM onto the support foot
+  kLift,        ///< raise the kicking foot
+  kSwingBack,   ///< move the kicking foot away from the ball (to the swing-back point)
+  kKick,        ///< drive the foot through the ball along the Bézier curve
+  kReturn,      ///< back to the lifted neutral position
+  kPutDown,     ///< foot back on the ground
+  kCenter,      ///< CoM back to the middle
+  kHold,        ///< holding a balance pose (lean/lift scenarios) or a safe stance after an abort
+};
+
+inline constexpr int kNumPhases = 9;
+
+constexpr std::string_view PhaseName(Phase p) noexcept {
+  switch (p) {
+    case Phase::kStand: return "stand";
+    case Phase::kLean: return "lean";
+    case Phase::kLift: return "lift";
+    case Phase::kSwingBack: return "swing_back";
+    case Phase::kKick: return "kick";
+    case Phase::kReturn: return "return";
+    case Phase::kPutDown: return "put_down";
+    case Phase::kCenter: return "center";
+    case Phase::kHold: return "hold";
+  }
+  return "unknown";
+}
+
+/// Result of one Tick(). Every status comes with a safe, finite, in-limit command.
+enum class KickStatus : int {
+  kIdle = 0,       ///< standing, nothing requested
+  kRunning,        ///< a kick or balance action is in progress
+  kDone,           ///< the requested kick finished (standing again)
+  kUnreachable,    ///< the ball is out of the kicking leg's reach; request refused, standing
+  kInvalidInput,   ///< the state or the request holds NaN/Inf or out-of-range values; holding
+  kAborted,        ///< the kick was aborted into a safe stance
+  kFalling,        ///< a fall was detected; protective pose, low stiffness
+};
+
+constexpr std::string_view StatusName(KickStatus s) noexcept {
+  switch (s) {
+    case KickStatus::kIdle: return "idle";
+    case KickStatus::kRunning: return "running";
+    case KickStatus::kDone: return "done";
+    case KickStatus::kUnreachable: return "unreachable";
+    case KickStatus::kInvalidInput: return "invalid_input";
+    case KickStatus::kAborted: return "aborted";
+    case KickStatus::kFalling: return "falling";
+  }
+  return "unknown";
+}
+
+}  // namespace naokick

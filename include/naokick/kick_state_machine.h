@@ -1,0 +1,106 @@
+#pragma once
+/// @file kick_state_machine.h
+/// The kick's phases as data (a transition table and per-phase durations) plus one transition
+/// function, and the choice of kicking leg and strength (DESIGN §1).
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "naokick/joints.h"
+#include "naokick/kick_phase.h"
+#include "naokick/kick_request.h"
+
+namespace naokick {
+
+/// Durations of the timed phases [s]. The kick phase lasts num_points ticks (one Bézier
+/// interpolation point per tick).
+struct PhaseDurations {
+  double lean_s = 0.50;
+  double lift_s = 0.25;
+  double swing_back_s = 0.25;
+  double return_s = 0.25;
+  double put_down_s = 0.25;
+  double center_s = 0.50;
+};
+
+struct KickStateMachineConfig {
+  double dt_s = 0.01;                 ///< tick [s], (0, 0.1]
+  PhaseDurations durations;           ///< each in [dt, 10] s
+  int precise_points = 10;            ///< interpolation points of a precise kick, [2, 200]
+  int strong_points = 5;              ///< interpolation points of a strong kick, [2, 200]
+  int precise_control_points = 4;     ///< Bézier control points of a precise kick, 3 or 4
+  int strong_control_points = 3;      ///< Bézier control points of a strong kick, 3 or 4
+  double strong_distance_m = 2.5;     ///< ball→target distance above which kAuto kicks strong, > 0
+  double central_band_m = 0.03;       ///< |ball y| below this: the ball is "central", >= 0
+  /// A ball clearly on one side whose kick bearing points this far towards that side or more is
+  /// kicked by the other leg (cross kick), (0, π] rad.
+  double cross_kick_bearing_rad = 1.0471975511965976;
+  void Validate() const;
+};
+
+/// Leg and strength chosen for one kick.
+struct KickChoice {
+  Side kick_side = Side::kRight;
+  bool strong = false;
+  int num_points = 10;          ///< ticks of the kick phase
+  int num_control_points = 4;   ///< 3 (strong) or 4 (precise)
+};
+
+/// The phase sequence of a kick and of the balance actions.
+///
+/// kick:  stand → lean → lift → swing_back → kick → return → put_down → center → stand
+/// lean:  stand → lean → hold;   lift: stand → lean → lift → hold
+/// abort: lean → center; lift/swing_back/kick/return → put_down → center; hold → center if the
+///        foot is down, else put_down.
+class KickStateMachine {
+ public:
+  explicit KickStateMachine(const KickStateMachineConfig& config);
+
+  /// Leg choice (DESIGN §1): ball clearly right → right leg, clearly left → left leg; a central
+  /// ball is kicked by the leg opposite the target side ("target right → left leg"); a ball
+  /// clearly on one side kicked steeply towards that side uses the other leg (cross kick).
+  /// Strength: ball→target distance > strong_distance_m → strong. Both overridable by `request`.
+  KickChoice Choose(const KickRequest& request) const noexcept;
+
+  /// Starts an action from kStand. For kKick, `choice` sets the kick phase length.
+  void Start(KickAction action, const KickChoice& choice) noexcept;
+
+  /// Advances one tick; returns true when the phase changed at this tick.
+  /// `ready` must be true for a timed phase to end (e.g. the CoM arrived); a phase that is not
+  /// ready when its time is up waits (at most `max_wait_s` extra), then moves on anyway.
+  bool Next(bool ready = true) noexcept;
+
+  /// Leaves the current action safely (see the class comment). No-op in kStand.
+  void Abort() noexcept;
+
+  Phase phase() const noexcept { return phase_; }
+  KickAction action() const noexcept { return action_; }
+  const KickChoice& choice() const noexcept { return choice_; }
+  bool aborted() const noexcept { return aborted_; }
+  /// Ticks spent in the current phase (0 on its first tick).
+  int ticks_in_phase() const noexcept { return ticks_; }
+  /// Ticks the current phase lasts.
+  int PhaseTicks(Phase p) const noexcept;
+  /// 0..1 progress within the current phase.
+  double progress() const noexcept;
+  /// True while the kicking foot is (planned to be) off the ground.
+  bool FootInAir() const noexcept;
+
+  /// The phase after `p` in `action` (the transition table).
+  static Phase Successor(KickAction action, Phase p) noexcept;
+
+  static constexpr double kMaxWaitS = 0.5;
+
+ private:
+  void Enter(Phase p) noexcept;
+
+  KickStateMachineConfig config_;
+  KickAction action_ = KickAction::kStand;
+  KickChoice choice_;
+  Phase phase_ = Phase::kStand;
+  int ticks_ = 0;
+  bool aborted_ = false;
+};
+
+}  // namespace naokick

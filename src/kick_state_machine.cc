@@ -1,0 +1,175 @@
+#include "naokick/kick_state_machine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace naokick {
+namespace {
+
+void Require(bool ok, const char* field, double value, const char* range) {
+  if (!ok) {
+    throw std::invalid_argument(std::string("KickStateMachineConfig.") + field + " = " +
+                                std::to_string(value) + " is out of range; accepted: " + range);
+  }
+}
+
+int Ticks(double seconds, double dt) noexcept {
+  return std::max(1, static_cast<int>(std::lround(seconds / dt)));
+}
+
+}  // namespace
+
+void KickStateMachineConfig::Validate() const {
+  Require(std::isfinite(dt_s) && dt_s > 0.0 && dt_s <= 0.1, "dt_s", dt_s, "(0, 0.1]");
+  const auto duration = [&](const char* name, double v) {
+    Require(std::isfinite(v) && v >= dt_s && v <= 10.0, name, v, "[dt_s, 10] s");
+  };
+  duration("durations.lean_s", durations.lean_s);
+  duration("durations.lift_s", durations.lift_s);
+  duration("durations.swing_back_s", durations.swing_back_s);
+  duration("durations.return_s", durations.return_s);
+  duration("durations.put_down_s", durations.put_down_s);
+  duration("durations.center_s", durations.center_s);
+  Require(precise_points >= 2 && precise_points <= 200, "precise_points", precise_points, "[2, 200]");
+  Require(strong_points >= 2 && strong_points <= 200, "strong_points", strong_points, "[2, 200]");
+  Require(precise_control_points == 3 || precise_control_points == 4, "precise_control_points",
+          precise_control_points, "3 or 4");
+  Require(strong_control_points == 3 || strong_control_points == 4, "strong_control_points",
+          strong_control_points, "3 or 4");
+  Require(std::isfinite(strong_distance_m) && strong_distance_m > 0.0, "strong_distance_m",
+          strong_distance_m, "> 0 m");
+  Require(std::isfinite(central_band_m) && central_band_m >= 0.0, "central_band_m",
+          central_band_m, ">= 0 m");
+  Require(std::isfinite(cross_kick_bearing_rad) && cross_kick_bearing_rad > 0.0 &&
+              cross_kick_bearing_rad <= M_PI,
+          "cross_kick_bearing_rad", cross_kick_bearing_rad, "(0, pi] rad");
+}
+
+KickStateMachine::KickStateMachine(const KickStateMachineConfig& config) : config_(config) {
+  config_.Validate();
+}
+
+KickChoice KickStateMachine::Choose(const KickRequest& request) const noexcept {
+  KickChoice c;
+  const Eigen::Vector2d d = request.target_m - request.ball_m;
+  const double bearing = std::atan2(d.y(), d.x());
+  const double ball_y = request.ball_m.y();
+  if (std::abs(ball_y) < config_.central_band_m) {
+    // central ball: the target side decides (target right → left leg, and vice versa).
+    c.kick_side = bearing < 0.0 ? Side::kLeft : Side::kRight;
+  } else {
+    c.kick_side = ball_y > 0.0 ? Side::kLeft : Side::kRight;
+    const double towards_ball_side = ball_y > 0.0 ? bearing : -bearing;
+    if (towards_ball_side >= config_.cross_kick_bearing_rad) c.kick_side = Other(c.kick_side);
+  }
+  if (request.leg == KickLeg::kLeft) c.kick_side = Side::kLeft;
+  if (request.leg == KickLeg::kRight) c.kick_side = Side::kRight;
+
+  c.strong = request.mode == KickMode::kStrong ||
+             (request.mode == KickMode::kAuto && d.norm() > config_.strong_distance_m);
+  c.num_points = c.strong ? config_.strong_points : config_.precise_points;
+  c.num_control_points = c.strong ? config_.strong_control_points : config_.precise_control_points;
+  return c;
+}
+
+void KickStateMachine::Start(KickAction action, const KickChoice& choice) noexcept {
+  action_ = action;
+  choice_ = choice;
+  aborted_ = false;
+  Enter(action == KickAction::kStand ? Phase::kStand : Phase::kLean);
+}
+
+Phase KickStateMachine::Successor(KickAction action, Phase p) noexcept {
+  // the transition table of the kick; balance actions end early in kHold.
+  struct Edge {
+    Phase from;
+    Phase to;
+  };
+  static constexpr std::array<Edge, 7> kKickEdges = {{
+      {Phase::kLean, Phase::kLift},
+      {Phase::kLift, Phase::kSwingBack},
+      {Phase::kSwingBack, Phase::kKick},
+      {Phase::kKick, Phase::kReturn},
+      {Phase::kReturn, Phase::kPutDown},
+      {Phase::kPutDown, Phase::kCenter},
+      {Phase::kCenter, Phase::kStand},
+  }};
+  if (action == KickAction::kLean && p == Phase::kLean) return Phase::kHold;
+  if (action == KickAction::kLift && p == Phase::kLift) return Phase::kHold;
+  if (p == Phase::kHold) return Phase::kHold;
+  for (const Edge& e : kKickEdges) {
+    if (e.from == p) return e.to;
+  }
+  return Phase::kStand;
+}
+
+int KickStateMachine::PhaseTicks(Phase p) const noexcept {
+  const PhaseDurations& d = config_.durations;
+  switch (p) {
+    case Phase::kLean: return Ticks(d.lean_s, config_.dt_s);
+    case Phase::kLift: return Ticks(d.lift_s, config_.dt_s);
+    case Phase::kSwingBack: return Ticks(d.swing_back_s, config_.dt_s);
+    case Phase::kKick: return std::max(1, choice_.num_points);
+    case Phase::kReturn: return Ticks(d.return_s, config_.dt_s);
+    case Phase::kPutDown: return Ticks(d.put_down_s, config_.dt_s);
+    case Phase::kCenter: return Ticks(d.center_s, config_.dt_s);
+    case Phase::kStand:
+    case Phase::kHold: return 1;
+  }
+  return 1;
+}
+
+double KickStateMachine::progress() const noexcept {
+  if (phase_ == Phase::kStand || phase_ == Phase::kHold) return 1.0;
+  return std::min(1.0, static_cast<double>(ticks_ + 1) / PhaseTicks(phase_));
+}
+
+bool KickStateMachine::FootInAir() const noexcept {
+  switch (phase_) {
+    case Phase::kLift:
+    case Phase::kSwingBack:
+    case Phase::kKick:
+    case Phase::kReturn:
+    case Phase::kPutDown: return true;
+    case Phase::kHold: return action_ == KickAction::kLift && !aborted_;
+    default: return false;
+  }
+}
+
+bool KickStateMachine::Next(bool ready) noexcept {
+  if (phase_ == Phase::kStand || phase_ == Phase::kHold) return false;
+  ++ticks_;
+  const int duration = PhaseTicks(phase_);
+  const int max_wait = Ticks(kMaxWaitS, config_.dt_s);
+  if (ticks_ < duration || (!ready && ticks_ < duration + max_wait)) return false;
+  Phase next = Successor(action_, phase_);
+  if (aborted_ && phase_ == Phase::kPutDown) next = Phase::kCenter;
+  if (next == Phase::kStand) action_ = KickAction::kStand;
+  Enter(next);
+  return true;
+}
+
+void KickStateMachine::Abort() noexcept {
+  if (phase_ == Phase::kStand) return;
+  const bool in_air = FootInAir();
+  aborted_ = true;
+  action_ = KickAction::kKick;  // the kick table holds the way back to standing
+  switch (phase_) {
+    case Phase::kLean: Enter(Phase::kCenter); break;
+    case Phase::kLift:
+    case Phase::kSwingBack:
+    case Phase::kKick:
+    case Phase::kReturn: Enter(Phase::kPutDown); break;
+    case Phase::kHold: Enter(in_air ? Phase::kPutDown : Phase::kCenter); break;
+    default: break;  // put_down and center already lead back to standing
+  }
+}
+
+void KickStateMachine::Enter(Phase p) noexcept {
+  phase_ = p;
+  ticks_ = 0;
+}
+
+}  // namespace naokick

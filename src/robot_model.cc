@@ -1,0 +1,202 @@
+#include "naokick/robot_model.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <urdf_parser/urdf_parser.h>
+
+namespace naokick {
+namespace {
+
+[[noreturn]] void Fail(const std::string& source, const std::string& what) {
+  throw std::runtime_error("robot model '" + source + "': " + what);
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                  pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return t;
+}
+
+}  // namespace
+
+RobotModel::RobotModel(const std::string& urdf_path) {
+  std::ifstream in(urdf_path);
+  if (!in) Fail(urdf_path, "cannot open the file (expected a URDF such as models/nao.urdf)");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  Load(buffer.str(), urdf_path);
+}
+
+RobotModel RobotModel::FromString(const std::string& urdf_xml, const std::string& source_name) {
+  RobotModel model;
+  model.Load(urdf_xml, source_name);
+  return model;
+}
+
+std::string_view RobotModel::link_name(int link) const noexcept {
+  if (link < 0 || link >= num_links_) return {};
+  return links_[static_cast<std::size_t>(link)].name;
+}
+
+int RobotModel::LinkIndex(std::string_view name) const noexcept {
+  for (int i = 0; i < num_links_; ++i) {
+    if (links_[static_cast<std::size_t>(i)].name == name) return i;
+  }
+  return -1;
+}
+
+void RobotModel::Load(const std::string& urdf_xml, const std::string& source) {
+  if (urdf_xml.empty()) Fail(source, "the file is empty");
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(urdf_xml);
+  if (!urdf) Fail(source, "not a valid URDF (urdfdom could not parse it)");
+  const urdf::LinkConstSharedPtr root = urdf->getRoot();
+  if (!root || root->name != "torso") Fail(source, "the root link must be 'torso'");
+
+  std::array<bool, kNumJoints> seen{};
+  // depth-first traversal keeps every parent before its children, so FK is one forward pass.
+  std::array<urdf::LinkConstSharedPtr, kMaxLinks> stack;
+  int stack_size = 0;
+  stack[static_cast<std::size_t>(stack_size++)] = root;
+  num_links_ = 0;
+  while (stack_size > 0) {
+    const urdf::LinkConstSharedPtr link = stack[static_cast<std::size_t>(--stack_size)];
+    if (num_links_ >= kMaxLinks) Fail(source, "more than 40 links");
+    Link& out = links_[static_cast<std::size_t>(num_links_)];
+    out = Link{};
+    out.name = link->name;
+    if (link->parent_joint) {
+      const urdf::Joint& j = *link->parent_joint;
+      out.parent = LinkIndex(j.parent_link_name);
+      if (out.parent < 0) Fail(source, "link '" + link->name + "' has an unknown parent");
+      out.origin = ToIsometry(j.parent_to_joint_origin_transform);
+      if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS) {
+        out.joint = JointIndexByName(j.name);
+        if (out.joint < 0) Fail(source, "joint '" + j.name + "' is not a NAO joint name");
+        out.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
+        if (out.axis.norm() < 1e-9) Fail(source, "joint '" + j.name + "' has a zero axis");
+        out.axis.normalize();
+        if (!j.limits) Fail(source, "joint '" + j.name + "' has no <limit>");
+        JointLimits& lim = limits_[static_cast<std::size_t>(out.joint)];
+        lim = {j.limits->lower, j.limits->upper, j.limits->velocity, j.limits->effort};
+        if (!(lim.lower_rad < lim.upper_rad) || !(lim.velocity_rad_s > 0.0)) {
+          Fail(source, "joint '" + j.name + "' needs lower < upper and velocity > 0");
+        }
+        seen[static_cast<std::size_t>(out.joint)] = true;
+      } else if (j.type != urdf::Joint::FIXED) {
+        Fail(source, "joint '" + j.name + "' must be revolute or fixed");
+      }
+    }
+    if (link->inertial) {
+      out.mass_kg = link->inertial->mass;
+      const urdf::Pose& c = link->inertial->origin;
+      out.com_m = Eigen::Vector3d(c.position.x, c.position.y, c.position.z);
+      if (!(out.mass_kg >= 0.0) || !std::isfinite(out.mass_kg)) {
+        Fail(source, "link '" + link->name + "' has a negative or non-finite mass");
+      }
+    }
+    for (const auto& collision : link->collision_array) {
+      if (!collision || !collision->geometry || collision->geometry->type != urdf::Geometry::BOX) {
+        continue;
+      }
+      const Side side = link->name == "l_ankle" ? Side::kLeft : Side::kRight;
+      if (link->name != "l_ankle" && link->name != "r_ankle") continue;
+      const auto& box = static_cast<const urdf::Box&>(*collision->geometry);
+      FootOutline& foot = feet_[static_cast<std::size_t>(side)];
+      foot.center_m = Eigen::Vector2d(collision->origin.position.x, collision->origin.position.y);
+      foot.size_m = Eigen::Vector2d(box.dim.x, box.dim.y);
+    }
+    if (link->name == "l_sole") sole_link_[0] = num_links_;
+    if (link->name == "r_sole") sole_link_[1] = num_links_;
+    ++num_links_;
+    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) {
+      if (stack_size >= kMaxLinks) Fail(source, "more than 40 links");
+      stack[static_cast<std::size_t>(stack_size++)] = *it;
+    }
+  }
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (!seen[static_cast<std::size_t>(j)]) {
+      Fail(source, "joint '" + std::string(kJointNames[static_cast<std::size_t>(j)]) +
+                       "' is missing (all 26 NAO joints are required)");
+    }
+  }
+  for (Side s : {Side::kLeft, Side::kRight}) {
+    if (sole_link_[static_cast<std::size_t>(s)] < 0) {
+      Fail(source, std::string("link '") + (s == Side::kLeft ? "l_sole" : "r_sole") + "' is missing");
+    }
+    if (!(feet_[static_cast<std::size_t>(s)].size_m.minCoeff() > 0.0)) {
+      Fail(source, std::string("foot link '") + (s == Side::kLeft ? "l_ankle" : "r_ankle") +
+                       "' needs a <collision> box (the sole outline)");
+    }
+  }
+  total_mass_kg_ = 0.0;
+  for (int i = 0; i < num_links_; ++i) total_mass_kg_ += links_[static_cast<std::size_t>(i)].mass_kg;
+  if (!(total_mass_kg_ > 0.0)) Fail(source, "the robot has no mass (no <inertial> elements)");
+
+  // leg dimensions for the analytic IK, from the left leg's joint origins.
+  const auto origin_of = [&](std::string_view joint_name) -> Eigen::Vector3d {
+    const int joint = JointIndexByName(joint_name);
+    for (int i = 0; i < num_links_; ++i) {
+      if (links_[static_cast<std::size_t>(i)].joint == joint) {
+        return links_[static_cast<std::size_t>(i)].origin.translation();
+      }
+    }
+    return Eigen::Vector3d::Zero();
+  };
+  const Eigen::Vector3d hip = origin_of("LHipYawPitch");
+  leg_.hip_offset_y_m = std::abs(hip.y());
+  leg_.hip_offset_z_m = -hip.z();
+  leg_.thigh_length_m = -origin_of("LKneePitch").z();
+  leg_.tibia_length_m = -origin_of("LAnklePitch").z();
+  leg_.foot_height_m = -links_[static_cast<std::size_t>(sole_link_[0])].origin.translation().z();
+  if (!(leg_.thigh_length_m > 0.0 && leg_.tibia_length_m > 0.0 && leg_.foot_height_m > 0.0)) {
+    Fail(source, "leg chain has non-positive thigh, tibia or foot height");
+  }
+}
+
+void RobotModel::ForwardKinematics(const JointArray& q, LinkPoses* poses) const noexcept {
+  for (int i = 0; i < num_links_; ++i) {
+    const Link& link = links_[static_cast<std::size_t>(i)];
+    Eigen::Isometry3d& pose = (*poses)[static_cast<std::size_t>(i)];
+    if (link.parent < 0) {
+      pose.setIdentity();
+      continue;
+    }
+    pose = (*poses)[static_cast<std::size_t>(link.parent)] * link.origin;
+    if (link.joint >= 0) {
+      pose.linear() =
+          pose.linear() * Eigen::AngleAxisd(q[static_cast<std::size_t>(link.joint)], link.axis)
+                              .toRotationMatrix();
+    }
+  }
+}
+
+Eigen::Isometry3d RobotModel::SolePose(Side s, const JointArray& q) const noexcept {
+  LinkPoses poses;
+  ForwardKinematics(q, &poses);
+  return poses[static_cast<std::size_t>(sole_link_[static_cast<std::size_t>(s)])];
+}
+
+Eigen::Vector3d RobotModel::CenterOfMass(const JointArray& q) const noexcept {
+  LinkPoses poses;
+  ForwardKinematics(q, &poses);
+  return CenterOfMass(poses);
+}
+
+Eigen::Vector3d RobotModel::CenterOfMass(const LinkPoses& poses) const noexcept {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i = 0; i < num_links_; ++i) {
+    const Link& link = links_[static_cast<std::size_t>(i)];
+    if (link.mass_kg <= 0.0) continue;
+    sum += link.mass_kg * (poses[static_cast<std::size_t>(i)] * link.com_m);
+  }
+  return sum / total_mass_kg_;
+}
+
+}  // namespace naokick

@@ -1,0 +1,171 @@
+// RobotModel: URDF loading, forward kinematics against hand-computed poses, the CoM against a
+// hand sum over the links, load errors. The MuJoCo cross-check is in sim_model_consistency_test.
+#include "naokick/robot_model.h"
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "naokick/support_polygon.h"
+
+namespace naokick {
+namespace {
+
+const std::string kUrdf = std::string(NAOKICK_MODEL_DIR) + "/nao.urdf";
+
+class RobotModelTest : public ::testing::Test {
+ protected:
+  RobotModel model_{kUrdf};
+};
+
+TEST_F(RobotModelTest, LoadsAllJointsWithLimits) {
+  for (int j = 0; j < kNumJoints; ++j) {
+    const JointLimits& lim = model_.limits(j);
+    EXPECT_LT(lim.lower_rad, lim.upper_rad) << kJointNames[static_cast<std::size_t>(j)];
+    EXPECT_GT(lim.velocity_rad_s, 0.0) << kJointNames[static_cast<std::size_t>(j)];
+  }
+  // recommended ranges of nao_params.yaml (URDF V5)
+  EXPECT_NEAR(model_.limits(Index(JointId::kLKneePitch)).upper_rad, 2.11255, 1e-6);
+  EXPECT_NEAR(model_.limits(Index(JointId::kRHipRoll)).lower_rad, -0.79046, 1e-6);
+  EXPECT_NEAR(model_.limits(Index(JointId::kLHipYawPitch)).lower_rad, -1.14529, 1e-6);
+}
+
+TEST_F(RobotModelTest, TotalMassIsTheV6LinkSum) {
+  // nao_params.yaml total_mass.V6_sum_of_links = 5.35975 kg (+ negligible gripper links).
+  EXPECT_NEAR(model_.total_mass_kg(), 5.35975, 1e-4);
+}
+
+TEST_F(RobotModelTest, ZeroPoseSolesAreBelowTheHips) {
+  const JointArray q{};
+  const double depth = 0.085 + 0.1 + 0.1029 + 0.04519;
+  for (Side s : {Side::kLeft, Side::kRight}) {
+    const Eigen::Isometry3d sole = model_.SolePose(s, q);
+    EXPECT_NEAR(sole.translation().x(), 0.0, 1e-12);
+    EXPECT_NEAR(sole.translation().y(), SideSign(s) * 0.05, 1e-12);
+    EXPECT_NEAR(sole.translation().z(), -depth, 1e-12);
+    EXPECT_TRUE(sole.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
+  }
+  const LegDimensions& leg = model_.leg_dimensions();
+  EXPECT_DOUBLE_EQ(leg.hip_offset_y_m, 0.05);
+  EXPECT_DOUBLE_EQ(leg.hip_offset_z_m, 0.085);
+  EXPECT_DOUBLE_EQ(leg.thigh_length_m, 0.1);
+  EXPECT_DOUBLE_EQ(leg.tibia_length_m, 0.1029);
+  EXPECT_DOUBLE_EQ(leg.foot_height_m, 0.04519);
+}
+
+TEST_F(RobotModelTest, KneeBendMovesTheSoleByHand) {
+  // knee pitch θ: the tibia + foot (0.1029 + 0.04519) swing about the knee 0.185 m below the
+  // torso origin: sole = knee + R_y(θ)·(0, 0, −0.14809).
+  JointArray q{};
+  const double th = 0.7;
+  q[Index(JointId::kLKneePitch)] = th;
+  const Eigen::Isometry3d sole = model_.SolePose(Side::kLeft, q);
+  const double l = 0.1029 + 0.04519;
+  EXPECT_NEAR(sole.translation().x(), -l * std::sin(th), 1e-12);
+  EXPECT_NEAR(sole.translation().z(), -0.185 - l * std::cos(th), 1e-12);
+  // hip yaw-pitch: a rotation about (0, √½, −√½) through the hip joint.
+  q = JointArray{};
+  q[Index(JointId::kLHipYawPitch)] = 0.4;
+  const Eigen::Vector3d hip(0.0, 0.05, -0.085);
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.0, 1.0, -1.0).normalized();
+  const Eigen::Vector3d expected =
+      hip + Eigen::AngleAxisd(0.4, axis) * Eigen::Vector3d(0.0, 0.0, -(0.1 + 0.1029 + 0.04519));
+  EXPECT_TRUE(model_.SolePose(Side::kLeft, q).translation().isApprox(expected, 1e-12));
+}
+
+TEST_F(RobotModelTest, CenterOfMassEqualsAHandSum) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    JointArray q{};
+    for (int j = 0; j < kNumJoints; ++j) {
+      const JointLimits& lim = model_.limits(j);
+      q[static_cast<std::size_t>(j)] = lim.lower_rad + u(rng) * (lim.upper_rad - lim.lower_rad);
+    }
+    RobotModel::LinkPoses poses;
+    model_.ForwardKinematics(q, &poses);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double mass = 0.0;
+    for (int i = 0; i < model_.num_links(); ++i) {
+      const double m = model_.link_mass_kg(i);
+      sum += m * (poses[static_cast<std::size_t>(i)].translation() +
+                  poses[static_cast<std::size_t>(i)].linear() * model_.link_com_m(i));
+      mass += m;
+    }
+    EXPECT_TRUE(model_.CenterOfMass(q).isApprox(sum / mass, 1e-12));
+  }
+  // zero pose: the links are mirror-symmetric except the V6 head, whose CoM sits 1.46 mm to
+  // the left (nao_params.yaml links.v6_head_override): c_y = 0.65973 · 0.00146 / M.
+  EXPECT_NEAR(model_.CenterOfMass(JointArray{}).y(), 0.65973 * 0.00146 / model_.total_mass_kg(), 1e-9);
+}
+
+TEST_F(RobotModelTest, FootOutlineComesFromTheCollisionBox) {
+  const FootOutline& left = model_.foot_outline(Side::kLeft);
+  EXPECT_NEAR(left.size_m.x(), 0.16, 1e-9);
+  EXPECT_NEAR(left.size_m.y(), 0.09, 1e-9);
+  EXPECT_NEAR(left.center_m.x(), 0.0225, 1e-9);
+  EXPECT_NEAR(left.center_m.y(), 0.0075, 1e-9);
+  EXPECT_NEAR(model_.foot_outline(Side::kRight).center_m.y(), -0.0075, 1e-9);
+}
+
+TEST_F(RobotModelTest, SupportPolygonOfBothFeet) {
+  Eigen::Isometry3d l = Eigen::Isometry3d::Identity(), r = Eigen::Isometry3d::Identity();
+  l.translation() = Eigen::Vector3d(0.0, 0.05, 0.0);
+  r.translation() = Eigen::Vector3d(0.0, -0.05, 0.0);
+  const auto both = SupportPolygon::FromFeet(model_.foot_outline(Side::kLeft), l, true,
+                                             model_.foot_outline(Side::kRight), r, true);
+  EXPECT_EQ(both.size(), 4);
+  // the outer edges: y = ±(0.05 + 0.0075 + 0.045), x = 0.0225 ± 0.08.
+  EXPECT_NEAR(both.DistanceToEdge(Eigen::Vector2d::Zero(), Eigen::Vector2d(0, 1)), 0.1025, 1e-12);
+  EXPECT_NEAR(both.DistanceToEdge(Eigen::Vector2d::Zero(), Eigen::Vector2d(1, 0)), 0.1025, 1e-12);
+  EXPECT_NEAR(both.DistanceToEdge(Eigen::Vector2d::Zero(), Eigen::Vector2d(-1, 0)), 0.0575, 1e-12);
+  EXPECT_NEAR(both.SignedDistance(Eigen::Vector2d(0.0, 0.0)), 0.0575, 1e-12);
+  EXPECT_LT(both.SignedDistance(Eigen::Vector2d(0.2, 0.0)), 0.0);
+  EXPECT_NEAR(both.SignedDistance(Eigen::Vector2d(0.2, 0.0)), -(0.2 - 0.1025), 1e-12);
+  const auto left_only = SupportPolygon::FromFeet(model_.foot_outline(Side::kLeft), l, true,
+                                                  model_.foot_outline(Side::kRight), r, false);
+  EXPECT_FALSE(left_only.Contains(Eigen::Vector2d(0.0, 0.0)));
+  EXPECT_TRUE(left_only.Contains(Eigen::Vector2d(0.02, 0.06)));
+  // rotated foot: 90° yaw swaps length and width.
+  Eigen::Isometry3d rot = Eigen::Isometry3d::Identity();
+  rot.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const auto turned = SupportPolygon::FromFeet(model_.foot_outline(Side::kLeft), rot, true,
+                                               model_.foot_outline(Side::kRight), r, false);
+  EXPECT_NEAR(turned.DistanceToEdge(Eigen::Vector2d(-0.0075, 0.0225), Eigen::Vector2d(0, 1)), 0.08, 1e-12);
+}
+
+TEST(RobotModelLoad, MissingFileNamesTheFile) {
+  try {
+    RobotModel m("/nonexistent/nao.urdf");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/nao.urdf"), std::string::npos);
+  }
+}
+
+TEST(RobotModelLoad, BadXmlAndMissingJointsAreRefused) {
+  EXPECT_THROW(RobotModel::FromString("", "empty"), std::runtime_error);
+  EXPECT_THROW(RobotModel::FromString("<robot name='x'><link", "truncated"), std::runtime_error);
+  try {
+    RobotModel::FromString("<robot name='x'><link name='torso'/></robot>", "tiny.urdf");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("tiny.urdf"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos);
+  }
+  // drop one joint from the real file.
+  std::ifstream in(kUrdf);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string xml = ss.str();
+  const auto pos = xml.find("name=\"LWristYaw\"");
+  ASSERT_NE(pos, std::string::npos);
+  xml.replace(pos, 16, "name=\"LWristYoo\"");
+  EXPECT_THROW(RobotModel::FromString(xml, "edited"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace naokick
