@@ -1,0 +1,22 @@
+# naokick_plant: the MuJoCo side of naokick (model loading, warnings; kick_sim builds on it).
+# The library never depends on this target (STYLE.md: plant -> library, never the reverse).
+
+# Debian's libmujoco-dev 2.2.2 exports /usr/include/libqhull_r/ as an interface include
+# directory although MuJoCo's public headers never include qhull; CMake refuses a missing
+# path, so drop the directories that do not exist instead of requiring libqhull-dev.
+get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(_mujoco_existing_includes "")
+foreach(_dir IN LISTS _mujoco_includes)
+  if(EXISTS "${_dir}")
+    list(APPEND _mujoco_existing_includes "${_dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES
+  INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing_includes}")
+
+add_library(naokick_plant STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_util.cc)
+target_link_libraries(naokick_plant PUBLIC naokick mujoco::mujoco)
+target_include_directories(naokick_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(naokick_plant PUBLIC NAOKICK_MODEL_DIR="${NAOKICK_MODEL_DIR}")
+naokick_warnings(naokick_plant)
