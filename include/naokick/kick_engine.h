@@ -1,0 +1,60 @@
+#pragma once
+/// @file kick_engine.h
+/// The facade a robot framework calls every 10 ms: Tick(state, request) → JointCommand.
+///
+/// A tick: check the inputs → measured CoM/ZMP (FK of the measured joints + IMU, FSRs) →
+/// state machine (phase, leg, strength) → ZMP reference into the preview window → preview
+/// control step (CoM target) → kicking-foot target (lift / swing back / Bézier kick / return /
+/// put down) → torso placed so the whole-body CoM is on target → leg IK (coupled hip yaw-pitch)
+/// → arm P control → joint limits and rate limits → JointCommand.
+/// Construction loads the model and solves the Riccati equation and may throw; Tick() is
+/// noexcept, allocation-free and deterministic.
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "naokick/joint_command.h"
+#include "naokick/kick_engine_config.h"
+#include "naokick/kick_request.h"
+#include "naokick/robot_state.h"
+
+namespace naokick {
+
+class RobotModel;
+
+class KickEngine {
+ public:
+  /// @param config validated here (std::invalid_argument on a bad field)
+  /// @param urdf_path the robot model (std::runtime_error if missing or invalid)
+  KickEngine(const KickEngineConfig& config, const std::string& urdf_path);
+  ~KickEngine();
+  KickEngine(const KickEngine&) = delete;
+  KickEngine& operator=(const KickEngine&) = delete;
+
+  /// One control cycle. Real-time safe: noexcept, no heap allocation, no blocking.
+  /// The command is always finite, within the joint position limits and within
+  /// velocity limit × dt of the previous command.
+  JointCommand Tick(const RobotState& state, const KickRequest& request) noexcept;
+
+  /// Back to the stand pose and phase (not real-time: call between kicks or at start-up).
+  void Reset() noexcept;
+
+  /// The joint angles of the stand pose (what a host should start the robot in).
+  const JointArray& StandPose() const noexcept;
+  /// Torso pose in the ground frame in the stand pose.
+  const Eigen::Isometry3d& StandTorsoPose() const noexcept;
+  /// CoM height at the stand pose [m] (the z_c of the preview controller).
+  double com_height_m() const noexcept;
+
+  const KickEngineConfig& config() const noexcept;
+  const RobotModel& model() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace naokick

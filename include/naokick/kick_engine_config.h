@@ -1,0 +1,66 @@
+#pragma once
+/// @file kick_engine_config.h
+/// Everything that parameterises a KickEngine, as plain structs with defaults and Validate(),
+/// loadable from a YAML file whose keys mirror the field names (see config/default.yaml).
+
+#include <string>
+
+#include "naokick/arm_p_controller.h"
+#include "naokick/bezier_planner.h"
+#include "naokick/kick_state_machine.h"
+#include "naokick/preview_controller.h"
+
+namespace naokick {
+
+/// The standing pose the kick starts from and returns to (ground frame: origin between the
+/// feet on the ground, x forward, y left, z up).
+struct StanceConfig {
+  double torso_height_m = 0.305;   ///< torso origin above the ground, (0.2, 0.333) m
+  double foot_y_m = 0.05;          ///< |y| of each sole origin, [0.04, 0.12] m
+  double torso_pitch_rad = 0.0;    ///< forward lean of the torso, [-0.3, 0.3] rad
+  double lift_height_m = 0.035;    ///< sole height of the lifted neutral foot, (0, 0.1] m
+  void Validate() const;
+};
+
+/// Balance feedback on top of the preview controller.
+struct BalanceConfig {
+  bool preview_enabled = true;   ///< false: the CoM follows the ZMP reference open loop (ablation)
+  bool arms_enabled = true;      ///< false: arms held at their neutral pose (ablation)
+  /// Fraction of the measured CoM error fed back into the preview state each tick, [0, 1].
+  double com_feedback_gain = 0.0;
+  /// Fraction of the measured CoM velocity error fed back each tick, [0, 1].
+  double com_velocity_feedback_gain = 0.0;
+  /// Torso tilt (from the IMU) above which the robot is falling, (0.1, 1.5] rad.
+  double fall_tilt_rad = 0.7;
+  /// The CoM height used by the preview controller comes from the model at the stance
+  /// (true) or from preview.com_height_m (false).
+  bool com_height_from_model = true;
+  void Validate() const;
+};
+
+struct KickEngineConfig {
+  double dt_s = 0.01;  ///< tick period [s]; copied into the preview and state-machine configs
+  StanceConfig stance;
+  BalanceConfig balance;
+  PreviewControllerConfig preview;
+  ArmPControllerConfig arms;
+  /// The NAO stands with 25 mm between its soles (feet at ±0.05 m), so the kick keeps a 1 cm
+  /// gap to the support foot rather than the planner's generic 3 cm.
+  BezierPlannerConfig bezier = [] {
+    BezierPlannerConfig b;
+    b.support_margin_m = 0.01;
+    return b;
+  }();
+  KickStateMachineConfig phases;
+  /// Throws std::invalid_argument naming the first bad field and the accepted range.
+  void Validate() const;
+};
+
+/// Reads a YAML file (keys as the fields above, nested by struct, e.g. `stance: {torso_height_m:
+/// 0.3}`) over the defaults. Throws std::runtime_error naming the file and the bad or unknown key.
+KickEngineConfig LoadKickEngineConfig(const std::string& yaml_path);
+
+/// Same from YAML text; `source_name` appears in error messages.
+KickEngineConfig ParseKickEngineConfig(const std::string& yaml_text, const std::string& source_name);
+
+}  // namespace naokick

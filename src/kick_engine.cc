@@ -1,0 +1,627 @@
+#include "naokick/kick_engine.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "naokick/arm_p_controller.h"
+#include "naokick/bezier_curve.h"
+#include "naokick/bezier_planner.h"
+#include "naokick/kick_state_machine.h"
+#include "naokick/nao_leg_ik.h"
+#include "naokick/preview_controller.h"
+#include "naokick/robot_model.h"
+#include "naokick/support_polygon.h"
+
+namespace naokick {
+namespace {
+
+// FSR positions in the ankle frame [m] (nao_params.yaml foot.fsr_positions_ankle_frame), in the
+// RobotState order FL, FR, RL, RR for the left and then the right foot.
+constexpr double kFsrXy[kNumFsr][2] = {
+    {0.07025, 0.0299},  {0.07025, -0.0231}, {-0.03025, 0.0299},  {-0.02965, -0.0191},
+    {0.07025, 0.0231},  {0.07025, -0.0299}, {-0.03025, 0.0191},  {-0.02965, -0.0299}};
+
+// total FSR force below which a foot is not considered loaded [N].
+constexpr double kMinFootLoadN = 2.0;
+
+double SmoothStep(double s) noexcept {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * (3.0 - 2.0 * s);
+}
+
+Eigen::Isometry3d Lerp(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) noexcept {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = a.translation() + s * (b.translation() - a.translation());
+  out.linear() = Eigen::Quaterniond(a.linear()).slerp(s, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  return out;
+}
+
+template <std::size_t N>
+bool Finite(const std::array<double, N>& a) noexcept {
+  for (double x : a) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+// ZMP reference as a function of the tick: up to three linear ramps (smoothstep) with holds
+// between them; before the first ramp the start value, after the last the final value.
+struct ZmpSchedule {
+  struct Ramp {
+    std::int64_t start = 0;
+    std::int64_t end = 0;
+    Eigen::Vector2d from = Eigen::Vector2d::Zero();
+    Eigen::Vector2d to = Eigen::Vector2d::Zero();
+  };
+  std::array<Ramp, 3> ramps;
+  int count = 0;
+  Eigen::Vector2d initial = Eigen::Vector2d::Zero();
+
+  void Constant(const Eigen::Vector2d& p) noexcept {
+    count = 0;
+    initial = p;
+  }
+  void Add(std::int64_t start, std::int64_t end, const Eigen::Vector2d& from,
+           const Eigen::Vector2d& to) noexcept {
+    if (count < 3) ramps[static_cast<std::size_t>(count++)] = {start, std::max(end, start + 1), from, to};
+  }
+  Eigen::Vector2d At(std::int64_t k) const noexcept {
+    Eigen::Vector2d p = initial;
+    for (int i = 0; i < count; ++i) {
+      const Ramp& r = ramps[static_cast<std::size_t>(i)];
+      if (k < r.start) break;
+      const double s = SmoothStep(static_cast<double>(k - r.start) / static_cast<double>(r.end - r.start));
+      p = r.from + s * (r.to - r.from);
+    }
+    return p;
+  }
+};
+
+}  // namespace
+
+struct KickEngine::Impl {
+  KickEngineConfig config;
+  RobotModel model;
+  NaoLegIK ik;
+  PreviewController preview;
+  ArmPController arms;
+  BezierPlanner planner;
+  KickStateMachine machine;
+  std::array<JointLimits, kNumJoints> limits{};
+
+  // stance, fixed at construction
+  JointArray stand_pose{};
+  Eigen::Isometry3d stand_torso = Eigen::Isometry3d::Identity();
+  std::array<Eigen::Isometry3d, 2> ground_sole{};   // sole poses on the ground (stand)
+  double com_height = 0.26;
+  double com_shift_gain = 1.0;  // torso shift per unit CoM error (1 / ∂c/∂torso)
+
+  // per-kick plan
+  Side kick_side = Side::kRight;
+  std::int64_t tick = 0;        // engine tick counter
+  ZmpSchedule zmp;
+  Eigen::Isometry3d foot_from = Eigen::Isometry3d::Identity();  // kicking sole at phase entry
+  Eigen::Isometry3d foot_target = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d strike_offset = Eigen::Vector3d::Zero();       // sole frame
+  Eigen::Vector3d swing_back = Eigen::Vector3d::Zero();          // strike point P0
+  BezierCurve curve;
+  int replans = 0;
+  std::uint32_t last_request_id = 0;
+  bool request_done = false;    // the action of last_request_id has run
+  KickStatus final_status = KickStatus::kIdle;
+
+  // tick-to-tick state
+  Eigen::Isometry3d torso = Eigen::Isometry3d::Identity();
+  JointArray last_command{};
+  bool have_last = false;
+  Eigen::Vector3d com_measured = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_measured_prev = Eigen::Vector3d::Zero();
+  bool have_com_prev = false;
+  bool falling = false;
+  KickDiagnostics diag;
+
+  Impl(const KickEngineConfig& c, const std::string& urdf)
+      : config(Prepared(c)),
+        model(urdf),
+        ik(model),
+        preview(PreviewConfig(config, model)),
+        arms(config.arms, Limits(model)),
+        planner(config.bezier),
+        machine(config.phases) {
+    limits = Limits(model);
+    BuildStance();
+    ResetState();
+  }
+
+  static KickEngineConfig Prepared(KickEngineConfig c) {
+    c.preview.dt_s = c.dt_s;
+    c.phases.dt_s = c.dt_s;
+    c.Validate();
+    return c;
+  }
+
+  static std::array<JointLimits, kNumJoints> Limits(const RobotModel& m) {
+    std::array<JointLimits, kNumJoints> l{};
+    for (int j = 0; j < kNumJoints; ++j) l[static_cast<std::size_t>(j)] = m.limits(j);
+    return l;
+  }
+
+  // the CoM height of the stand pose sets z_c (unless the config fixes it).
+  static PreviewControllerConfig PreviewConfig(const KickEngineConfig& c, const RobotModel& m) {
+    PreviewControllerConfig p = c.preview;
+    if (c.balance.com_height_from_model) {
+      JointArray q{};
+      const NaoLegIK leg_ik(m);
+      Eigen::Isometry3d torso = Eigen::Isometry3d::Identity();
+      torso.translation() = Eigen::Vector3d(0.0, 0.0, c.stance.torso_height_m);
+      torso.linear() = Eigen::AngleAxisd(c.stance.torso_pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      Eigen::Isometry3d l = Eigen::Isometry3d::Identity(), r = Eigen::Isometry3d::Identity();
+      l.translation() = Eigen::Vector3d(0.0, c.stance.foot_y_m, 0.0);
+      r.translation() = Eigen::Vector3d(0.0, -c.stance.foot_y_m, 0.0);
+      (void)leg_ik.SolveLegs(torso, l, r, Side::kLeft, &q);
+      p.com_height_m = (torso * m.CenterOfMass(q)).z();
+    }
+    return p;
+  }
+
+  Eigen::Vector2d SoleCenter(Side s) const noexcept {
+    const FootOutline& f = model.foot_outline(s);
+    return (ground_sole[static_cast<std::size_t>(s)] *
+            Eigen::Vector3d(f.center_m.x(), f.center_m.y(), 0.0)).head<2>();
+  }
+  Eigen::Vector2d StanceCenter() const noexcept {
+    return 0.5 * (SoleCenter(Side::kLeft) + SoleCenter(Side::kRight));
+  }
+
+  void BuildStance() {
+    for (Side s : {Side::kLeft, Side::kRight}) {
+      Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
+      sole.translation() = Eigen::Vector3d(0.0, SideSign(s) * config.stance.foot_y_m, 0.0);
+      ground_sole[static_cast<std::size_t>(s)] = sole;
+    }
+    stand_torso.setIdentity();
+    stand_torso.translation() = Eigen::Vector3d(0.0, 0.0, config.stance.torso_height_m);
+    stand_torso.linear() =
+        Eigen::AngleAxisd(config.stance.torso_pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    stand_pose = JointArray{};
+    arms.Neutral(&stand_pose);
+    // place the torso so that the CoM is over the stance centre; measure ∂c/∂torso on the way.
+    const Eigen::Vector2d target = StanceCenter();
+    for (int i = 0; i < 20; ++i) {
+      (void)ik.SolveLegs(stand_torso, ground_sole[0], ground_sole[1], Side::kLeft, &stand_pose);
+      const Eigen::Vector2d c = (stand_torso * model.CenterOfMass(stand_pose)).head<2>();
+      stand_torso.translation().head<2>() += target - c;
+    }
+    (void)ik.SolveLegs(stand_torso, ground_sole[0], ground_sole[1], Side::kLeft, &stand_pose);
+    const double c0 = (stand_torso * model.CenterOfMass(stand_pose)).x();
+    Eigen::Isometry3d shifted = stand_torso;
+    shifted.translation().x() += 0.01;
+    JointArray q = stand_pose;
+    (void)ik.SolveLegs(shifted, ground_sole[0], ground_sole[1], Side::kLeft, &q);
+    const double c1 = (shifted * model.CenterOfMass(q)).x();
+    com_shift_gain = 0.01 / std::max(0.1 * 0.01, c1 - c0);
+    com_height = preview.config().com_height_m;
+  }
+
+  void ResetState() noexcept {
+    tick = 0;
+    torso = stand_torso;
+    last_command = stand_pose;
+    have_last = false;
+    have_com_prev = false;
+    falling = false;
+    machine.Start(KickAction::kStand, KickChoice{});
+    zmp.Constant(StanceCenter());
+    (void)preview.Reset(StanceCenter(), StanceCenter());
+    foot_target = ground_sole[static_cast<std::size_t>(kick_side)];
+    foot_from = foot_target;
+    diag = KickDiagnostics{};
+  }
+
+  // --- measurement -------------------------------------------------------------------------
+  // torso pose from the IMU's roll/pitch, placed so the loaded sole(s) sit where the plan has them.
+  void Measure(const RobotState& state, bool double_support, Side support) noexcept {
+    RobotModel::LinkPoses poses;
+    model.ForwardKinematics(state.joint_angles_rad, &poses);
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = (Eigen::AngleAxisd(state.imu_rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(state.imu_rpy_rad.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (Side s : {Side::kLeft, Side::kRight}) {
+      if (!double_support && s != support) continue;
+      const Eigen::Isometry3d& sole_t = poses[static_cast<std::size_t>(model.sole_link(s))];
+      offset += ground_sole[static_cast<std::size_t>(s)].translation() - t.linear() * sole_t.translation();
+      ++n;
+    }
+    t.translation() = offset / n;
+    com_measured = t * model.CenterOfMass(poses);
+    // ZMP from the FSRs (centre of pressure of both feet).
+    double total = 0.0;
+    Eigen::Vector2d cop = Eigen::Vector2d::Zero();
+    for (int i = 0; i < kNumFsr; ++i) {
+      const Side s = i < 4 ? Side::kLeft : Side::kRight;
+      const double f = std::max(0.0, state.fsr_n[static_cast<std::size_t>(i)]);
+      const Eigen::Isometry3d& sole_t = poses[static_cast<std::size_t>(model.sole_link(s))];
+      const Eigen::Vector3d p = t * (sole_t * Eigen::Vector3d(kFsrXy[i][0], kFsrXy[i][1], 0.0));
+      cop += f * p.head<2>();
+      total += f;
+    }
+    diag.zmp_measured_m = total > kMinFootLoadN ? Eigen::Vector2d(cop / total) : com_measured.head<2>();
+  }
+
+  // --- kick planning ------------------------------------------------------------------------
+  Eigen::Isometry3d LiftedNeutral() const noexcept {
+    Eigen::Isometry3d p = ground_sole[static_cast<std::size_t>(kick_side)];
+    p.translation().z() = config.stance.lift_height_m;
+    return p;
+  }
+
+  Eigen::Isometry3d SoleAtStrike(const Eigen::Vector3d& strike) const noexcept {
+    Eigen::Isometry3d p = ground_sole[static_cast<std::size_t>(kick_side)];
+    p.translation() = strike - p.linear() * strike_offset;
+    return p;
+  }
+
+  // the kicking foot in the air may roll with the leg: its target is tilted about x so that the
+  // ankle roll the analytic IK needs (atan2(r_y, r_z), DESIGN §1) stays inside the joint range.
+  Eigen::Isometry3d RelaxedKickSole(const Eigen::Isometry3d& torso_pose,
+                                    const Eigen::Isometry3d& sole) const noexcept {
+    const LegDimensions& d = ik.dimensions();
+    const Eigen::Vector3d hip =
+        torso_pose * Eigen::Vector3d(0.0, SideSign(kick_side) * d.hip_offset_y_m, -d.hip_offset_z_m);
+    const Eigen::Vector3d ankle = sole * Eigen::Vector3d(0.0, 0.0, d.foot_height_m);
+    const Eigen::Vector3d r = sole.linear().transpose() * (hip - ankle);
+    const double roll = std::atan2(r.y(), r.z());
+    const JointLimits& lim = ik.leg_limits(kick_side, 5);
+    constexpr double kMarginRad = 0.05;
+    const double allowed = std::clamp(roll, lim.lower_rad + kMarginRad, lim.upper_rad - kMarginRad);
+    Eigen::Isometry3d out = sole;
+    out.linear() = sole.linear() * Eigen::AngleAxisd(roll - allowed, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    return out;
+  }
+
+  // the kicking leg reaches `sole` from `torso_pose` within 5 mm.
+  bool KickLegReaches(const Eigen::Isometry3d& torso_pose, const Eigen::Isometry3d& sole) const noexcept {
+    const Eigen::Isometry3d relaxed = RelaxedKickSole(torso_pose, sole);
+    std::array<double, 6> q{};
+    if (ik.SolveLeg(kick_side, torso_pose, relaxed, &q) == IkStatus::kInvalid) return false;
+    const Eigen::Vector3d reached = torso_pose * ik.ForwardLeg(kick_side, q).translation();
+    return (reached - relaxed.translation()).norm() < 0.005;
+  }
+
+  // the torso over the support foot, for the reachability check of a new kick.
+  bool Reachable(const KickRequest& request) noexcept {
+    const Side support = Other(kick_side);
+    Eigen::Isometry3d t = stand_torso;
+    t.translation().head<2>() += SoleCenter(support) - StanceCenter();
+    const Eigen::Vector2d dir = (request.target_m - request.ball_m).normalized();
+    strike_offset = planner.StrikeOffset(kick_side, dir);
+    const Eigen::Vector3d neutral_strike = LiftedNeutral() * strike_offset;
+    const Eigen::Vector3d p0 = planner.SwingBackPoint(kick_side, neutral_strike,
+                                                      ground_sole[static_cast<std::size_t>(support)],
+                                                      request.ball_m, request.target_m);
+    if (!(planner.BuildKickCurve(kick_side, p0, request.ball_m, request.target_m,
+                                 machine.choice().num_control_points,
+                                 ground_sole[static_cast<std::size_t>(support)], &curve))) {
+      return false;
+    }
+    for (const Eigen::Vector3d& strike : {p0, curve.Evaluate(1.0), curve.Evaluate(0.5)}) {
+      if (!KickLegReaches(t, SoleAtStrike(strike))) return false;
+    }
+    return true;
+  }
+
+  void StartAction(const KickRequest& request) noexcept {
+    KickChoice choice = machine.Choose(request);
+    if (request.action != KickAction::kKick) {
+      // balance scenarios: the support foot is given, the other one is the "kicking" leg.
+      choice.kick_side = request.support_left ? Side::kRight : Side::kLeft;
+    }
+    kick_side = choice.kick_side;
+    machine.Start(request.action, choice);
+    replans = 0;
+    const Side support = Other(kick_side);
+    const std::int64_t lean_end = tick + machine.PhaseTicks(Phase::kLean);
+    zmp.Constant(StanceCenter());
+    zmp.Add(tick, lean_end, StanceCenter(), SoleCenter(support));
+    if (request.action == KickAction::kKick) {
+      std::int64_t center_start = lean_end;
+      for (Phase p : {Phase::kLift, Phase::kSwingBack, Phase::kKick, Phase::kReturn, Phase::kPutDown}) {
+        center_start += machine.PhaseTicks(p);
+      }
+      zmp.Add(center_start, center_start + machine.PhaseTicks(Phase::kCenter), SoleCenter(support),
+              StanceCenter());
+    }
+    RefillPreview();
+    foot_from = ground_sole[static_cast<std::size_t>(kick_side)];
+    foot_target = foot_from;
+  }
+
+  // after an abort: the ZMP goes back to the middle from where it is now.
+  void PlanReturnToCenter() noexcept {
+    const Eigen::Vector2d now = zmp.At(tick);
+    std::int64_t start = tick;
+    if (machine.phase() == Phase::kPutDown) start += machine.PhaseTicks(Phase::kPutDown);
+    zmp.Constant(now);
+    zmp.Add(start, start + machine.PhaseTicks(Phase::kCenter), now, StanceCenter());
+    RefillPreview();
+  }
+
+  void RefillPreview() noexcept {
+    for (int i = 1; i <= preview.preview_steps(); ++i) (void)preview.PushReference(zmp.At(tick + i));
+  }
+
+  void OnPhaseEntry(const KickRequest& request) noexcept {
+    foot_from = foot_target;
+    const Side support = Other(kick_side);
+    if (machine.phase() == Phase::kKick) {
+      // build the curve from the latest ball position (the ball may have moved).
+      const Eigen::Vector2d dir = (request.target_m - request.ball_m).normalized();
+      strike_offset = planner.StrikeOffset(kick_side, dir);
+      swing_back = foot_target * strike_offset;
+      (void)planner.BuildKickCurve(kick_side, swing_back, request.ball_m, request.target_m,
+                                   machine.choice().num_control_points,
+                                   ground_sole[static_cast<std::size_t>(support)], &curve);
+      ++replans;
+    }
+  }
+
+  void UpdateFootTarget(const KickRequest& request) noexcept {
+    const double s = machine.progress();
+    const Side support = Other(kick_side);
+    const Eigen::Isometry3d ground = ground_sole[static_cast<std::size_t>(kick_side)];
+    switch (machine.phase()) {
+      case Phase::kLift: foot_target = Lerp(foot_from, LiftedNeutral(), SmoothStep(s)); break;
+      case Phase::kSwingBack: {
+        // the swing-back point follows the latest ball.
+        const Eigen::Vector2d dir = (request.target_m - request.ball_m).normalized();
+        strike_offset = planner.StrikeOffset(kick_side, dir);
+        swing_back = planner.SwingBackPoint(kick_side, LiftedNeutral() * strike_offset,
+                                            ground_sole[static_cast<std::size_t>(support)],
+                                            request.ball_m, request.target_m);
+        foot_target = Lerp(foot_from, SoleAtStrike(swing_back), SmoothStep(s));
+        break;
+      }
+      case Phase::kKick:
+        foot_target = SoleAtStrike(curve.Point(machine.ticks_in_phase() + 1, machine.choice().num_points));
+        break;
+      case Phase::kReturn: foot_target = Lerp(foot_from, LiftedNeutral(), SmoothStep(s)); break;
+      case Phase::kPutDown: foot_target = Lerp(foot_from, ground, SmoothStep(s)); break;
+      case Phase::kHold:
+        if (machine.action() == KickAction::kLift) foot_target = LiftedNeutral();
+        break;
+      default: foot_target = ground; break;
+    }
+  }
+
+  // --- whole body ---------------------------------------------------------------------------
+  // torso placed so that the whole-body CoM (arms included) is at `com_target`.
+  bool SolveBody(const Eigen::Vector2d& com_target, JointArray* q) noexcept {
+    const Side support = Other(kick_side);
+    const bool in_air = machine.FootInAir();
+    const Side primary = in_air ? support : Side::kLeft;
+    Eigen::Isometry3d left = ground_sole[0], right = ground_sole[1];
+    IkStatus status = IkStatus::kOk;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Isometry3d kick_sole = in_air ? RelaxedKickSole(torso, foot_target) : foot_target;
+      (kick_side == Side::kLeft ? left : right) = kick_sole;
+      status = ik.SolveLegs(torso, left, right, primary, q);
+      const Eigen::Vector2d c = (torso * model.CenterOfMass(*q)).head<2>();
+      const Eigen::Vector2d step = com_shift_gain * (com_target - c);
+      if (!step.allFinite()) break;
+      torso.translation().head<2>() += step.cwiseMax(-0.05).cwiseMin(0.05);
+    }
+    status = ik.SolveLegs(torso, left, right, primary, q);
+    return status == IkStatus::kOk;
+  }
+
+  void ProtectivePose(JointArray* q) const noexcept {
+    *q = stand_pose;
+    for (Side s : {Side::kLeft, Side::kRight}) {
+      (*q)[static_cast<std::size_t>(ArmJoint(s, 0))] = 0.3;   // arms forward-down to catch
+      (*q)[static_cast<std::size_t>(ArmJoint(s, 1))] = SideSign(s) * 0.1;
+    }
+  }
+
+  void Finalize(JointArray q, JointCommand* cmd) noexcept {
+    q[Index(JointId::kRHipYawPitch)] = q[Index(JointId::kLHipYawPitch)];
+    for (int j = 0; j < kNumJoints; ++j) {
+      const JointLimits& lim = limits[static_cast<std::size_t>(j)];
+      double v = q[static_cast<std::size_t>(j)];
+      if (!std::isfinite(v)) v = last_command[static_cast<std::size_t>(j)];
+      v = std::clamp(v, lim.lower_rad, lim.upper_rad);
+      if (have_last) {
+        const double step = lim.velocity_rad_s * config.dt_s;
+        const double prev = last_command[static_cast<std::size_t>(j)];
+        v = std::clamp(v, prev - step, prev + step);
+      }
+      cmd->angles_rad[static_cast<std::size_t>(j)] = v;
+    }
+    // the coupled joint after rate limiting: both follow the (identically limited) left one.
+    cmd->angles_rad[Index(JointId::kRHipYawPitch)] = std::clamp(
+        cmd->angles_rad[Index(JointId::kLHipYawPitch)],
+        limits[Index(JointId::kRHipYawPitch)].lower_rad, limits[Index(JointId::kRHipYawPitch)].upper_rad);
+    last_command = cmd->angles_rad;
+    have_last = true;
+  }
+
+  static bool ValidState(const RobotState& s) noexcept {
+    return std::isfinite(s.time_s) && Finite(s.joint_angles_rad) && Finite(s.fsr_n) &&
+           s.imu_rpy_rad.allFinite() && s.gyro_rad_s.allFinite();
+  }
+  static bool ValidRequest(const KickRequest& r) noexcept {
+    const auto in_range = [](const Eigen::Vector2d& p) {
+      return p.allFinite() && p.cwiseAbs().maxCoeff() <= 20.0;
+    };
+    const int action = static_cast<int>(r.action), mode = static_cast<int>(r.mode),
+              leg = static_cast<int>(r.leg);
+    if (action < 0 || action > 3 || mode < 0 || mode > 2 || leg < 0 || leg > 2) return false;
+    if (r.action != KickAction::kKick) return true;
+    return in_range(r.ball_m) && in_range(r.target_m) && (r.target_m - r.ball_m).norm() > 0.05;
+  }
+
+  JointCommand Tick(const RobotState& state, const KickRequest& request) noexcept {
+    JointCommand cmd;
+    cmd.tick = state.tick;
+    cmd.stiffness.fill(1.0);
+    ++tick;
+    if (!ValidState(state)) {
+      // hold the last command; the machine does not advance.
+      JointArray hold = have_last ? last_command : stand_pose;
+      Finalize(hold, &cmd);
+      cmd.phase = machine.phase();
+      cmd.status = KickStatus::kInvalidInput;
+      cmd.diag = diag;
+      return cmd;
+    }
+    const bool request_ok = ValidRequest(request);
+
+    // fall detection from the IMU: protective pose, low stiffness, until reset.
+    const double tilt = std::max(std::abs(state.imu_rpy_rad.x()), std::abs(state.imu_rpy_rad.y()));
+    if (falling || tilt > config.balance.fall_tilt_rad) {
+      falling = true;
+      JointArray q;
+      ProtectivePose(&q);
+      Finalize(q, &cmd);
+      cmd.stiffness.fill(0.2);
+      cmd.phase = machine.phase();
+      cmd.status = KickStatus::kFalling;
+      cmd.diag = diag;
+      return cmd;
+    }
+
+    KickStatus status = machine.phase() == Phase::kStand ? KickStatus::kIdle : KickStatus::kRunning;
+    // requests: start a new action from standing; a stand request (or a bad one) ends a hold.
+    if (machine.phase() == Phase::kStand) {
+      const bool fresh = !request_done || request.id != last_request_id;
+      if (request_ok && fresh && request.action != KickAction::kStand) {
+        last_request_id = request.id;
+        request_done = true;
+        const KickChoice choice = machine.Choose(request);
+        kick_side = request.action == KickAction::kKick
+                        ? choice.kick_side
+                        : (request.support_left ? Side::kRight : Side::kLeft);
+        machine.Start(request.action, choice);  // for the reach check's control-point count
+        if (request.action == KickAction::kKick && !Reachable(request)) {
+          machine.Start(KickAction::kStand, choice);
+          final_status = KickStatus::kUnreachable;
+        } else {
+          StartAction(request);
+          final_status = KickStatus::kDone;
+          status = KickStatus::kRunning;
+        }
+      } else if (!request_ok && request.action == KickAction::kKick && fresh) {
+        status = KickStatus::kInvalidInput;
+      } else if (request_done && request.id == last_request_id) {
+        status = final_status;
+      }
+    } else if (machine.phase() == Phase::kHold && request.action == KickAction::kStand) {
+      machine.Abort();
+      PlanReturnToCenter();
+      final_status = KickStatus::kDone;
+    } else if (!request_ok && !machine.aborted()) {
+      // the ball vanished or went bad mid-kick: abort into a safe stance.
+      machine.Abort();
+      PlanReturnToCenter();
+      final_status = KickStatus::kAborted;
+      status = KickStatus::kAborted;
+    }
+    const KickRequest& plan_request = request_ok ? request : last_good_request;
+    if (request_ok) last_good_request = request;
+
+    // measured CoM (and velocity), in the ground frame.
+    const bool double_support = !machine.FootInAir();
+    Measure(state, double_support, Other(kick_side));
+    const Eigen::Vector3d com_velocity =
+        have_com_prev ? Eigen::Vector3d((com_measured - com_measured_prev) / config.dt_s)
+                      : Eigen::Vector3d::Zero();
+    com_measured_prev = com_measured;
+    have_com_prev = true;
+
+    // CoM target of this tick.
+    Eigen::Vector2d com_target;
+    if (config.balance.preview_enabled) {
+      const double kc = config.balance.com_feedback_gain, kv = config.balance.com_velocity_feedback_gain;
+      if (kc > 0.0 || kv > 0.0) {
+        for (Axis a : {Axis::kX, Axis::kY}) {
+          const int i = static_cast<int>(a);
+          Eigen::Vector3d x = preview.state(a);
+          x(0) += kc * (com_measured(i) - x(0));
+          x(1) += kv * (com_velocity(i) - x(1));
+          (void)preview.SetState(a, x);
+        }
+      }
+      (void)preview.Step();
+      (void)preview.PushReference(zmp.At(tick + preview.preview_steps()));
+      com_target = preview.com();
+      diag.zmp_model_m = preview.zmp();
+    } else {
+      com_target = zmp.At(tick);
+      diag.zmp_model_m = com_target;
+    }
+    diag.zmp_ref_m = zmp.At(tick);
+    diag.com_ref_m = com_target;
+    diag.com_measured_m = com_measured;
+
+    UpdateFootTarget(plan_request);
+    JointArray q = last_command;
+    q[Index(JointId::kHeadYaw)] = 0.0;
+    q[Index(JointId::kHeadPitch)] = 0.0;
+    if (config.balance.arms_enabled && machine.phase() != Phase::kStand) {
+      (void)arms.Update(com_measured.head<2>() - com_target, &q);
+    } else {
+      arms.Neutral(&q);
+    }
+    const bool reached = SolveBody(com_target, &q);
+    if (!reached && machine.phase() == Phase::kKick) diag.ik_clamped = true;
+    Finalize(q, &cmd);
+
+    diag.kick_foot_m = foot_target.translation();
+    diag.support_foot_m = ground_sole[static_cast<std::size_t>(Other(kick_side))].translation();
+    diag.swing_back_m = swing_back;
+    diag.num_control_points = curve.num_control_points();
+    for (int i = 0; i < curve.num_control_points() && i < 4; ++i) diag.control_points_m[i] = curve.control_point(i);
+    diag.contact_m = curve.num_control_points() > 0 ? curve.control_point(curve.num_control_points() - 1) : Eigen::Vector3d::Zero();
+    diag.replans = replans;
+
+    cmd.phase = machine.phase();
+    cmd.phase_progress = machine.progress();
+    cmd.kick_left = kick_side == Side::kLeft;
+    cmd.strong = machine.choice().strong;
+    cmd.diag = diag;
+
+    // advance the machine for the next tick.
+    const Phase before = machine.phase();
+    if (machine.Next()) {
+      if (machine.phase() == Phase::kStand) {
+        status = final_status;
+      } else {
+        OnPhaseEntry(plan_request);
+      }
+    }
+    (void)before;
+    cmd.status = status;
+    return cmd;
+  }
+
+  KickRequest last_good_request;
+};
+
+KickEngine::KickEngine(const KickEngineConfig& config, const std::string& urdf_path)
+    : impl_(std::make_unique<Impl>(config, urdf_path)) {}
+
+KickEngine::~KickEngine() = default;
+
+JointCommand KickEngine::Tick(const RobotState& state, const KickRequest& request) noexcept {
+  return impl_->Tick(state, request);
+}
+
+void KickEngine::Reset() noexcept { impl_->ResetState(); }
+const JointArray& KickEngine::StandPose() const noexcept { return impl_->stand_pose; }
+const Eigen::Isometry3d& KickEngine::StandTorsoPose() const noexcept { return impl_->stand_torso; }
+double KickEngine::com_height_m() const noexcept { return impl_->com_height; }
+const KickEngineConfig& KickEngine::config() const noexcept { return impl_->config; }
+const RobotModel& KickEngine::model() const noexcept { return impl_->model; }
+
+}  // namespace naokick

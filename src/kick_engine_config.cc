@@ -1,0 +1,173 @@
+#include "naokick/kick_engine_config.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+namespace naokick {
+namespace {
+
+void Require(bool ok, const std::string& field, double value, const char* range) {
+  if (!ok) {
+    std::ostringstream msg;
+    msg << field << " = " << value << " is out of range; accepted: " << range;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+bool In(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+
+// One settable field of the configuration, by its YAML path ("stance.torso_height_m").
+struct Field {
+  enum class Kind { kDouble, kInt, kBool } kind;
+  void* ptr;
+};
+
+using FieldTable = std::map<std::string, Field>;
+
+void AddDouble(FieldTable* t, const std::string& key, double* p) { (*t)[key] = {Field::Kind::kDouble, p}; }
+void AddInt(FieldTable* t, const std::string& key, int* p) { (*t)[key] = {Field::Kind::kInt, p}; }
+void AddBool(FieldTable* t, const std::string& key, bool* p) { (*t)[key] = {Field::Kind::kBool, p}; }
+
+FieldTable Fields(KickEngineConfig* c) {
+  FieldTable t;
+  AddDouble(&t, "dt_s", &c->dt_s);
+  AddDouble(&t, "stance.torso_height_m", &c->stance.torso_height_m);
+  AddDouble(&t, "stance.foot_y_m", &c->stance.foot_y_m);
+  AddDouble(&t, "stance.torso_pitch_rad", &c->stance.torso_pitch_rad);
+  AddDouble(&t, "stance.lift_height_m", &c->stance.lift_height_m);
+  AddBool(&t, "balance.preview_enabled", &c->balance.preview_enabled);
+  AddBool(&t, "balance.arms_enabled", &c->balance.arms_enabled);
+  AddDouble(&t, "balance.com_feedback_gain", &c->balance.com_feedback_gain);
+  AddDouble(&t, "balance.com_velocity_feedback_gain", &c->balance.com_velocity_feedback_gain);
+  AddDouble(&t, "balance.fall_tilt_rad", &c->balance.fall_tilt_rad);
+  AddBool(&t, "balance.com_height_from_model", &c->balance.com_height_from_model);
+  AddDouble(&t, "preview.com_height_m", &c->preview.com_height_m);
+  AddDouble(&t, "preview.q", &c->preview.q);
+  AddDouble(&t, "preview.r", &c->preview.r);
+  AddDouble(&t, "preview.horizon_s", &c->preview.horizon_s);
+  AddDouble(&t, "preview.gravity_m_s2", &c->preview.gravity_m_s2);
+  AddBool(&t, "preview.integral", &c->preview.integral);
+  AddInt(&t, "preview.max_iterations", &c->preview.max_iterations);
+  AddDouble(&t, "preview.tolerance", &c->preview.tolerance);
+  AddDouble(&t, "phases.durations.lean_s", &c->phases.durations.lean_s);
+  AddDouble(&t, "phases.durations.lift_s", &c->phases.durations.lift_s);
+  AddDouble(&t, "phases.durations.swing_back_s", &c->phases.durations.swing_back_s);
+  AddDouble(&t, "phases.durations.return_s", &c->phases.durations.return_s);
+  AddDouble(&t, "phases.durations.put_down_s", &c->phases.durations.put_down_s);
+  AddDouble(&t, "phases.durations.center_s", &c->phases.durations.center_s);
+  AddInt(&t, "phases.precise_points", &c->phases.precise_points);
+  AddInt(&t, "phases.strong_points", &c->phases.strong_points);
+  AddInt(&t, "phases.precise_control_points", &c->phases.precise_control_points);
+  AddInt(&t, "phases.strong_control_points", &c->phases.strong_control_points);
+  AddDouble(&t, "phases.strong_distance_m", &c->phases.strong_distance_m);
+  AddDouble(&t, "phases.central_band_m", &c->phases.central_band_m);
+  AddDouble(&t, "phases.cross_kick_bearing_rad", &c->phases.cross_kick_bearing_rad);
+  AddDouble(&t, "arms.kp_pitch_rad_per_m", &c->arms.kp_pitch_rad_per_m);
+  AddDouble(&t, "arms.kp_roll_rad_per_m", &c->arms.kp_roll_rad_per_m);
+  AddDouble(&t, "arms.max_offset_rad", &c->arms.max_offset_rad);
+  AddDouble(&t, "bezier.swing_back_radius_m", &c->bezier.swing_back_radius_m);
+  AddDouble(&t, "bezier.support_margin_m", &c->bezier.support_margin_m);
+  AddDouble(&t, "bezier.strike_height_m", &c->bezier.strike_height_m);
+  AddDouble(&t, "bezier.follow_through_m", &c->bezier.follow_through_m);
+  AddDouble(&t, "bezier.four_point_ratio", &c->bezier.four_point_ratio);
+  return t;
+}
+
+void Apply(const YAML::Node& node, const std::string& prefix, const FieldTable& fields,
+           const std::string& source) {
+  if (!node.IsMap()) {
+    throw std::runtime_error("config '" + source + "': '" + (prefix.empty() ? "<top>" : prefix) +
+                             "' must be a mapping of keys to values");
+  }
+  for (const auto& kv : node) {
+    const std::string key = prefix.empty() ? kv.first.as<std::string>()
+                                           : prefix + "." + kv.first.as<std::string>();
+    if (kv.second.IsMap()) {
+      Apply(kv.second, key, fields, source);
+      continue;
+    }
+    const auto it = fields.find(key);
+    if (it == fields.end()) {
+      throw std::runtime_error("config '" + source + "': unknown key '" + key +
+                               "' (see config/default.yaml for the accepted keys)");
+    }
+    try {
+      switch (it->second.kind) {
+        case Field::Kind::kDouble: *static_cast<double*>(it->second.ptr) = kv.second.as<double>(); break;
+        case Field::Kind::kInt: *static_cast<int*>(it->second.ptr) = kv.second.as<int>(); break;
+        case Field::Kind::kBool: *static_cast<bool*>(it->second.ptr) = kv.second.as<bool>(); break;
+      }
+    } catch (const YAML::Exception&) {
+      const char* kind = it->second.kind == Field::Kind::kDouble ? "a number"
+                         : it->second.kind == Field::Kind::kInt  ? "an integer"
+                                                                 : "true or false";
+      throw std::runtime_error("config '" + source + "': key '" + key + "' must be " + kind);
+    }
+  }
+}
+
+}  // namespace
+
+void StanceConfig::Validate() const {
+  Require(In(torso_height_m, 0.2, 0.333), "stance.torso_height_m", torso_height_m, "[0.2, 0.333] m");
+  Require(In(foot_y_m, 0.04, 0.12), "stance.foot_y_m", foot_y_m, "[0.04, 0.12] m");
+  Require(In(torso_pitch_rad, -0.3, 0.3), "stance.torso_pitch_rad", torso_pitch_rad, "[-0.3, 0.3] rad");
+  Require(In(lift_height_m, 1e-3, 0.1), "stance.lift_height_m", lift_height_m, "[0.001, 0.1] m");
+}
+
+void BalanceConfig::Validate() const {
+  Require(In(com_feedback_gain, 0.0, 1.0), "balance.com_feedback_gain", com_feedback_gain, "[0, 1]");
+  Require(In(com_velocity_feedback_gain, 0.0, 1.0), "balance.com_velocity_feedback_gain",
+          com_velocity_feedback_gain, "[0, 1]");
+  Require(In(fall_tilt_rad, 0.1, 1.5), "balance.fall_tilt_rad", fall_tilt_rad, "[0.1, 1.5] rad");
+}
+
+void KickEngineConfig::Validate() const {
+  Require(In(dt_s, 1e-3, 0.1), "dt_s", dt_s, "[0.001, 0.1] s");
+  stance.Validate();
+  balance.Validate();
+  PreviewControllerConfig p = preview;
+  p.dt_s = dt_s;
+  p.Validate();
+  arms.Validate();
+  bezier.Validate();
+  KickStateMachineConfig m = phases;
+  m.dt_s = dt_s;
+  m.Validate();
+}
+
+KickEngineConfig ParseKickEngineConfig(const std::string& yaml_text, const std::string& source) {
+  KickEngineConfig config;
+  const FieldTable fields = Fields(&config);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("config '" + source + "': not valid YAML (" + e.msg + ", line " +
+                             std::to_string(e.mark.line + 1) + ")");
+  }
+  if (!root.IsNull()) Apply(root, "", fields, source);
+  try {
+    config.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("config '" + source + "': " + e.what());
+  }
+  return config;
+}
+
+KickEngineConfig LoadKickEngineConfig(const std::string& yaml_path) {
+  std::ifstream in(yaml_path);
+  if (!in) throw std::runtime_error("config '" + yaml_path + "': cannot open the file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return ParseKickEngineConfig(buffer.str(), yaml_path);
+}
+
+}  // namespace naokick
