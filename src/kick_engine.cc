@@ -210,6 +210,9 @@ struct KickEngine::Impl {
     have_last = false;
     have_com_prev = false;
     falling = false;
+    request_done = false;
+    final_status = KickStatus::kIdle;
+    replans = 0;
     machine.Start(KickAction::kStand, KickChoice{});
     zmp.Constant(StanceCenter());
     (void)preview.Reset(StanceCenter(), StanceCenter());
@@ -277,7 +280,7 @@ struct KickEngine::Impl {
     constexpr double kMarginRad = 0.05;
     const double allowed = std::clamp(roll, lim.lower_rad + kMarginRad, lim.upper_rad - kMarginRad);
     Eigen::Isometry3d out = sole;
-    out.linear() = sole.linear() * Eigen::AngleAxisd(roll - allowed, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    out.linear() = sole.linear() * Eigen::AngleAxisd(allowed - roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
     return out;
   }
 
@@ -349,7 +352,8 @@ struct KickEngine::Impl {
   }
 
   void RefillPreview() noexcept {
-    for (int i = 1; i <= preview.preview_steps(); ++i) (void)preview.PushReference(zmp.At(tick + i));
+    // the window holds p_ref(k..k+N).
+    for (int i = 0; i <= preview.preview_steps(); ++i) (void)preview.PushReference(zmp.At(tick + i));
   }
 
   void OnPhaseEntry(const KickRequest& request) noexcept {
@@ -553,7 +557,7 @@ struct KickEngine::Impl {
         }
       }
       (void)preview.Step();
-      (void)preview.PushReference(zmp.At(tick + preview.preview_steps()));
+      (void)preview.PushReference(zmp.At(tick + 1 + preview.preview_steps()));  // window k+1..k+1+N
       com_target = preview.com();
       diag.zmp_model_m = preview.zmp();
     } else {

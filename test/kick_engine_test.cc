@@ -4,6 +4,7 @@
 #include "naokick/kick_engine.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -101,5 +102,194 @@ TEST_F(KickEngineTest, DefaultKickRunsAllPhasesAndTouchesTheBall) {
   EXPECT_NEAR(last_kick.diag.contact_m.y(), -0.05, 0.03);
 }
 
+
+TEST_F(KickEngineTest, BallMovedDuringSwingBackIsReplanned) {
+  KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
+  JointArray q = engine_.StandPose();
+  Eigen::Vector3d contact_kick = Eigen::Vector3d::Zero();
+  int replans = 0;
+  for (int k = 0; k < 600; ++k) {
+    const JointCommand cmd = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), r);
+    q = cmd.angles_rad;
+    if (cmd.phase == Phase::kSwingBack) r.ball_m = {0.19, -0.08};  // the ball rolled
+    if (cmd.phase == Phase::kKick) {
+      contact_kick = cmd.diag.contact_m;
+      replans = cmd.diag.replans;
+    }
+    if (cmd.phase == Phase::kStand && k > 10) break;
+  }
+  EXPECT_GE(replans, 1);
+  // the curve ends behind the moved ball on the line from the target through it.
+  const Eigen::Vector2d dir = (Eigen::Vector2d(2.0, 0.0) - Eigen::Vector2d(0.19, -0.08)).normalized();
+  const Eigen::Vector2d contact = Eigen::Vector2d(0.19, -0.08) - 0.05 * dir;
+  const Eigen::Vector2d end = contact_kick.head<2>();
+  // the curve's last control point is contact + follow-through along the kick direction.
+  const double along = (end - contact).dot(dir);
+  const double across = std::abs(dir.x() * (end - contact).y() - dir.y() * (end - contact).x());
+  EXPECT_NEAR(along, config_.bezier.follow_through_m, 1e-9);
+  EXPECT_LT(across, 1e-9);
+}
+
+TEST_F(KickEngineTest, LegAndStrengthFollowTheRequest) {
+  // ball in front of the left foot, target ahead → the left foot, a precise kick.
+  Run run = RunKick(Kick(0.17, 0.05, 2.0, 0.05));
+  ExpectSafe(run);
+  EXPECT_TRUE(run.commands.back().kick_left);
+  EXPECT_FALSE(run.commands.back().strong);
+  EXPECT_EQ(run.commands.back().status, KickStatus::kDone);
+  engine_.Reset();
+  KickRequest strong = Kick(0.17, 0.05, 4.0, 0.0);
+  run = RunKick(strong);
+  ExpectSafe(run);
+  EXPECT_TRUE(run.commands.back().kick_left);
+  EXPECT_TRUE(run.commands.back().strong);
+  int kick_ticks = 0;
+  for (const auto& c : run.commands) kick_ticks += c.phase == Phase::kKick;
+  EXPECT_EQ(kick_ticks, config_.phases.strong_points);
+}
+
+TEST_F(KickEngineTest, BallOutOfReachIsRefused) {
+  const Run run = RunKick(Kick(0.6, -0.05, 2.0, 0.0), 50);
+  EXPECT_EQ(run.commands.back().status, KickStatus::kUnreachable);
+  for (const auto& c : run.commands) EXPECT_EQ(c.phase, Phase::kStand);
+  ExpectSafe(run);
+}
+
+TEST_F(KickEngineTest, LiftHoldsTheFootUpUntilAStandRequest) {
+  KickRequest lift;
+  lift.action = KickAction::kLift;
+  lift.support_left = true;
+  lift.id = 3;
+  JointArray q = engine_.StandPose();
+  JointCommand cmd;
+  for (int k = 0; k < 300; ++k) {
+    cmd = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), lift);
+    q = cmd.angles_rad;
+  }
+  EXPECT_EQ(cmd.phase, Phase::kHold);
+  EXPECT_NEAR(cmd.diag.kick_foot_m.z(), config_.stance.lift_height_m, 1e-9);
+  EXPECT_LT(cmd.diag.kick_foot_m.y(), 0.0) << "the right foot is lifted";
+  // the CoM reference sits over the left (support) foot.
+  EXPECT_GT(cmd.diag.com_ref_m.y(), 0.04);
+  KickRequest stand;
+  stand.id = 4;
+  for (int k = 300; k < 500; ++k) {
+    cmd = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), stand);
+    q = cmd.angles_rad;
+  }
+  EXPECT_EQ(cmd.phase, Phase::kStand);
+  EXPECT_NEAR(cmd.diag.kick_foot_m.z(), 0.0, 1e-9);
+}
+
+TEST_F(KickEngineTest, NonFiniteInputHoldsAndNeverPassesNaN) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  JointArray q = engine_.StandPose();
+  KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
+  Run run;
+  for (int k = 0; k < 40; ++k) run.commands.push_back(engine_.Tick(StateFrom(q, k), r));
+  q = run.commands.back().angles_rad;
+  for (int field = 0; field < 6; ++field) {
+    RobotState s = StateFrom(q, 100 + field);
+    switch (field) {
+      case 0: s.joint_angles_rad[10] = nan; break;
+      case 1: s.imu_rpy_rad.x() = inf; break;
+      case 2: s.gyro_rad_s.z() = nan; break;
+      case 3: s.fsr_n[2] = -inf; break;
+      case 4: s.time_s = nan; break;
+      default: s.joint_angles_rad[0] = inf; break;
+    }
+    const JointCommand c = engine_.Tick(s, r);
+    run.commands.push_back(c);
+    EXPECT_EQ(c.status, KickStatus::kInvalidInput) << field;
+  }
+  // a NaN ball before the kick is refused; mid-kick it aborts into a safe stance.
+  KickRequest bad = r;
+  bad.ball_m.x() = nan;
+  JointCommand c = engine_.Tick(StateFrom(q, 200), bad);
+  EXPECT_EQ(c.status, KickStatus::kAborted);
+  run.commands.push_back(c);
+  for (int k = 0; k < 200; ++k) {
+    c = engine_.Tick(StateFrom(c.angles_rad, 201 + k), bad);
+    run.commands.push_back(c);
+    EXPECT_NE(c.phase, Phase::kKick);
+  }
+  EXPECT_EQ(c.phase, Phase::kStand);
+  ExpectSafe(run);
+}
+
+TEST_F(KickEngineTest, RandomInputsKeepEveryCommandInLimits) {
+  std::mt19937 rng(1234);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const RobotModel& m = engine_.model();
+  Run run;
+  KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
+  for (int k = 0; k < 3000; ++k) {
+    RobotState s;
+    s.tick = static_cast<std::uint64_t>(k);
+    s.time_s = 0.01 * k;
+    for (int j = 0; j < kNumJoints; ++j) {
+      const JointLimits& lim = m.limits(j);
+      s.joint_angles_rad[static_cast<std::size_t>(j)] = 0.5 * (lim.lower_rad + lim.upper_rad) + 1.5 * u(rng) * (lim.upper_rad - lim.lower_rad);
+    }
+    s.imu_rpy_rad = 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    s.gyro_rad_s = 5.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    for (double& f : s.fsr_n) f = 30.0 * u(rng);
+    if (k % 300 == 0) {
+      r.id = static_cast<std::uint32_t>(k);
+      r.ball_m = {0.1 + 0.3 * u(rng), 0.3 * u(rng)};
+      r.target_m = {3.0 * u(rng), 3.0 * u(rng)};
+      r.action = static_cast<KickAction>(k / 300 % 4);
+      r.leg = static_cast<KickLeg>(k / 300 % 3);
+      r.mode = static_cast<KickMode>(k / 300 % 3);
+    }
+    run.commands.push_back(engine_.Tick(s, r));
+  }
+  ExpectSafe(run);
+}
+
+TEST_F(KickEngineTest, DeterministicBitForBit) {
+  KickEngine other(config_, kUrdf);
+  const KickRequest r = Kick(0.15, 0.07, 1.0, 1.0);
+  JointArray qa = engine_.StandPose(), qb = other.StandPose();
+  for (int k = 0; k < 400; ++k) {
+    const JointCommand a = engine_.Tick(StateFrom(qa, k), r);
+    const JointCommand b = other.Tick(StateFrom(qb, k), r);
+    ASSERT_EQ(0, std::memcmp(a.angles_rad.data(), b.angles_rad.data(), sizeof(double) * kNumJoints)) << k;
+    qa = a.angles_rad;
+    qb = b.angles_rad;
+  }
+}
+
+TEST(KickEngineConfigTest, YamlOverridesDefaultsAndNamesBadKeys) {
+  const KickEngineConfig c = ParseKickEngineConfig(
+      "stance:\n  torso_height_m: 0.3\nphases:\n  durations: {lean_s: 0.6}\n  precise_points: 12\n"
+      "balance: {arms_enabled: false}\n",
+      "inline");
+  EXPECT_DOUBLE_EQ(c.stance.torso_height_m, 0.3);
+  EXPECT_DOUBLE_EQ(c.phases.durations.lean_s, 0.6);
+  EXPECT_EQ(c.phases.precise_points, 12);
+  EXPECT_FALSE(c.balance.arms_enabled);
+  const auto message = [](const std::string& yaml) {
+    try {
+      ParseKickEngineConfig(yaml, "bad.yaml");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("stance: {torso_hieght_m: 0.3}").find("stance.torso_hieght_m"), std::string::npos);
+  EXPECT_NE(message("stance: {torso_height_m: abc}").find("must be a number"), std::string::npos);
+  EXPECT_NE(message("stance: {torso_height_m: 0.9}").find("stance.torso_height_m"), std::string::npos);
+  EXPECT_NE(message("preview: {q: .nan}").find("q"), std::string::npos);
+  EXPECT_NE(message("phases: [1, 2").find("not valid YAML"), std::string::npos);
+  EXPECT_NE(message("- 1\n- 2\n").find("mapping"), std::string::npos);
+  EXPECT_NE(message("x: 1").find("bad.yaml"), std::string::npos);
+  EXPECT_THROW(LoadKickEngineConfig("/nonexistent.yaml"), std::runtime_error);
+  KickEngineConfig bad;
+  bad.stance.foot_y_m = -1.0;
+  EXPECT_THROW(KickEngine(bad, kUrdf), std::invalid_argument);
+  EXPECT_THROW(KickEngine(KickEngineConfig{}, "/nonexistent.urdf"), std::runtime_error);
+}
 }  // namespace
 }  // namespace naokick

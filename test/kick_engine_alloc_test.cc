@@ -1,0 +1,88 @@
+// Tick() never allocates: global operator new/delete are replaced to count heap allocations, and
+// 10,000 ticks of repeated full kicks (plus balance actions and bad input) must count zero.
+// Skipped under AddressSanitizer, which owns the allocator.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "naokick/kick_engine.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+#if !defined(__SANITIZE_ADDRESS__)
+void* operator new(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  void* p = std::aligned_alloc(static_cast<std::size_t>(a), (n + static_cast<std::size_t>(a) - 1) & ~(static_cast<std::size_t>(a) - 1));
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#endif
+
+namespace naokick {
+namespace {
+
+TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
+#endif
+  // the counter itself must see allocations, or the test proves nothing.
+  g_counting = true;
+  auto* probe = new int(3);
+  g_counting = false;
+  delete probe;
+  ASSERT_EQ(g_allocations.exchange(0), 1);
+
+  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  RobotState state;
+  state.joint_angles_rad = engine.StandPose();
+  state.fsr_n.fill(13.0);
+  KickRequest request;
+  request.action = KickAction::kKick;
+  request.ball_m = {0.17, -0.05};
+  request.target_m = {2.0, 0.0};
+  int kicks = 0;
+  g_counting = true;
+  for (int k = 0; k < 10000; ++k) {
+    state.tick = static_cast<std::uint64_t>(k);
+    state.time_s = 0.01 * k;
+    // every 400 ticks a new request: kicks in alternating directions, a lift, a stand, NaN input.
+    if (k % 400 == 0) {
+      request.id = static_cast<std::uint32_t>(k / 400 + 1);
+      const int variant = (k / 400) % 5;
+      request.action = variant == 3 ? KickAction::kLift : KickAction::kKick;
+      request.ball_m = variant == 1 ? Eigen::Vector2d(0.17, 0.05) : Eigen::Vector2d(0.17, -0.05);
+      request.target_m = variant == 2 ? Eigen::Vector2d(0.5, -2.0) : Eigen::Vector2d(2.0, 0.0);
+      request.mode = variant == 4 ? KickMode::kStrong : KickMode::kAuto;
+      ++kicks;
+    }
+    if (k % 400 == 350) request.action = KickAction::kStand;
+    if (k % 997 == 0) state.joint_angles_rad[3] = std::numeric_limits<double>::quiet_NaN();
+    const JointCommand cmd = engine.Tick(state, request);
+    state.joint_angles_rad = cmd.angles_rad;
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations during " << kicks << " actions";
+}
+
+}  // namespace
+}  // namespace naokick
