@@ -20,6 +20,8 @@ naokick_require(CLI11_FOUND libcli11-dev)
 if(NAOKICK_BUILD_SIM)
   find_package(mujoco 2.2 QUIET)
   naokick_require(mujoco_FOUND libmujoco-dev)
+  find_package(nlohmann_json 3 QUIET)
+  naokick_require(nlohmann_json_FOUND nlohmann-json3-dev)
 endif()
 
 if(NAOKICK_BUILD_LCM)

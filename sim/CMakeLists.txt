@@ -15,8 +15,16 @@ set_target_properties(mujoco::mujoco PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing_includes}")
 
 add_library(naokick_plant STATIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_util.cc)
-target_link_libraries(naokick_plant PUBLIC naokick mujoco::mujoco)
+  ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_util.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/plant.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/run_summary.cc)
+target_link_libraries(naokick_plant PUBLIC naokick mujoco::mujoco PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(naokick_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(naokick_plant PUBLIC NAOKICK_MODEL_DIR="${NAOKICK_MODEL_DIR}")
 naokick_warnings(naokick_plant)
+
+# kick_sim: the closed loop (engine + MuJoCo plant) with the DESIGN §4 command-line contract.
+add_executable(kick_sim ${CMAKE_CURRENT_SOURCE_DIR}/kick_sim_main.cc)
+target_link_libraries(kick_sim PRIVATE naokick_plant CLI11::CLI11)
+naokick_warnings(kick_sim)
+install(TARGETS kick_sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

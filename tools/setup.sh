@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev
-  libmujoco-dev libglfw3-dev
+  libmujoco-dev libglfw3-dev nlohmann-json3-dev
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev
   libgtest-dev libbenchmark-dev
   python3-matplotlib python3-numpy python3-yaml

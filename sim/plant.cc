@@ -1,0 +1,454 @@
+#include "plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace naokick::sim {
+namespace {
+
+constexpr const char* kWarningNames[mjNWARNING] = {"INERTIA", "CONTACTFULL", "CNSTRFULL",
+                                                   "VGEOMFULL", "BADQPOS", "BADQVEL",
+                                                   "BADQACC", "BADCTRL"};
+
+// FSR site names in the RobotState order (left FL FR RL RR, right FL FR RL RR).
+constexpr const char* kFsrSites[kNumFsr] = {"LFsrFL", "LFsrFR", "LFsrRL", "LFsrRR",
+                                            "RFsrFL", "RFsrFR", "RFsrRL", "RFsrRR"};
+
+std::string Num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+void Require(bool ok, const std::string& field, double value, const char* range) {
+  if (!ok) {
+    throw std::invalid_argument("PlantConfig." + field + " = " + Num(value) + " is out of range; accepted: " +
+                                range);
+  }
+}
+
+bool InField(const Eigen::Vector2d& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() <= 10.0; }
+
+int RequireId(const mjModel* m, mjtObj type, const char* name, const char* what) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) throw std::runtime_error(std::string("scene has no ") + what + " '" + name + "'");
+  return id;
+}
+
+}  // namespace
+
+void PlantConfig::Validate() const {
+  Require(std::isfinite(ball_m.x()) && std::abs(ball_m.x()) <= 10.0, "ball_m.x", ball_m.x(), "[-10, 10] m");
+  Require(std::isfinite(ball_m.y()) && std::abs(ball_m.y()) <= 10.0, "ball_m.y", ball_m.y(), "[-10, 10] m");
+  Require(std::isfinite(target_m.x()) && std::abs(target_m.x()) <= 10.0, "target_m.x", target_m.x(),
+          "[-10, 10] m");
+  Require(std::isfinite(target_m.y()) && std::abs(target_m.y()) <= 10.0, "target_m.y", target_m.y(),
+          "[-10, 10] m");
+  Require(std::isfinite(tick_s) && tick_s > 0.0 && tick_s <= 0.1, "tick_s", tick_s, "(0, 0.1] s");
+  Require(delay_ticks >= 0 && delay_ticks <= 10, "delay_ticks", delay_ticks, "0..10");
+  Require(std::isfinite(joint_noise_rad) && joint_noise_rad >= 0.0 && joint_noise_rad <= 0.1,
+          "joint_noise_rad", joint_noise_rad, "[0, 0.1] rad");
+  Require(std::isfinite(imu_noise_rad) && imu_noise_rad >= 0.0 && imu_noise_rad <= 0.1, "imu_noise_rad",
+          imu_noise_rad, "[0, 0.1] rad");
+  Require(std::isfinite(fsr_noise_n) && fsr_noise_n >= 0.0 && fsr_noise_n <= 20.0, "fsr_noise_n",
+          fsr_noise_n, "[0, 20] N");
+  Require(std::isfinite(max_duration_s) && max_duration_s > 0.0 && max_duration_s <= 600.0,
+          "max_duration_s", max_duration_s, "(0, 600] s");
+  for (std::size_t i = 0; i < pushes.size(); ++i) {
+    const Push& p = pushes[i];
+    const std::string name = "pushes[" + std::to_string(i) + "]";
+    Require(std::isfinite(p.t_s) && p.t_s >= 0.0, name + ".t_s", p.t_s, "[0, inf) s");
+    const double f = std::hypot(p.fx_n, p.fy_n);
+    Require(std::isfinite(p.fx_n) && std::isfinite(p.fy_n) && f <= 500.0, name + ".|f|", f, "[0, 500] N");
+    Require(std::isfinite(p.duration_s) && p.duration_s > 0.0 && p.duration_s <= 1.0, name + ".duration_s",
+            p.duration_s, "(0, 1] s");
+  }
+  for (std::size_t i = 0; i < ball_moves.size(); ++i) {
+    const BallMove& b = ball_moves[i];
+    const std::string name = "ball_moves[" + std::to_string(i) + "]";
+    Require(std::isfinite(b.t_s) && b.t_s >= 0.0, name + ".t_s", b.t_s, "[0, inf) s");
+    Require(InField(b.xy_m), name + ".xy_m", b.xy_m.cwiseAbs().maxCoeff(), "[-10, 10] m per axis");
+  }
+}
+
+NaoPlant::NaoPlant(const PlantConfig& config, const JointArray& joints, const Eigen::Isometry3d& torso_pose,
+                   const JointArray& velocity_limits_rad_s)
+    : config_(config), rng_(config.noise_seed) {
+  config_.Validate();
+  if (config_.model_path.empty()) config_.model_path = ModelPath("kick_scene.xml");
+  std::stable_sort(config_.ball_moves.begin(), config_.ball_moves.end(),
+                   [](const BallMove& a, const BallMove& b) { return a.t_s < b.t_s; });
+  model_ = LoadModel(config_.model_path);
+  data_ = MakeData(model_.get());
+  const mjModel* m = model_.get();
+
+  const double ratio = config_.tick_s / m->opt.timestep;
+  steps_per_tick_ = static_cast<int>(std::lround(ratio));
+  if (steps_per_tick_ < 1 || steps_per_tick_ > 50 || std::abs(ratio - steps_per_tick_) > 1e-6) {
+    throw std::runtime_error("tick " + Num(config_.tick_s) + " s is not 1..50 model timesteps of " +
+                             Num(m->opt.timestep) + " s");
+  }
+
+  torso_body_ = RequireId(m, mjOBJ_BODY, "torso", "body");
+  ball_body_ = RequireId(m, mjOBJ_BODY, "ball", "body");
+  const int ball_joint = RequireId(m, mjOBJ_JOINT, "ball_root", "joint");
+  if (m->jnt_type[ball_joint] != mjJNT_FREE) throw std::runtime_error("joint 'ball_root' is not free");
+  ball_qpos_ = m->jnt_qposadr[ball_joint];
+  ball_qvel_ = m->jnt_dofadr[ball_joint];
+  ball_geom_ = RequireId(m, mjOBJ_GEOM, "ball", "geom");
+  ball_radius_m_ = m->geom_size[3 * ball_geom_];
+  floor_geom_ = RequireId(m, mjOBJ_GEOM, "floor", "geom");
+  const int target_body = RequireId(m, mjOBJ_BODY, "target", "body");
+  target_mocap_ = m->body_mocapid[target_body];
+  if (target_mocap_ < 0) throw std::runtime_error("body 'target' is not a mocap body");
+  foot_geom_ = {RequireId(m, mjOBJ_GEOM, "l_foot", "geom"), RequireId(m, mjOBJ_GEOM, "r_foot", "geom")};
+  sole_site_ = {RequireId(m, mjOBJ_SITE, "l_sole", "site"), RequireId(m, mjOBJ_SITE, "r_sole", "site")};
+  const int root = RequireId(m, mjOBJ_JOINT, "root", "joint");
+  if (m->jnt_type[root] != mjJNT_FREE || m->jnt_bodyid[root] != torso_body_ || m->jnt_qposadr[root] != 0) {
+    throw std::runtime_error("joint 'root' must be the torso's free joint at qpos[0]");
+  }
+  const int quat = RequireId(m, mjOBJ_SENSOR, "imu_quat", "sensor");
+  const int gyro = RequireId(m, mjOBJ_SENSOR, "imu_gyro", "sensor");
+  imu_quat_adr_ = m->sensor_adr[quat];
+  imu_gyro_adr_ = m->sensor_adr[gyro];
+
+  for (int k = 0; k < kNumJoints; ++k) {
+    const std::string name(kJointNames[static_cast<std::size_t>(k)]);
+    const int j = RequireId(m, mjOBJ_JOINT, name.c_str(), "joint");
+    if (m->jnt_type[j] != mjJNT_HINGE) throw std::runtime_error("joint '" + name + "' is not a hinge");
+    qpos_adr_[static_cast<std::size_t>(k)] = m->jnt_qposadr[j];
+    const int a = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
+    if (a < 0 && k != Index(JointId::kRHipYawPitch)) {
+      throw std::runtime_error("scene has no actuator '" + name + "'");
+    }
+    if (a >= 0 && (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != j)) {
+      throw std::runtime_error("actuator '" + name + "' does not drive joint '" + name + "'");
+    }
+    actuator_[static_cast<std::size_t>(k)] = a;
+    kp_[static_cast<std::size_t>(k)] = a >= 0 ? m->actuator_gainprm[a * mjNGAIN] : 0.0;
+    const double v = velocity_limits_rad_s[static_cast<std::size_t>(k)];
+    if (!(std::isfinite(v) && v > 0.0)) {
+      throw std::invalid_argument("velocity limit of " + name + " = " + Num(v) + "; accepted: (0, inf) rad/s");
+    }
+  }
+  velocity_limits_ = velocity_limits_rad_s;
+
+  // FSR rectangle per foot: mean x of the front / rear pairs, mean y of the left / right pairs,
+  // in the foot body frame (the sites are children of l_ankle / r_ankle like the foot geoms).
+  for (int s = 0; s < 2; ++s) {
+    std::array<Eigen::Vector3d, 4> p;
+    for (int i = 0; i < 4; ++i) {
+      const int site = RequireId(m, mjOBJ_SITE, kFsrSites[4 * s + i], "site");
+      if (m->site_bodyid[site] != m->geom_bodyid[foot_geom_[static_cast<std::size_t>(s)]]) {
+        throw std::runtime_error(std::string("site '") + kFsrSites[4 * s + i] + "' is not on the foot body");
+      }
+      p[static_cast<std::size_t>(i)] = Eigen::Vector3d(m->site_pos + 3 * site);
+    }
+    FsrRect& r = fsr_rect_[static_cast<std::size_t>(s)];
+    r.x_front = 0.5 * (p[0].x() + p[1].x());
+    r.x_rear = 0.5 * (p[2].x() + p[3].x());
+    r.y_left = 0.5 * (p[0].y() + p[2].y());
+    r.y_right = 0.5 * (p[1].y() + p[3].y());
+    if (!(r.x_front > r.x_rear && r.y_left > r.y_right)) throw std::runtime_error("FSR sites are not a rectangle");
+  }
+
+  // robot mass: every body under the torso
+  for (int b = 0; b < m->nbody; ++b) {
+    if (m->body_rootid[b] == torso_body_) robot_mass_kg_ += m->body_mass[b];
+  }
+
+  // initial state
+  mjData* d = data_.get();
+  mj_resetData(m, d);
+  JointArray q = joints;
+  q[Index(JointId::kRHipYawPitch)] = q[Index(JointId::kLHipYawPitch)];
+  for (int k = 0; k < kNumJoints; ++k) {
+    if (!std::isfinite(q[static_cast<std::size_t>(k)])) {
+      throw std::invalid_argument(std::string("initial joint angle of ") +
+                                  std::string(kJointNames[static_cast<std::size_t>(k)]) + " is not finite");
+    }
+    d->qpos[qpos_adr_[static_cast<std::size_t>(k)]] = q[static_cast<std::size_t>(k)];
+  }
+  const Eigen::Quaterniond tq(torso_pose.linear());
+  if (!torso_pose.translation().allFinite() || !tq.coeffs().allFinite()) {
+    throw std::invalid_argument("initial torso pose is not finite");
+  }
+  for (int i = 0; i < 3; ++i) d->qpos[i] = torso_pose.translation()(i);
+  d->qpos[3] = tq.w();
+  d->qpos[4] = tq.x();
+  d->qpos[5] = tq.y();
+  d->qpos[6] = tq.z();
+  d->qpos[ball_qpos_ + 0] = config_.ball_m.x();
+  d->qpos[ball_qpos_ + 1] = config_.ball_m.y();
+  d->qpos[ball_qpos_ + 2] = ball_radius_m_;
+  d->qpos[ball_qpos_ + 3] = 1.0;
+  d->qpos[ball_qpos_ + 4] = d->qpos[ball_qpos_ + 5] = d->qpos[ball_qpos_ + 6] = 0.0;
+  d->mocap_pos[3 * target_mocap_ + 0] = config_.target_m.x();
+  d->mocap_pos[3 * target_mocap_ + 1] = config_.target_m.y();
+  ball_start_ = config_.ball_m;
+
+  last_target_.angles_rad = q;
+  last_target_.stiffness.fill(1.0);
+  delay_line_.fill(last_target_);
+  WriteActuators(last_target_);
+  mj_forward(m, d);
+  if (HasWarnings(d)) throw std::runtime_error("MuJoCo warning in the initial state: " + DescribeWarnings(d));
+
+  const double steps = std::ceil(config_.max_duration_s / m->opt.timestep) + 1.0;
+  step_us_.reserve(static_cast<std::size_t>(steps));
+}
+
+double NaoPlant::time_s() const noexcept { return data_->time; }
+double NaoPlant::timestep_s() const noexcept { return model_->opt.timestep; }
+
+bool NaoPlant::IsRobotGeom(int geom) const noexcept {
+  return model_->body_rootid[model_->geom_bodyid[geom]] == torso_body_;
+}
+
+double NaoPlant::NormalForce(int contact) const noexcept {
+  mjtNum f[6];
+  mj_contactForce(model_.get(), data_.get(), contact, f);
+  return std::isfinite(f[0]) ? std::max(0.0, f[0]) : 0.0;
+}
+
+RobotState NaoPlant::ReadState() noexcept {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  RobotState s;
+  s.time_s = d->time;
+  s.tick = tick_;
+  for (int k = 0; k < kNumJoints; ++k) {
+    s.joint_angles_rad[static_cast<std::size_t>(k)] = d->qpos[qpos_adr_[static_cast<std::size_t>(k)]];
+  }
+
+  // roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll) from the site quaternion (w, x, y, z)
+  const double w = d->sensordata[imu_quat_adr_ + 0], x = d->sensordata[imu_quat_adr_ + 1],
+               y = d->sensordata[imu_quat_adr_ + 2], z = d->sensordata[imu_quat_adr_ + 3];
+  const double sp = std::clamp(2.0 * (w * y - z * x), -1.0, 1.0);
+  s.imu_rpy_rad = Eigen::Vector3d(std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y)), std::asin(sp),
+                                  std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)));
+  s.gyro_rad_s = Eigen::Vector3d(d->sensordata + imu_gyro_adr_);
+
+  // FSRs from the foot–floor contacts
+  s.fsr_n.fill(0.0);
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    int foot = -1;
+    for (int side = 0; side < 2; ++side) {
+      const int g = foot_geom_[static_cast<std::size_t>(side)];
+      if ((con.geom1 == g && con.geom2 == floor_geom_) || (con.geom2 == g && con.geom1 == floor_geom_)) foot = side;
+    }
+    if (foot < 0) continue;
+    const double fn = NormalForce(c);
+    if (fn <= 0.0) continue;
+    const int body = m->geom_bodyid[foot_geom_[static_cast<std::size_t>(foot)]];
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(d->xmat + 9 * body);
+    const Eigen::Vector3d local = rot.transpose() * (Eigen::Vector3d(con.pos) - Eigen::Vector3d(d->xpos + 3 * body));
+    const FsrRect& r = fsr_rect_[static_cast<std::size_t>(foot)];
+    const double u = std::clamp((local.x() - r.x_rear) / (r.x_front - r.x_rear), 0.0, 1.0);
+    const double v = std::clamp((local.y() - r.y_right) / (r.y_left - r.y_right), 0.0, 1.0);
+    double* f = s.fsr_n.data() + 4 * foot;
+    f[0] += fn * u * v;
+    f[1] += fn * u * (1.0 - v);
+    f[2] += fn * (1.0 - u) * v;
+    f[3] += fn * (1.0 - u) * (1.0 - v);
+  }
+
+  if (config_.joint_noise_rad > 0.0) {
+    for (double& q : s.joint_angles_rad) q += config_.joint_noise_rad * normal_(rng_);
+  }
+  if (config_.imu_noise_rad > 0.0) {
+    for (int i = 0; i < 3; ++i) s.imu_rpy_rad(i) += config_.imu_noise_rad * normal_(rng_);
+  }
+  if (config_.fsr_noise_n > 0.0) {
+    for (double& f : s.fsr_n) f = std::max(0.0, f + config_.fsr_noise_n * normal_(rng_));
+  }
+  return s;
+}
+
+void NaoPlant::Apply(const JointCommand& command) noexcept {
+  Target t;
+  for (int k = 0; k < kNumJoints; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k);
+    const double prev = last_target_.angles_rad[i];
+    const double step = velocity_limits_[i] * config_.tick_s;
+    const double a = command.angles_rad[i];
+    t.angles_rad[i] = std::isfinite(a) ? std::clamp(a, prev - step, prev + step) : prev;
+    const double s = command.stiffness[i];
+    t.stiffness[i] = std::isfinite(s) ? std::clamp(s, 0.0, 1.0) : last_target_.stiffness[i];
+  }
+  last_target_ = t;
+  // ring of delay_ticks + 1: write the newest, drive with the oldest
+  const int n = config_.delay_ticks + 1;
+  delay_line_[static_cast<std::size_t>(delay_head_)] = t;
+  delay_head_ = (delay_head_ + 1) % n;
+  WriteActuators(delay_line_[static_cast<std::size_t>(delay_head_)]);
+}
+
+void NaoPlant::WriteActuators(const Target& target) noexcept {
+  mjModel* m = model_.get();
+  for (int k = 0; k < kNumJoints; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k);
+    const int a = actuator_[i];
+    if (a < 0) continue;
+    data_->ctrl[a] = target.angles_rad[i];
+    const double kp = target.stiffness[i] * kp_[i];
+    m->actuator_gainprm[a * mjNGAIN] = kp;
+    m->actuator_biasprm[a * mjNBIAS + 1] = -kp;
+  }
+}
+
+PlantStatus NaoPlant::Step() noexcept {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  const double dt = m->opt.timestep;
+  // an event scheduled at t fires in the first step that starts at or after t (half a step of slack
+  // absorbs the rounding of the accumulated time).
+  const double slack = 0.5 * dt;
+  for (int i = 0; i < steps_per_tick_; ++i) {
+    const double t = d->time;
+    double fx = 0.0, fy = 0.0;
+    for (const Push& p : config_.pushes) {
+      if (t + slack >= p.t_s && t + slack < p.t_s + p.duration_s) {
+        fx += p.fx_n;
+        fy += p.fy_n;
+      }
+    }
+    mjtNum* xfrc = d->xfrc_applied + 6 * torso_body_;
+    xfrc[0] = fx;
+    xfrc[1] = fy;
+    xfrc[2] = xfrc[3] = xfrc[4] = xfrc[5] = 0.0;
+    applied_impulse_ += Eigen::Vector2d(fx, fy) * dt;
+
+    while (ball_moves_done_ < config_.ball_moves.size() &&
+           config_.ball_moves[ball_moves_done_].t_s <= t + slack) {
+      const BallMove& b = config_.ball_moves[ball_moves_done_++];
+      d->qpos[ball_qpos_ + 0] = b.xy_m.x();
+      d->qpos[ball_qpos_ + 1] = b.xy_m.y();
+      d->qpos[ball_qpos_ + 2] = ball_radius_m_;
+      d->qpos[ball_qpos_ + 3] = 1.0;
+      d->qpos[ball_qpos_ + 4] = d->qpos[ball_qpos_ + 5] = d->qpos[ball_qpos_ + 6] = 0.0;
+      for (int k = 0; k < 6; ++k) d->qvel[ball_qvel_ + k] = 0.0;
+      if (!ball_touched_) ball_start_ = b.xy_m;
+    }
+
+    const auto start = std::chrono::steady_clock::now();
+    mj_step(m, d);
+    const auto stop = std::chrono::steady_clock::now();
+    if (step_us_.size() < step_us_.capacity()) {
+      step_us_.push_back(static_cast<float>(std::chrono::duration<double, std::micro>(stop - start).count()));
+    }
+
+    for (int w = 0; w < mjNWARNING; ++w) {
+      if (d->warning[w].number > 0) {
+        error_warning_ = w;
+        error_time_s_ = t;
+        return PlantStatus::kBlowUp;
+      }
+    }
+    if (!std::isfinite(d->qpos[0]) || !std::isfinite(d->qpos[2])) {
+      error_warning_ = mjWARN_BADQPOS;
+      error_time_s_ = t;
+      return PlantStatus::kBlowUp;
+    }
+
+    // the contacts of this step (computed at its start)
+    for (int c = 0; c < d->ncon && !ball_touched_; ++c) {
+      const mjContact& con = d->contact[c];
+      if ((con.geom1 == ball_geom_ && IsRobotGeom(con.geom2)) || (con.geom2 == ball_geom_ && IsRobotGeom(con.geom1))) {
+        ball_touched_ = true;
+        first_touch_s_ = t;
+      }
+    }
+    if (ball_touched_) {
+      ball_peak_speed_ = std::max(ball_peak_speed_, std::hypot(d->qvel[ball_qvel_], d->qvel[ball_qvel_ + 1]));
+    }
+
+    const double z = d->xpos[3 * torso_body_ + 2];
+    const double up = std::clamp(d->xmat[9 * torso_body_ + 8], -1.0, 1.0);
+    if (z < kFallHeightM || std::acos(up) > kFallTiltRad) {
+      ++tick_;
+      mj_forward(m, d);
+      return PlantStatus::kFell;
+    }
+  }
+  ++tick_;
+  mj_forward(m, d);
+  if (HasWarnings(d)) {
+    for (int w = 0; w < mjNWARNING; ++w) {
+      if (d->warning[w].number > 0 && error_warning_ < 0) error_warning_ = w;
+    }
+    error_time_s_ = d->time;
+    return PlantStatus::kBlowUp;
+  }
+  return PlantStatus::kOk;
+}
+
+PlantTruth NaoPlant::Truth() const noexcept {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  PlantTruth t;
+  t.time_s = d->time;
+  t.com_m = Eigen::Vector3d(d->subtree_com + 3 * torso_body_);
+  t.torso_z_m = d->xpos[3 * torso_body_ + 2];
+  t.torso_tilt_rad = std::acos(std::clamp(d->xmat[9 * torso_body_ + 8], -1.0, 1.0));
+  t.ball_m = Eigen::Vector3d(d->xpos + 3 * ball_body_);
+  for (int s = 0; s < 2; ++s) t.sole_m[static_cast<std::size_t>(s)] = Eigen::Vector3d(d->site_xpos + 3 * sole_site_[static_cast<std::size_t>(s)]);
+
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    int other = -1;
+    if (con.geom1 == floor_geom_) other = con.geom2;
+    if (con.geom2 == floor_geom_) other = con.geom1;
+    if (other < 0 || !IsRobotGeom(other)) continue;
+    const double fn = NormalForce(c);
+    if (fn <= 0.0) continue;
+    t.floor_contact = true;
+    t.floor_force_n += fn;
+    moment += fn * Eigen::Vector2d(con.pos[0], con.pos[1]);
+    for (int s = 0; s < 2; ++s) {
+      if (other == foot_geom_[static_cast<std::size_t>(s)]) {
+        t.foot_down[static_cast<std::size_t>(s)] = true;
+        t.foot_force_n[static_cast<std::size_t>(s)] += fn;
+      }
+    }
+  }
+  if (t.floor_contact) t.zmp_m = moment / t.floor_force_n;
+
+  // bottom face of each foot box as a "sole" rectangle for SupportPolygon
+  std::array<FootOutline, 2> outline;
+  std::array<Eigen::Isometry3d, 2> face;
+  for (int s = 0; s < 2; ++s) {
+    const std::size_t i = static_cast<std::size_t>(s);
+    const int g = foot_geom_[i];
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(d->geom_xmat + 9 * g);
+    face[i].setIdentity();
+    face[i].linear() = rot;
+    face[i].translation() = Eigen::Vector3d(d->geom_xpos + 3 * g) - rot.col(2) * m->geom_size[3 * g + 2];
+    outline[i].center_m = Eigen::Vector2d::Zero();
+    outline[i].size_m = Eigen::Vector2d(2.0 * m->geom_size[3 * g], 2.0 * m->geom_size[3 * g + 1]);
+  }
+  t.support = SupportPolygon::FromFeet(outline[0], face[0], t.foot_down[0], outline[1], face[1], t.foot_down[1]);
+  if (t.floor_contact && t.support.size() >= 3) {
+    t.zmp_outside_m = std::max(0.0, -t.support.SignedDistance(t.zmp_m));
+  }
+  return t;
+}
+
+std::string NaoPlant::ErrorMessage() const {
+  const mjData* d = data_.get();
+  const std::string name = error_warning_ >= 0 && error_warning_ < mjNWARNING ? kWarningNames[error_warning_] : "?";
+  std::string text = "MuJoCo reported a numerical blow-up (warning " + name;
+  if (error_warning_ >= 0 && error_warning_ < mjNWARNING) {
+    text += " x" + std::to_string(d->warning[error_warning_].number) + ", info " +
+            std::to_string(d->warning[error_warning_].lastinfo);
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), ") at t = %.3f s", error_time_s_);
+  return text + buf;
+}
+
+}  // namespace naokick::sim

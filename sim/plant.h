@@ -1,0 +1,228 @@
+#pragma once
+/// @file plant.h
+/// NaoPlant: the MuJoCo NAO of models/kick_scene.xml as the closed-loop plant of a KickEngine.
+///
+/// One engine tick (10 ms) of the loop:
+///   RobotState s = plant.ReadState();          // encoders, IMU, FSRs (+ seeded noise)
+///   JointCommand c = engine.Tick(s, request);
+///   plant.Apply(c);                             // rate limit, delay line, ctrl and kp
+///   PlantStatus st = plant.Step();              // 5 × mj_step (2 ms), pushes, checks
+/// The world frame is the kick's ground frame (origin on the ground between the feet, x forward,
+/// y left, z up; DESIGN §3). Construction loads the scene and may throw; ReadState(), Apply(),
+/// Step() and Truth() are noexcept and allocation-free.
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "mujoco_util.h"
+#include "naokick/joint_command.h"
+#include "naokick/joints.h"
+#include "naokick/robot_state.h"
+#include "naokick/support_polygon.h"
+
+namespace naokick::sim {
+
+/// A horizontal force on the torso (at the torso body's CoM, MuJoCo xfrc_applied) for
+/// t_s ≤ t < t_s + duration_s of simulated time.
+struct Push {
+  double t_s = 0.0;          ///< start [s], ≥ 0
+  double fx_n = 0.0;         ///< force along world x [N], |F| ≤ 500 N
+  double fy_n = 0.0;         ///< force along world y [N]
+  double duration_s = 0.02;  ///< (0, 1] s
+  /// Impulse J = F · duration [N·s], per axis.
+  double impulse_x_ns() const noexcept { return fx_n * duration_s; }
+  double impulse_y_ns() const noexcept { return fy_n * duration_s; }
+};
+
+/// Teleport the ball to (x, y, radius) at rest at simulated time t_s.
+struct BallMove {
+  double t_s = 0.0;
+  Eigen::Vector2d xy_m = Eigen::Vector2d::Zero();
+};
+
+struct PlantConfig {
+  std::string model_path;  ///< MJCF scene; empty → ModelPath("kick_scene.xml")
+  Eigen::Vector2d ball_m = Eigen::Vector2d(0.17, -0.05);  ///< ball centre on the ground, |.| ≤ 10 m
+  Eigen::Vector2d target_m = Eigen::Vector2d(2.0, 0.0);   ///< target marker, |.| ≤ 10 m
+  double tick_s = 0.01;      ///< engine period, an integer multiple (1..50) of the model timestep
+  int delay_ticks = 1;       ///< command of tick k acts during tick k + delay_ticks, [0, 10]
+  std::uint32_t noise_seed = 0;   ///< std::mt19937 seed
+  double joint_noise_rad = 0.0;   ///< encoder noise σ [rad], [0, 0.1]
+  double imu_noise_rad = 0.0;     ///< roll/pitch/yaw noise σ [rad], [0, 0.1]
+  double fsr_noise_n = 0.0;       ///< FSR noise σ [N], [0, 20]
+  std::vector<Push> pushes;
+  std::vector<BallMove> ball_moves;
+  /// Longest run the step-time buffer is sized for [s], (0, 600]; later steps are not timed.
+  double max_duration_s = 30.0;
+  /// Throws std::invalid_argument naming the field, its value and the accepted range.
+  void Validate() const;
+};
+
+/// Result of one Step().
+enum class PlantStatus : int {
+  kOk = 0,
+  kFell,     ///< torso below 0.2 m or tilted more than 45°: the run is over
+  kBlowUp,   ///< MuJoCo raised a warning (e.g. BADQACC and reset the data): the run is invalid
+};
+
+/// Ground truth of the simulation at the current state (for the run metrics and the log).
+struct PlantTruth {
+  double time_s = 0.0;
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();  ///< whole-body CoM (subtree_com of the torso)
+  bool floor_contact = false;                       ///< any robot geom presses on the floor
+  /// Centre of pressure of all robot–floor contacts: p = Σ fₙᵢ pᵢ / Σ fₙᵢ (valid if floor_contact).
+  Eigen::Vector2d zmp_m = Eigen::Vector2d::Zero();
+  double floor_force_n = 0.0;                       ///< Σ normal forces robot–floor [N]
+  std::array<bool, 2> foot_down{{false, false}};    ///< l_foot / r_foot touch the floor
+  std::array<double, 2> foot_force_n{{0.0, 0.0}};   ///< normal force per foot [N]
+  /// Convex hull of the bottom faces of the foot boxes in floor contact (projected on z = 0).
+  SupportPolygon support;
+  /// Distance of zmp_m outside `support` [m]; 0 inside, or if no foot is down.
+  double zmp_outside_m = 0.0;
+  std::array<Eigen::Vector3d, 2> sole_m{{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}};
+  Eigen::Vector3d ball_m = Eigen::Vector3d::Zero();
+  double torso_z_m = 0.0;
+  double torso_tilt_rad = 0.0;  ///< angle between the torso z axis and the world z axis
+};
+
+class NaoPlant {
+ public:
+  /// Steps of the fall rule (DESIGN §4): torso origin below this height [m] …
+  static constexpr double kFallHeightM = 0.2;
+  /// … or the torso z axis tilted by more than this [rad] (45°).
+  static constexpr double kFallTiltRad = 0.7853981633974483;
+
+  /// Loads the scene and puts the robot in the given pose: joints = `joints` (RHipYawPitch is set
+  /// to LHipYawPitch), torso free joint = `torso_pose` (ground frame), ball and target from the
+  /// config; mj_forward. `velocity_limits_rad_s` are the per-joint rate limits the plant enforces
+  /// on the targets (target change per tick ≤ v·tick_s).
+  /// Throws std::invalid_argument (config) or std::runtime_error (model load, a missing
+  /// body/joint/site/sensor, tick_s not a multiple of the timestep).
+  NaoPlant(const PlantConfig& config, const JointArray& joints, const Eigen::Isometry3d& torso_pose,
+           const JointArray& velocity_limits_rad_s);
+
+  NaoPlant(const NaoPlant&) = delete;
+  NaoPlant& operator=(const NaoPlant&) = delete;
+
+  /// The sensors at the current state: encoders (qpos of the 26 joints), IMU roll/pitch/yaw from
+  /// imu_quat (R = Rz(yaw) Ry(pitch) Rx(roll)), gyro from imu_gyro (torso axes), the 8 FSR forces,
+  /// plus the configured Gaussian noise. FSRs: each foot–floor contact's normal force is split over
+  /// that foot's 4 FSR sites by bilinear weights over their rectangle (contact point clamped into
+  /// it): w_FL = u v, w_FR = u (1−v), w_RL = (1−u) v, w_RR = (1−u)(1−v), with u the front fraction and
+  /// v the left fraction. Real-time safe.
+  RobotState ReadState() noexcept;
+
+  /// Takes the command of this tick: targets rate-limited to v·tick_s from the previous target
+  /// (non-finite entries hold the previous target), stiffness clamped to [0, 1], then queued in
+  /// the delay line; the command leaving the line drives ctrl and kp: gainprm[0] = s·kp,
+  /// biasprm[1] = −s·kp (kp of the loaded model). Real-time safe.
+  void Apply(const JointCommand& command) noexcept;
+
+  /// Advances one tick (tick_s / timestep mj_steps): pushes via xfrc_applied, ball moves, and after
+  /// every mj_step the warning check (kBlowUp), the ball-touch check and the fall rule (kFell).
+  /// Ends with mj_forward so that ReadState()/Truth() see one consistent state. Real-time safe.
+  PlantStatus Step() noexcept;
+
+  /// Ground truth at the current state (see PlantTruth). Real-time safe.
+  PlantTruth Truth() const noexcept;
+
+  double time_s() const noexcept;
+  std::uint64_t tick() const noexcept { return tick_; }
+  int steps_per_tick() const noexcept { return steps_per_tick_; }
+  double timestep_s() const noexcept;
+  double robot_mass_kg() const noexcept { return robot_mass_kg_; }
+
+  /// Ball state: touched by any robot geom since the start, time of the first touch, peak
+  /// horizontal speed after the first touch [m/s], and where it lay (initial position, or the
+  /// last teleport before the first touch).
+  bool ball_touched() const noexcept { return ball_touched_; }
+  double first_touch_s() const noexcept { return first_touch_s_; }
+  double ball_peak_speed_mps() const noexcept { return ball_peak_speed_; }
+  const Eigen::Vector2d& ball_start_m() const noexcept { return ball_start_; }
+
+  /// Impulse actually applied through xfrc_applied so far, Σ F·timestep [N·s] (x, y).
+  const Eigen::Vector2d& applied_impulse_ns() const noexcept { return applied_impulse_; }
+
+  /// Wall time of every timed mj_step [µs] (the first max_duration_s of the run).
+  const std::vector<float>& step_times_us() const noexcept { return step_us_; }
+
+  /// Which MuJoCo warning and when, after Step() returned kBlowUp: "MuJoCo reported a numerical
+  /// blow-up (warning BADQACC ...) at t = 1.234 s". Not real-time safe.
+  std::string ErrorMessage() const;
+
+  /// Direct access for tests and tools (changing the model invalidates nothing the plant caches
+  /// except the nominal kp, which is read at construction).
+  mjModel* model() noexcept { return model_.get(); }
+  mjData* data() noexcept { return data_.get(); }
+  const mjModel* model() const noexcept { return model_.get(); }
+  const mjData* data() const noexcept { return data_.get(); }
+
+ private:
+  struct Target {
+    JointArray angles_rad{};
+    JointArray stiffness{};
+  };
+
+  void WriteActuators(const Target& target) noexcept;
+  bool IsRobotGeom(int geom) const noexcept;
+  double NormalForce(int contact) const noexcept;
+
+  PlantConfig config_;
+  ModelPtr model_;
+  DataPtr data_;
+  int steps_per_tick_ = 5;
+  std::uint64_t tick_ = 0;
+  double robot_mass_kg_ = 0.0;
+
+  // indices, computed once
+  std::array<int, kNumJoints> qpos_adr_{};
+  std::array<int, kNumJoints> actuator_{};   // actuator of joint k, -1 for RHipYawPitch
+  std::array<double, kNumJoints> kp_{};      // nominal kp per joint's actuator
+  int torso_body_ = -1;
+  int ball_body_ = -1;
+  int ball_qpos_ = -1;
+  int ball_qvel_ = -1;
+  int ball_geom_ = -1;
+  int floor_geom_ = -1;
+  int target_mocap_ = -1;
+  std::array<int, 2> foot_geom_{{-1, -1}};
+  std::array<int, 2> sole_site_{{-1, -1}};
+  int imu_quat_adr_ = -1;
+  int imu_gyro_adr_ = -1;
+  double ball_radius_m_ = 0.05;
+  // FSR rectangle per foot in the foot body frame: x rear/front, y right/left
+  struct FsrRect {
+    double x_rear = 0.0, x_front = 0.0, y_right = 0.0, y_left = 0.0;
+  };
+  std::array<FsrRect, 2> fsr_rect_{};
+
+  // command path
+  JointArray velocity_limits_{};
+  Target last_target_{};
+  std::array<Target, 11> delay_line_{};  // ring of delay_ticks + 1 entries
+  int delay_head_ = 0;
+
+  // noise
+  std::mt19937 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+
+  // per-run observations
+  std::size_t ball_moves_done_ = 0;  // config_.ball_moves is sorted by time
+  bool ball_touched_ = false;
+  double first_touch_s_ = -1.0;
+  double ball_peak_speed_ = 0.0;
+  Eigen::Vector2d ball_start_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d applied_impulse_ = Eigen::Vector2d::Zero();
+  std::vector<float> step_us_;
+  int error_warning_ = -1;
+  double error_time_s_ = 0.0;
+};
+
+}  // namespace naokick::sim

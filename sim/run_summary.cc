@@ -1,0 +1,133 @@
+#include "run_summary.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+namespace naokick::sim {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+Json Xy(const Eigen::Vector2d& p) { return Json::array({p.x(), p.y()}); }
+
+Json Optional(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+// JSON has no NaN/Inf: a non-finite metric becomes null instead of invalid text.
+Json Finite(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+}  // namespace
+
+TimingStats ComputeTimingStats(std::vector<double> samples) {
+  TimingStats s;
+  if (samples.empty()) return s;
+  std::sort(samples.begin(), samples.end());
+  const std::size_t n = samples.size();
+  s.median = n % 2 == 1 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
+  // nearest rank: the smallest value with at least 99 % of the sample at or below it
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(n)));
+  s.p99 = samples[std::clamp<std::size_t>(rank, 1, n) - 1];
+  s.max = samples.back();
+  return s;
+}
+
+double BearingDeg(const Eigen::Vector2d& v) noexcept { return std::atan2(v.y(), v.x()) * kRadToDeg; }
+
+double WrapDeg180(double deg) noexcept {
+  if (!std::isfinite(deg)) return deg;
+  double w = std::fmod(deg + 180.0, 360.0);
+  if (w < 0.0) w += 360.0;
+  return w - 180.0;
+}
+
+RunMetrics::RunMetrics() { phases_.reserve(32); }
+
+void RunMetrics::OnTick(double t_s, const JointCommand& command, const PlantTruth& truth) {
+  if (!have_phase_ || command.phase != phase_) {
+    if (have_phase_) phases_.back().end_s = t_s;
+    phases_.push_back(PhaseSpan{std::string(PhaseName(command.phase)), t_s, t_s});
+    phase_ = command.phase;
+    have_phase_ = true;
+  }
+  const double dev = (truth.com_m.head<2>() - command.diag.com_ref_m).norm();
+  if (std::isfinite(dev)) com_max_deviation_m_ = std::max(com_max_deviation_m_, dev);
+  if (truth.foot_down[0] || truth.foot_down[1]) {
+    zmp_max_outside_m_ = std::max(zmp_max_outside_m_, truth.zmp_outside_m);
+  }
+}
+
+void RunMetrics::Finish(double t_end_s) {
+  if (have_phase_) phases_.back().end_s = t_end_s;
+}
+
+std::optional<double> RunMetrics::KickDuration() const {
+  std::optional<double> start;
+  std::optional<double> end;
+  for (std::size_t i = 0; i < phases_.size(); ++i) {
+    if (!start && phases_[i].name == PhaseName(Phase::kLean)) start = phases_[i].start_s;
+    if (start && phases_[i].name == PhaseName(Phase::kCenter) && i + 1 < phases_.size()) {
+      end = phases_[i].end_s;
+    }
+  }
+  if (start && end) return *end - *start;
+  return std::nullopt;
+}
+
+std::string SummaryToJson(const RunSummary& s) {
+  Json j;
+  j["status"] = s.status;
+  j["fell"] = s.fell;
+  j["scenario"] = s.scenario;
+  j["kick_leg"] = s.kick_leg;
+  j["kick_mode"] = s.kick_mode;
+  Json phases = Json::array();
+  for (const PhaseSpan& p : s.phases) {
+    phases.push_back(Json{{"name", p.name}, {"start_s", p.start_s}, {"end_s", p.end_s}});
+  }
+  j["phases"] = phases;
+  j["kick_duration_s"] = Optional(s.kick_duration_s);
+  j["ball"] = Json{{"start", Xy(s.ball.start_m)},
+                   {"final", Xy(s.ball.final_m)},
+                   {"distance_m", Finite(s.ball.distance_m)},
+                   {"launch_speed_mps", Finite(s.ball.launch_speed_mps)},
+                   {"direction_deg", Optional(s.ball.direction_deg)},
+                   {"target_direction_deg", Finite(s.ball.target_direction_deg)},
+                   {"direction_error_deg", Optional(s.ball.direction_error_deg)},
+                   {"touched", s.ball.touched}};
+  j["com_max_deviation_m"] = Finite(s.com_max_deviation_m);
+  j["zmp_max_outside_support_m"] = Finite(s.zmp_max_outside_support_m);
+  Json pushes = Json::array();
+  for (const PushEcho& p : s.pushes) {
+    pushes.push_back(Json{{"t_s", p.push.t_s},
+                          {"fx_n", p.push.fx_n},
+                          {"fy_n", p.push.fy_n},
+                          {"duration_s", p.push.duration_s},
+                          {"impulse_ns", p.impulse_ns},
+                          {"impulse_x_ns", p.push.impulse_x_ns()},
+                          {"impulse_y_ns", p.push.impulse_y_ns()},
+                          {"capture_point_bound_ns", p.capture_point_bound_ns >= 0.0
+                                                         ? Json(p.capture_point_bound_ns)
+                                                         : Json(nullptr)},
+                          {"d_edge_m", p.d_edge_m}});
+  }
+  j["pushes"] = pushes;
+  j["engine_tick_us"] = Json{{"median", s.engine_tick_us.median},
+                             {"p99", s.engine_tick_us.p99},
+                             {"max", s.engine_tick_us.max}};
+  j["mj_step_us"] = Json{{"median", s.mj_step_us.median}, {"p99", s.mj_step_us.p99}, {"max", s.mj_step_us.max}};
+  j["ticks"] = s.ticks;
+  j["realtime_factor"] = Finite(s.realtime_factor);
+  // extras
+  if (!s.reason.empty()) j["reason"] = s.reason;
+  j["sim_time_s"] = s.sim_time_s;
+  j["wall_time_s"] = s.wall_time_s;
+  j["com_height_m"] = s.com_height_m;
+  j["com_true_height_m"] = s.com_true_height_m;
+  j["delay_ticks"] = s.delay_ticks;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace naokick::sim

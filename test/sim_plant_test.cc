@@ -1,0 +1,292 @@
+// NaoPlant (sim/plant.h) in closed loop with the KickEngine, and the run-summary helpers
+// (sim/run_summary.h). Expected values come from the scene's masses and physics (momentum,
+// weight), not from the plant's own bookkeeping.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include "naokick/kick_engine.h"
+#include "naokick/robot_model.h"
+#include "plant.h"
+#include "run_summary.h"
+
+namespace naokick::sim {
+namespace {
+
+constexpr double kG = 9.81;             // the scene's gravity (kick_scene.xml <option>)
+constexpr double kBallMassKg = 0.044;   // nao_params.yaml spl_ball.mass
+
+class NaoPlantTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    engine_.emplace(KickEngineConfig{}, ModelPath("nao.urdf"));
+    for (int j = 0; j < kNumJoints; ++j) {
+      vmax_[static_cast<std::size_t>(j)] = engine_->model().limits(j).velocity_rad_s;
+    }
+  }
+  NaoPlant MakePlant(const PlantConfig& config) {
+    return NaoPlant(config, engine_->StandPose(), engine_->StandTorsoPose(), vmax_);
+  }
+  static double RobotMass(const mjModel* m) { return mj_getTotalmass(m) - kBallMassKg; }
+
+  std::optional<KickEngine> engine_;
+  JointArray vmax_{};
+};
+
+TEST_F(NaoPlantTest, StandsThreeSecondsWithTheEngineAndTheFeetCarryTheWeight) {
+  NaoPlant plant = MakePlant(PlantConfig{});
+  KickRequest request;
+  request.action = KickAction::kStand;
+  request.id = 1;
+  const double weight = RobotMass(plant.model()) * kG;
+  double min_z = std::numeric_limits<double>::infinity();
+  double fsr_sum = 0.0, left_sum = 0.0, truth_sum = 0.0;
+  double worst_cop_error = 0.0;
+  int samples = 0;
+  for (int k = 0; k < 300; ++k) {
+    const RobotState state = plant.ReadState();
+    const PlantTruth truth = plant.Truth();
+    min_z = std::min(min_z, truth.torso_z_m);
+    if (k >= 100) {  // after 1 s of settling
+      double total = 0.0, left = 0.0;
+      Eigen::Vector2d cop = Eigen::Vector2d::Zero();
+      for (int i = 0; i < kNumFsr; ++i) {
+        const double f = state.fsr_n[static_cast<std::size_t>(i)];
+        EXPECT_GE(f, 0.0);
+        total += f;
+        if (i < 4) left += f;
+        static constexpr const char* kSites[kNumFsr] = {"LFsrFL", "LFsrFR", "LFsrRL", "LFsrRR",
+                                                        "RFsrFL", "RFsrFR", "RFsrRL", "RFsrRR"};
+        const int site = mj_name2id(plant.model(), mjOBJ_SITE, kSites[i]);
+        cop += f * Eigen::Vector2d(plant.data()->site_xpos[3 * site], plant.data()->site_xpos[3 * site + 1]);
+      }
+      fsr_sum += total;
+      left_sum += left;
+      truth_sum += truth.foot_force_n[0] + truth.foot_force_n[1];
+      ++samples;
+      // the FSR centre of pressure is the true one up to the clamping to the FSR rectangle
+      worst_cop_error = std::max(worst_cop_error, (cop / total - truth.zmp_m).norm());
+      EXPECT_TRUE(truth.foot_down[0] && truth.foot_down[1]) << "t=" << truth.time_s;
+      EXPECT_TRUE(truth.support.Contains(truth.zmp_m));
+    }
+    const JointCommand cmd = engine_->Tick(state, request);
+    EXPECT_NE(cmd.status, KickStatus::kInvalidInput);
+    plant.Apply(cmd);
+    const PlantStatus st = plant.Step();
+    ASSERT_EQ(st, PlantStatus::kOk) << "t=" << plant.time_s() << " " << plant.ErrorMessage();
+  }
+  const double fsr_mean = fsr_sum / samples;
+  const double left_share = left_sum / fsr_sum;
+  std::printf("stand: torso z min %.4f m, FSR sum %.2f N vs M g %.2f N (%.2f %%), left share %.3f,"
+              " FSR CoP vs true ZMP %.4f m\n",
+              min_z, fsr_mean, weight, 100.0 * (fsr_mean / weight - 1.0), left_share, worst_cop_error);
+  EXPECT_GT(min_z, 0.25);
+  EXPECT_NEAR(fsr_mean, weight, 0.05 * weight);
+  EXPECT_NEAR(fsr_sum, truth_sum, 1e-6 * truth_sum);  // the split conserves every contact's force
+  EXPECT_NEAR(left_share, 0.5, 0.05);
+  EXPECT_LT(worst_cop_error, 0.02);
+}
+
+TEST_F(NaoPlantTest, PushImpulseMatchesTheMomentumGainedInFreeFall) {
+  // Zero gravity, robot lifted 1 m: no contacts, so the only external force is the push and the
+  // robot's linear momentum must grow by exactly F·DUR (actuators, damping and the hip equality
+  // are internal forces).
+  PlantConfig config;
+  Push push;
+  push.t_s = 0.105;  // not on a tick boundary
+  push.fx_n = 30.0;
+  push.fy_n = -15.0;
+  push.duration_s = 0.02;
+  config.pushes = {push};
+  NaoPlant plant = MakePlant(config);
+  mjModel* m = plant.model();
+  mjData* d = plant.data();
+  m->opt.gravity[2] = 0.0;
+  d->qpos[2] += 1.0;
+  mj_forward(m, d);
+  const double mass = RobotMass(m);
+  const int torso = mj_name2id(m, mjOBJ_BODY, "torso");
+  for (int k = 0; k < 30; ++k) {
+    const RobotState state = plant.ReadState();
+    JointCommand hold;
+    hold.angles_rad = state.joint_angles_rad;
+    hold.stiffness.fill(1.0);
+    plant.Apply(hold);
+    ASSERT_EQ(plant.Step(), PlantStatus::kOk) << plant.ErrorMessage();
+  }
+  mj_subtreeVel(m, d);
+  const Eigen::Vector2d momentum = mass * Eigen::Vector2d(d->subtree_linvel[3 * torso], d->subtree_linvel[3 * torso + 1]);
+  const Eigen::Vector2d expected(push.impulse_x_ns(), push.impulse_y_ns());
+  std::printf("push echo %.4f, %.4f N s; applied %.4f, %.4f N s; momentum %.6f, %.6f N s\n",
+              expected.x(), expected.y(), plant.applied_impulse_ns().x(), plant.applied_impulse_ns().y(),
+              momentum.x(), momentum.y());
+  EXPECT_DOUBLE_EQ(push.impulse_x_ns(), 0.6);
+  EXPECT_DOUBLE_EQ(push.impulse_y_ns(), -0.3);
+  EXPECT_NEAR(plant.applied_impulse_ns().x(), expected.x(), 1e-9);
+  EXPECT_NEAR(plant.applied_impulse_ns().y(), expected.y(), 1e-9);
+  EXPECT_NEAR(momentum.x(), expected.x(), 1e-3 * expected.norm());
+  EXPECT_NEAR(momentum.y(), expected.y(), 1e-3 * expected.norm());
+}
+
+TEST_F(NaoPlantTest, NumericalBlowUpIsAnErrorNotAResult) {
+  NaoPlant plant = MakePlant(PlantConfig{});
+  ASSERT_EQ(plant.Step(), PlantStatus::kOk);
+  plant.data()->qvel[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(plant.Step(), PlantStatus::kBlowUp);
+  const std::string message = plant.ErrorMessage();
+  std::printf("%s\n", message.c_str());
+  EXPECT_NE(message.find("blow-up"), std::string::npos) << message;
+  EXPECT_NE(message.find("BADQVEL"), std::string::npos) << message;
+  EXPECT_NE(message.find("t = 0.010"), std::string::npos) << message;
+}
+
+TEST_F(NaoPlantTest, TiltedTorsoIsAFall) {
+  Eigen::Isometry3d torso = engine_->StandTorsoPose();
+  torso.linear() = Eigen::AngleAxisd(50.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  torso.translation().z() = 0.6;  // in the air: nothing but the tilt triggers the rule
+  NaoPlant plant(PlantConfig{}, engine_->StandPose(), torso, vmax_);
+  EXPECT_NEAR(plant.Truth().torso_tilt_rad, 50.0 * M_PI / 180.0, 1e-9);
+  EXPECT_EQ(plant.Step(), PlantStatus::kFell);
+  NaoPlant upright = MakePlant(PlantConfig{});
+  EXPECT_EQ(upright.Step(), PlantStatus::kOk);
+}
+
+TEST_F(NaoPlantTest, CommandsAreRateLimitedDelayedAndScaleTheGains) {
+  PlantConfig config;
+  config.delay_ticks = 2;
+  NaoPlant plant = MakePlant(config);
+  const mjModel* m = plant.model();
+  const int a = mj_name2id(m, mjOBJ_ACTUATOR, "LKneePitch");
+  ASSERT_GE(a, 0);
+  const double kp = m->actuator_gainprm[a * mjNGAIN];
+  const std::size_t knee = static_cast<std::size_t>(Index(JointId::kLKneePitch));
+  const double q0 = engine_->StandPose()[knee];
+  const double step = vmax_[knee] * config.tick_s;
+  JointCommand cmd;
+  cmd.angles_rad = engine_->StandPose();
+  cmd.angles_rad[knee] = q0 + 1.0;  // far beyond one tick's travel
+  cmd.stiffness.fill(1.0);
+  cmd.stiffness[knee] = 0.5;
+  std::array<double, 4> ctrl{};
+  std::array<double, 4> gain{};
+  for (std::size_t i = 0; i < ctrl.size(); ++i) {
+    plant.Apply(cmd);
+    ctrl[i] = plant.data()->ctrl[a];
+    gain[i] = m->actuator_gainprm[a * mjNGAIN];
+    EXPECT_DOUBLE_EQ(m->actuator_biasprm[a * mjNBIAS + 1], -gain[i]);
+  }
+  // two ticks of delay: the first two applies still drive the stand pose at full stiffness
+  EXPECT_DOUBLE_EQ(ctrl[0], q0);
+  EXPECT_DOUBLE_EQ(ctrl[1], q0);
+  EXPECT_DOUBLE_EQ(gain[1], kp);
+  // then the rate-limited targets, one tick's travel each
+  EXPECT_NEAR(ctrl[2], q0 + step, 1e-12);
+  EXPECT_NEAR(ctrl[3], q0 + 2.0 * step, 1e-12);
+  EXPECT_DOUBLE_EQ(gain[2], 0.5 * kp);
+  // non-finite targets hold the last target
+  cmd.angles_rad[knee] = std::numeric_limits<double>::quiet_NaN();
+  cmd.stiffness[knee] = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) plant.Apply(cmd);
+  EXPECT_TRUE(std::isfinite(plant.data()->ctrl[a]));
+  EXPECT_NEAR(plant.data()->ctrl[a], q0 + 4.0 * step, 1e-12);
+}
+
+TEST_F(NaoPlantTest, SameSeedSameNoiseOtherSeedOtherNoise) {
+  PlantConfig config;
+  config.joint_noise_rad = 0.01;
+  config.imu_noise_rad = 0.01;
+  config.fsr_noise_n = 1.0;
+  config.noise_seed = 7;
+  NaoPlant a = MakePlant(config);
+  NaoPlant b = MakePlant(config);
+  config.noise_seed = 8;
+  NaoPlant c = MakePlant(config);
+  const RobotState sa = a.ReadState(), sb = b.ReadState(), sc = c.ReadState();
+  EXPECT_EQ(sa.joint_angles_rad, sb.joint_angles_rad);
+  EXPECT_EQ(sa.fsr_n, sb.fsr_n);
+  EXPECT_NE(sa.joint_angles_rad, sc.joint_angles_rad);
+  // the noise has about the configured size
+  double ss = 0.0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double e = sa.joint_angles_rad[static_cast<std::size_t>(j)] - engine_->StandPose()[static_cast<std::size_t>(j)];
+    ss += e * e;
+  }
+  EXPECT_GT(std::sqrt(ss / kNumJoints), 0.003);
+  EXPECT_LT(std::sqrt(ss / kNumJoints), 0.03);
+}
+
+TEST_F(NaoPlantTest, BadConfigIsRefusedWithTheField) {
+  const auto expect_refused = [this](const PlantConfig& config, const std::string& field) {
+    try {
+      (void)MakePlant(config);
+      ADD_FAILURE() << field << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  PlantConfig c;
+  c.delay_ticks = 11;
+  expect_refused(c, "delay_ticks");
+  c = PlantConfig{};
+  c.ball_m.x() = std::nan("");
+  expect_refused(c, "ball_m.x");
+  c = PlantConfig{};
+  c.pushes = {Push{0.1, 600.0, 0.0, 0.02}};
+  expect_refused(c, "pushes[0].|f|");
+  c = PlantConfig{};
+  c.pushes = {Push{0.1, 10.0, 0.0, 0.0}};
+  expect_refused(c, "pushes[0].duration_s");
+  c = PlantConfig{};
+  c.fsr_noise_n = -1.0;
+  expect_refused(c, "fsr_noise_n");
+}
+
+TEST(RunSummaryTest, AnglesTimingAndKickDuration) {
+  EXPECT_DOUBLE_EQ(WrapDeg180(190.0), -170.0);
+  EXPECT_DOUBLE_EQ(WrapDeg180(-190.0), 170.0);
+  EXPECT_DOUBLE_EQ(WrapDeg180(720.0 + 30.0), 30.0);
+  EXPECT_NEAR(BearingDeg(Eigen::Vector2d(0.0, 1.0)), 90.0, 1e-12);
+  EXPECT_NEAR(BearingDeg(Eigen::Vector2d(-1.0, -1.0)), -135.0, 1e-12);
+
+  std::vector<double> v;
+  for (int i = 100; i >= 1; --i) v.push_back(i);  // 1..100, unsorted
+  const TimingStats s = ComputeTimingStats(v);
+  EXPECT_DOUBLE_EQ(s.median, 50.5);
+  EXPECT_DOUBLE_EQ(s.p99, 99.0);
+  EXPECT_DOUBLE_EQ(s.max, 100.0);
+
+  RunMetrics metrics;
+  PlantTruth truth;
+  truth.com_m = Eigen::Vector3d(0.03, 0.04, 0.26);
+  JointCommand cmd;
+  const Phase sequence[] = {Phase::kStand, Phase::kLean, Phase::kLean, Phase::kLift, Phase::kCenter, Phase::kStand};
+  for (int k = 0; k < 6; ++k) {
+    cmd.phase = sequence[k];
+    metrics.OnTick(0.01 * k, cmd, truth);
+  }
+  metrics.Finish(0.06);
+  ASSERT_EQ(metrics.phases().size(), 5u);
+  EXPECT_EQ(metrics.phases()[1].name, "lean");
+  EXPECT_DOUBLE_EQ(metrics.phases()[1].end_s, 0.03);
+  EXPECT_NEAR(*metrics.KickDuration(), 0.05 - 0.01, 1e-12);
+  EXPECT_NEAR(metrics.com_max_deviation_m(), 0.05, 1e-12);  // |(0.03, 0.04) − 0|
+
+  RunSummary summary;
+  summary.phases = metrics.phases();
+  const std::string json = SummaryToJson(summary);
+  for (const char* key : {"\"status\"", "\"fell\"", "\"phases\"", "\"kick_duration_s\"", "\"ball\"",
+                          "\"direction_error_deg\"", "\"com_max_deviation_m\"", "\"zmp_max_outside_support_m\"",
+                          "\"pushes\"", "\"engine_tick_us\"", "\"mj_step_us\"", "\"ticks\"", "\"realtime_factor\""}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+}
+
+}  // namespace
+}  // namespace naokick::sim
