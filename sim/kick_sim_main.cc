@@ -19,7 +19,11 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <mujoco/mujoco.h>
 
 #include "naokick/kick_engine.h"
 #include "naokick/kick_engine_config.h"
@@ -54,6 +58,36 @@ std::string OneLine(std::string text) {
   while (!text.empty() && text.back() == ' ') text.pop_back();
   return text;
 }
+
+// urdfdom (console_bridge) prints its parse errors on stderr by itself; the contract allows one
+// line there, and the error reaches the user through the exception. Restores fd 2 when destroyed.
+class SilencedStderr {
+ public:
+  SilencedStderr() {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~SilencedStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  SilencedStderr(const SilencedStderr&) = delete;
+  SilencedStderr& operator=(const SilencedStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+// MuJoCo's default warning handler prints to stdout (which may carry the JSON) and appends to
+// MUJOCO_LOG.TXT in the working directory; the plant reads d->warning itself and reports the
+// blow-up in one stderr line, so warnings are dropped here.
+void IgnoreMujocoWarning(const char*) {}
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
@@ -117,7 +151,7 @@ Push ParsePush(const std::string& text) {
   Push p;
   p.t_s = NonNegativeTime(flag, parts[0], accepted);
   const std::vector<std::string> f = Split(parts[1], ',');
-  if (f.size() != 2) throw UsageError(flag, Quote(parts[1]) + " is not FX,FY", accepted);
+  if (f.size() != 2) throw UsageError(flag, Quote(text) + " is not T:FX,FY[:DUR]", accepted);
   p.fx_n = Number(flag, f[0], "FX", accepted);
   p.fy_n = Number(flag, f[1], "FY", accepted);
   if (std::hypot(p.fx_n, p.fy_n) > kMaxForceN) {
@@ -379,6 +413,7 @@ int Run(const Options& o) {
   if (o.no_arms) config.balance.arms_enabled = false;
   std::optional<KickEngine> engine;
   try {
+    const SilencedStderr quiet;
     engine.emplace(config, o.urdf_path);
   } catch (const std::invalid_argument& e) {
     throw UsageError("--config", OneLine(e.what()), "KickEngineConfig fields in their ranges");
@@ -592,6 +627,7 @@ int Run(const Options& o) {
 
 int main(int argc, char** argv) {
   using naokick::sim::UsageError;
+  mju_user_warning = naokick::sim::IgnoreMujocoWarning;
   try {
     const std::optional<naokick::sim::Options> options = naokick::sim::ParseArgs(argc, argv);
     if (!options) return 0;
