@@ -524,8 +524,11 @@ struct KickEngine::Impl {
       machine.Abort();
       PlanReturnToCenter();
       final_status = KickStatus::kDone;
-    } else if (!request_ok && !machine.aborted()) {
-      // the ball vanished or went bad mid-kick: abort into a safe stance.
+    } else if (!request_ok && !machine.aborted() &&
+               (machine.phase() == Phase::kLean || machine.phase() == Phase::kLift ||
+                machine.phase() == Phase::kSwingBack || machine.phase() == Phase::kHold)) {
+      // the ball vanished or went bad before the kick: abort into a safe stance. After the
+      // kick (the ball rolling away, perhaps onto the target) the request no longer matters.
       machine.Abort();
       PlanReturnToCenter();
       final_status = KickStatus::kAborted;
