@@ -132,10 +132,13 @@ def main():
     ax.set_title("top view (arrow: direction to the target)", fontsize=9)
     if summary:
         b = summary.get("ball", {})
+
+        def num(v, fmt):
+            return format(v, fmt) if isinstance(v, (int, float)) else "n/a"
         fig.suptitle(f"kick_sim: status {summary.get('status')}, {summary.get('kick_leg')} leg, "
-                     f"{summary.get('kick_mode')}; ball {b.get('distance_m', 0):.2f} m at "
-                     f"{b.get('direction_deg', 0):.1f}° (target {b.get('target_direction_deg', 0):.1f}°), "
-                     f"kick {summary.get('kick_duration_s', 0):.2f} s")
+                     f"{summary.get('kick_mode')}; ball {num(b.get('distance_m'), '.2f')} m at "
+                     f"{num(b.get('direction_deg'), '.1f')}° (target {num(b.get('target_direction_deg'), '.1f')}°), "
+                     f"kick {num(summary.get('kick_duration_s'), '.2f')} s")
     fig.tight_layout()
     fig.savefig(a.out, dpi=110)
     print(a.out)
