@@ -1,0 +1,74 @@
+#pragma once
+/// @file arm_p_controller.h
+/// The proportional arm controller (DESIGN §1, "Stability — proportional arm controller"):
+/// with a leg in the air, the arms move the CoM back toward its reference.
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "naokick/joints.h"
+#include "naokick/robot_model.h"
+
+namespace naokick {
+
+/// Gains and pose of the arm controller.
+///
+/// Default gains, by a lever-arm estimate from nao_params.yaml (masses.list): one arm
+/// (LShoulder … l_wrist) is 0.579 kg with its CoM ≈ 0.09 m from the shoulder joint with the
+/// elbow slightly bent, so near the hanging pose (ShoulderPitch ≈ π/2) turning both arms by
+/// Δq moves the whole-body CoM (5.31 kg) by ≈ 2·0.579·0.09/5.31·Δq ≈ 0.02 m/rad·Δq, in x for
+/// pitch and in y for roll. Cancelling an error e completely would take ≈ 50 rad/m; 25 rad/m
+/// (a 1 cm error → 0.25 rad, half the error corrected statically) keeps the loop gain at ½, so
+/// the delayed CoM measurement does not make the arms oscillate. Tuned in simulation later.
+struct ArmPControllerConfig {
+  /// K_p of CoM error x → ShoulderPitch (both arms) [rad/m], [0, 200].
+  double kp_pitch_rad_per_m = 25.0;
+  /// K_p of CoM error y → ShoulderRoll (both arms) [rad/m], [0, 200].
+  double kp_roll_rad_per_m = 25.0;
+  /// Largest correction per joint [rad], [0, 1.5].
+  double max_offset_rad = 0.6;
+  /// Neutral left-arm angles [rad] (Hand: open fraction, [0, 1]): ShoulderPitch, ShoulderRoll,
+  /// ElbowYaw, ElbowRoll, WristYaw, Hand. The right arm mirrors it (ShoulderRoll, ElbowYaw,
+  /// ElbowRoll and WristYaw negated; NAO joint conventions, nao_params.yaml joints.list). Each
+  /// angle finite and |angle| <= π.
+  std::array<double, kNumArmJoints> neutral_left{1.45, 0.15, -1.2, -0.5, 0.0, 0.0};
+
+  /// Throws std::invalid_argument naming the first bad field, its value and the accepted range.
+  void Validate() const;
+};
+
+/// Two decoupled P controllers on the CoM error e = measured CoM − reference CoM (ground frame,
+/// x forward, y left) [m]:
+///   ShoulderPitch_{L,R} = neutral + clamp(K_pitch·e_x, ±max_offset)   (+x error → arms back)
+///   ShoulderRoll_{L,R}  = neutral − clamp(K_roll·e_y, ±max_offset)     (+y error → arms right)
+/// then clamped to the joint limits. NAO conventions: ShoulderPitch 0 = arm forward, π/2 =
+/// down, > π/2 = backwards; LShoulderRoll > 0 moves the left arm out (left), RShoulderRoll < 0
+/// moves the right arm out (right), so a decreasing roll moves either arm to the right.
+class ArmPController {
+ public:
+  /// Validates `config` and checks that both neutral arm poses lie within `limits` (indexed by
+  /// JointId); throws std::invalid_argument otherwise.
+  ArmPController(const ArmPControllerConfig& config,
+                 const std::array<JointLimits, kNumJoints>& limits);
+
+  /// Writes the 12 arm entries of `q` (both arms), leaving the other joints alone.
+  /// Returns false (and writes the neutral pose) if `com_error_m` is not finite; false without
+  /// writing if q is null. Real-time safe.
+  bool Update(const Eigen::Vector2d& com_error_m, JointArray* q) const noexcept;
+
+  /// Writes the neutral pose into the 12 arm entries of `q` (no-op if q is null).
+  void Neutral(JointArray* q) const noexcept;
+
+  /// Neutral angle of arm joint k (0..5, clamped) of side s [rad].
+  double neutral(Side s, int k) const noexcept;
+
+  const ArmPControllerConfig& config() const noexcept { return config_; }
+
+ private:
+  ArmPControllerConfig config_;
+  JointArray neutral_{};                  // neutral arm angles at their JointId index
+  std::array<JointLimits, kNumJoints> limits_{};
+};
+
+}  // namespace naokick
