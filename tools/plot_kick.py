@@ -106,7 +106,7 @@ def main():
     foot_rect(ax, c["l_sole_x"][0], c["l_sole_y"][0], True, ec="0.3")
     foot_rect(ax, c["r_sole_x"][0], c["r_sole_y"][0], False, ec="0.3")
     kick = [i for i, p in enumerate(c["phase"]) if p == "kick"]
-    ax.plot(c["kick_foot_x"], c["kick_foot_y"], color="tab:purple", lw=1, label="kicking sole target")
+    ax.plot(c["kick_foot_target_x"], c["kick_foot_target_y"], color="tab:purple", lw=1, label="kicking sole target")
     side = "l" if summary.get("kick_leg") == "left" else "r"
     ax.plot(c[f"{side}_sole_x"], c[f"{side}_sole_y"], color="tab:pink", lw=1, label="kicking sole (true)")
     if kick:
@@ -125,6 +125,8 @@ def main():
         ax.annotate("", xy=(start[0] + 0.4 * math.cos(bearing), start[1] + 0.4 * math.sin(bearing)),
                     xytext=(start[0], start[1]), arrowprops=dict(arrowstyle="->", color="tab:red"))
     ax.set_aspect("equal")
+    ax.set_xlim(-0.15, 0.4)   # the feet and the ball's start; the ball's full path is in the title
+    ax.set_ylim(-0.25, 0.25)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.grid(alpha=0.3)

@@ -45,10 +45,12 @@ struct KickEngineConfig {
   PreviewControllerConfig preview;
   ArmPControllerConfig arms;
   /// The NAO stands with 25 mm between its soles (feet at ±0.05 m), so the kick keeps a 1 cm
-  /// gap to the support foot rather than the planner's generic 3 cm.
+  /// gap to the support foot rather than the planner's generic 3 cm, and drives the foot 3 cm
+  /// past the contact point.
   BezierPlannerConfig bezier = [] {
     BezierPlannerConfig b;
     b.support_margin_m = 0.01;
+    b.follow_through_m = 0.03;
     return b;
   }();
   KickStateMachineConfig phases;

@@ -27,8 +27,11 @@ struct PhaseDurations {
 struct KickStateMachineConfig {
   double dt_s = 0.01;                 ///< tick [s], (0, 0.1]
   PhaseDurations durations;           ///< each in [dt, 10] s
-  int precise_points = 10;            ///< interpolation points of a precise kick, [2, 200]
-  int strong_points = 5;              ///< interpolation points of a strong kick, [2, 200]
+  /// Interpolation points (= ticks) of the kick phase, [2, 200]. The thesis used 10 and 5 in
+  /// Webots; on the NAO's joint velocity limits (6.4 rad/s pitch) the foot cannot follow a
+  /// 0.1 s curve, so the defaults are the values measured best in kick_sim (see README).
+  int precise_points = 20;
+  int strong_points = 14;
   int precise_control_points = 4;     ///< Bézier control points of a precise kick, 3 or 4
   int strong_control_points = 3;      ///< Bézier control points of a strong kick, 3 or 4
   double strong_distance_m = 2.5;     ///< ball→target distance above which kAuto kicks strong, > 0
