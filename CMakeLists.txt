@@ -17,6 +17,8 @@ option(NAOKICK_BUILD_BENCHMARKS "Build Google Benchmark binaries" ON)
 option(NAOKICK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+# before the subdirectories: src/ uses CMAKE_INSTALL_INCLUDEDIR in its INSTALL_INTERFACE.
+include(GNUInstallDirs)
 include(NaokickDependencies)
 include(NaokickWarnings)
 
@@ -43,7 +45,6 @@ if(NAOKICK_BUILD_BENCHMARKS)
 endif()
 
 # ---- install and export: find_package(naokick) + naokick::naokick --------------------------
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/naokick DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES models/nao.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/naokick/models)
