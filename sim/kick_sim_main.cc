@@ -17,6 +17,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <fcntl.h>
@@ -252,14 +254,36 @@ struct Options {
   double joint_noise_rad = 0.0;
   double imu_noise_rad = 0.0;
   double fsr_noise_n = 0.0;
+  // plant faults (issue 7)
+  double mass_error = 0.0;
+  Eigen::Vector2d com_shift_m = Eigen::Vector2d::Zero();
+  int broken_joint = -1;
+  double broken_joint_t_s = 0.0;
+  std::optional<double> ball_vanish_s;
 };
+
+// --broken-joint NAME:T — a joint with its own actuator (every one but RHipYawPitch)
+std::pair<int, double> ParseBrokenJoint(const std::string& text) {
+  const std::string flag = "--broken-joint";
+  const std::string accepted = "NAME:T with NAME a NAO joint (e.g. RKneePitch; not RHipYawPitch, which follows "
+                               "LHipYawPitch) and T >= 0 s";
+  const std::size_t colon = text.rfind(':');
+  if (colon == std::string::npos) throw UsageError(flag, Quote(text) + " is not NAME:T", accepted);
+  const std::string name = text.substr(0, colon);
+  const int joint = JointIndexByName(name);
+  if (joint < 0) throw UsageError(flag, "unknown joint " + Quote(name), accepted);
+  if (joint == Index(JointId::kRHipYawPitch)) {
+    throw UsageError(flag, "RHipYawPitch has no actuator of its own", accepted);
+  }
+  return {joint, NonNegativeTime(flag, text.substr(colon + 1), accepted)};
+}
 
 // Returns nullopt after printing --help.
 std::optional<Options> ParseArgs(int argc, char** argv) {
   CLI::App app{"kick_sim: the naokick kick engine in closed loop with the MuJoCo NAO (DESIGN §4)", "kick_sim"};
   std::string ball = "0.17,-0.05", target = "2,0", kick = "auto", leg = "auto", scenario = "kick",
               support = "left", duration, delay = "1", seed = "0", joint_noise = "0", imu_noise = "0",
-              fsr_noise = "0";
+              fsr_noise = "0", mass_error = "0", com_shift = "0,0", broken_joint, ball_vanish;
   std::vector<std::string> pushes, moves;
   Options o;
   app.add_option("--ball", ball, "ball centre X,Y on the ground, robot frame [m] (default 0.17,-0.05)");
@@ -285,6 +309,10 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   app.add_option("--joint-noise", joint_noise, "encoder noise sigma [rad] (default 0)");
   app.add_option("--imu-noise", imu_noise, "IMU roll/pitch/yaw noise sigma [rad] (default 0)");
   app.add_option("--fsr-noise", fsr_noise, "FSR noise sigma [N] (default 0)");
+  app.add_option("--mass-error", mass_error, "plant fault: every link mass (and inertia) x (1 + E), E in [-0.5, 0.5]");
+  app.add_option("--com-shift", com_shift, "plant fault: torso CoM shifted by X,Y [m] in the torso frame, |X|,|Y| <= 0.1");
+  app.add_option("--broken-joint", broken_joint, "plant fault NAME:T: from time T [s] the joint's actuator stops following (kp 0)");
+  app.add_option("--ball-vanish", ball_vanish, "fault T: from time T [s] the ball position in the request is NaN");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -321,6 +349,16 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   o.joint_noise_rad = Bounded("--joint-noise", joint_noise, 0.0, 0.1, "rad");
   o.imu_noise_rad = Bounded("--imu-noise", imu_noise, 0.0, 0.1, "rad");
   o.fsr_noise_n = Bounded("--fsr-noise", fsr_noise, 0.0, 20.0, "N");
+  o.mass_error = Bounded("--mass-error", mass_error, -0.5, 0.5, "(fraction)");
+  {
+    const std::string accepted = "X,Y finite with |X|, |Y| <= 0.1 m";
+    const std::vector<std::string> xy = Split(com_shift, ',');
+    if (xy.size() != 2) throw UsageError("--com-shift", Quote(com_shift) + " is not X,Y", accepted);
+    o.com_shift_m = Eigen::Vector2d(Number("--com-shift", xy[0], "X", accepted), Number("--com-shift", xy[1], "Y", accepted));
+    if (o.com_shift_m.cwiseAbs().maxCoeff() > 0.1) throw UsageError("--com-shift", Quote(com_shift) + " is out of range", accepted);
+  }
+  if (!broken_joint.empty()) std::tie(o.broken_joint, o.broken_joint_t_s) = ParseBrokenJoint(broken_joint);
+  if (!ball_vanish.empty()) o.ball_vanish_s = NonNegativeTime("--ball-vanish", ball_vanish, "T >= 0 s");
   if (!o.config_path.empty()) RequireFile("--config", o.config_path, "a readable YAML engine-parameters file");
   RequireFile("--model", o.model_path, "a readable MuJoCo MJCF scene like models/kick_scene.xml");
   RequireFile("--urdf", o.urdf_path, "a readable NAO URDF like models/nao.urdf");
@@ -437,6 +475,10 @@ int Run(const Options& o) {
   pc.pushes = o.pushes;
   pc.ball_moves = o.ball_moves;
   pc.max_duration_s = duration_cap + 1.0;
+  pc.mass_error = o.mass_error;
+  pc.com_shift_m = o.com_shift_m;
+  pc.broken_joint = o.broken_joint;
+  pc.broken_joint_t_s = o.broken_joint_t_s;
   JointArray vmax{};
   for (int j = 0; j < kNumJoints; ++j) vmax[static_cast<std::size_t>(j)] = engine->model().limits(j).velocity_rad_s;
   std::optional<NaoPlant> plant;
@@ -484,6 +526,7 @@ int Run(const Options& o) {
     const RobotState state = plant->ReadState();
     const PlantTruth truth = plant->Truth();
     request.ball_m = truth.ball_m.head<2>();
+    if (o.ball_vanish_s && t + 0.5 * kTickS >= *o.ball_vanish_s) request.ball_m.setConstant(std::nan(""));
 
     const auto t0 = std::chrono::steady_clock::now();
     const JointCommand cmd = engine->Tick(state, request);

@@ -65,6 +65,15 @@ void PlantConfig::Validate() const {
     Require(std::isfinite(p.duration_s) && p.duration_s > 0.0 && p.duration_s <= 1.0, name + ".duration_s",
             p.duration_s, "(0, 1] s");
   }
+  Require(std::isfinite(mass_error) && std::abs(mass_error) <= 0.5, "mass_error", mass_error, "[-0.5, 0.5]");
+  Require(std::isfinite(com_shift_m.x()) && std::abs(com_shift_m.x()) <= 0.1, "com_shift_m.x", com_shift_m.x(),
+          "[-0.1, 0.1] m");
+  Require(std::isfinite(com_shift_m.y()) && std::abs(com_shift_m.y()) <= 0.1, "com_shift_m.y", com_shift_m.y(),
+          "[-0.1, 0.1] m");
+  Require(broken_joint >= -1 && broken_joint < kNumJoints && broken_joint != Index(JointId::kRHipYawPitch),
+          "broken_joint", broken_joint, "-1 (none) or a JointId index 0..25 except 14 (RHipYawPitch has no actuator)");
+  Require(std::isfinite(broken_joint_t_s) && broken_joint_t_s >= 0.0, "broken_joint_t_s", broken_joint_t_s,
+          "[0, inf) s");
   for (std::size_t i = 0; i < ball_moves.size(); ++i) {
     const BallMove& b = ball_moves[i];
     const std::string name = "ball_moves[" + std::to_string(i) + "]";
@@ -152,6 +161,22 @@ NaoPlant::NaoPlant(const PlantConfig& config, const JointArray& joints, const Ei
     r.y_left = 0.5 * (p[0].y() + p[2].y());
     r.y_right = 0.5 * (p[1].y() + p[3].y());
     if (!(r.x_front > r.x_rear && r.y_left > r.y_right)) throw std::runtime_error("FSR sites are not a rectangle");
+  }
+
+  // plant faults in the model (the engine's URDF stays nominal): scale every robot link's mass
+  // and inertia by (1 + e), move the torso CoM, then let MuJoCo recompute what derives from them
+  // (subtree masses, invweight0, dof_M0).
+  {
+    mjModel* mm = model_.get();
+    const double scale = 1.0 + config_.mass_error;
+    for (int b = 0; b < mm->nbody; ++b) {
+      if (mm->body_rootid[b] != torso_body_) continue;
+      mm->body_mass[b] *= scale;
+      for (int i = 0; i < 3; ++i) mm->body_inertia[3 * b + i] *= scale;
+    }
+    mm->body_ipos[3 * torso_body_ + 0] += config_.com_shift_m.x();
+    mm->body_ipos[3 * torso_body_ + 1] += config_.com_shift_m.y();
+    if (config_.mass_error != 0.0 || !config_.com_shift_m.isZero(0.0)) mj_setConst(mm, data_.get());
   }
 
   // robot mass: every body under the torso
@@ -298,6 +323,17 @@ void NaoPlant::WriteActuators(const Target& target) noexcept {
     m->actuator_gainprm[a * mjNGAIN] = kp;
     m->actuator_biasprm[a * mjNBIAS + 1] = -kp;
   }
+  ApplyBrokenJoint();
+}
+
+void NaoPlant::ApplyBrokenJoint() noexcept {
+  const int k = config_.broken_joint;
+  if (k < 0 || data_->time + 0.5 * model_->opt.timestep < config_.broken_joint_t_s) return;
+  const int a = actuator_[static_cast<std::size_t>(k)];
+  if (a < 0) return;
+  mjModel* m = model_.get();
+  m->actuator_gainprm[a * mjNGAIN] = 0.0;
+  m->actuator_biasprm[a * mjNBIAS + 1] = 0.0;
 }
 
 PlantStatus NaoPlant::Step() noexcept {
@@ -334,6 +370,7 @@ PlantStatus NaoPlant::Step() noexcept {
       if (!ball_touched_) ball_start_ = b.xy_m;
     }
 
+    ApplyBrokenJoint();
     const auto start = std::chrono::steady_clock::now();
     mj_step(m, d);
     const auto stop = std::chrono::steady_clock::now();

@@ -61,6 +61,18 @@ struct PlantConfig {
   std::vector<BallMove> ball_moves;
   /// Longest run the step-time buffer is sized for [s], (0, 600]; later steps are not timed.
   double max_duration_s = 30.0;
+
+  // ---- plant faults the engine is not told about (issue 7) ----
+  /// Relative error of every robot link's mass, [-0.5, 0.5]: m_j ← (1 + e) m_j and the inertia
+  /// tensor scaled alike (same geometry, different density). 0: the nominal model.
+  double mass_error = 0.0;
+  /// Shift of the torso link's CoM in the torso frame (x forward, y left) [m], |x|, |y| ≤ 0.1 (a 1.05 kg torso: ≤ 2 cm of whole-body CoM).
+  Eigen::Vector2d com_shift_m = Eigen::Vector2d::Zero();
+  /// Joint whose actuator stops following from broken_joint_t_s on (kp = 0, the joint goes
+  /// limp apart from its damping); -1: none. Any JointId index except RHipYawPitch, which has no
+  /// actuator of its own (it follows LHipYawPitch).
+  int broken_joint = -1;
+  double broken_joint_t_s = 0.0;  ///< [0, inf) s
   /// Throws std::invalid_argument naming the field, its value and the accepted range.
   void Validate() const;
 };
@@ -171,6 +183,8 @@ class NaoPlant {
   };
 
   void WriteActuators(const Target& target) noexcept;
+  /// Zeroes the broken joint's actuator gain once the simulated time reaches the break.
+  void ApplyBrokenJoint() noexcept;
   bool IsRobotGeom(int geom) const noexcept;
   double NormalForce(int contact) const noexcept;
 
