@@ -31,6 +31,10 @@ set(NAOKICK_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 
 add_subdirectory(src)
 
+if(NAOKICK_BUILD_LCM)
+  add_subdirectory(bridge)
+endif()
+
 if(NAOKICK_BUILD_SIM)
   add_subdirectory(sim)
 endif()

@@ -11,7 +11,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev
   libmujoco-dev libglfw3-dev nlohmann-json3-dev
-  liblcm-dev liblcm-bin liblcm-java libglib2.0-dev
+  liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless
   libgtest-dev libbenchmark-dev
   python3-matplotlib python3-numpy python3-yaml
   xvfb xauth ffmpeg iproute2
