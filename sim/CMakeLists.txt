@@ -28,3 +28,14 @@ add_executable(kick_sim ${CMAKE_CURRENT_SOURCE_DIR}/kick_sim_main.cc)
 target_link_libraries(kick_sim PRIVATE naokick_plant CLI11::CLI11)
 naokick_warnings(kick_sim)
 install(TARGETS kick_sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# naokick_recorder: offscreen rendering of the scene (MuJoCo's OpenGL renderer in an invisible
+# GLFW window; Xvfb on headless machines) to an ffmpeg-encoded video and per-phase PNGs for
+# kick_sim --record/--snapshots. Kept out of naokick_plant so the plant needs no display stack.
+find_package(glfw3 3.3 QUIET)
+naokick_require(glfw3_FOUND libglfw3-dev)
+add_library(naokick_recorder STATIC ${CMAKE_CURRENT_SOURCE_DIR}/recorder.cc)
+target_link_libraries(naokick_recorder PUBLIC mujoco::mujoco PRIVATE glfw)
+target_include_directories(naokick_recorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+naokick_warnings(naokick_recorder)
+target_link_libraries(kick_sim PRIVATE naokick_recorder)

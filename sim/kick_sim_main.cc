@@ -31,6 +31,7 @@
 #include "naokick/kick_engine_config.h"
 #include "naokick/robot_model.h"
 #include "plant.h"
+#include "recorder.h"
 #include "run_summary.h"
 
 namespace naokick::sim {
@@ -246,6 +247,9 @@ struct Options {
   std::optional<double> duration_s;
   std::string json_path;
   std::string log_path;
+  std::string record_path;   // --record: mp4 of the run (sim/recorder.h)
+  std::string snapshot_dir;  // --snapshots: one PNG per phase
+  std::string camera = "side";
   std::string config_path;
   std::string model_path = ModelPath("kick_scene.xml");
   std::string urdf_path = ModelPath("nao.urdf");
@@ -301,6 +305,9 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   app.add_option("--duration", duration, "simulated seconds (default: kick until 2 s after it ends, max 20 s; else 5 s)");
   app.add_option("--json", o.json_path, "run summary JSON to PATH, or '-' for stdout");
   app.add_option("--log", o.log_path, "per-tick CSV log to PATH");
+  app.add_option("--record", o.record_path, "render the run to an mp4 video (needs a display: xvfb-run -a kick_sim ...)");
+  app.add_option("--snapshots", o.snapshot_dir, "render one PNG per phase into this existing directory");
+  app.add_option("--camera", o.camera, "scene camera for --record/--snapshots: side|top (default side)");
   app.add_option("--config", o.config_path, "engine parameters (YAML)");
   app.add_option("--model", o.model_path, "MuJoCo scene (default models/kick_scene.xml)");
   app.add_option("--urdf", o.urdf_path, "robot model for the engine (default models/nao.urdf)");
@@ -364,7 +371,30 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   RequireFile("--urdf", o.urdf_path, "a readable NAO URDF like models/nao.urdf");
   if (!o.json_path.empty()) RequireOutput("--json", o.json_path, true);
   if (!o.log_path.empty()) RequireOutput("--log", o.log_path, false);
+  if (!o.record_path.empty()) RequireOutput("--record", o.record_path, false);
+  std::error_code snapshot_ec;
+  if (!o.snapshot_dir.empty() && !std::filesystem::is_directory(o.snapshot_dir, snapshot_ec)) {
+    throw UsageError("--snapshots", Quote(o.snapshot_dir) + " is not a directory", "an existing directory");
+  }
+  Choice<int>("--camera", o.camera, {{"side", 0}, {"top", 1}});
   return o;
+}
+
+// --record/--snapshots: the renderer, or the one-line refusal (no display → try Xvfb).
+void MakeRecorder(const Options& o, const mjModel* model, std::optional<Recorder>* recorder) {
+  if (o.record_path.empty() && o.snapshot_dir.empty()) return;
+  const std::string flag = o.record_path.empty() ? "--snapshots" : "--record";
+  RecorderConfig rc;
+  rc.video_path = o.record_path;
+  rc.snapshot_dir = o.snapshot_dir;
+  rc.camera = o.camera;
+  try {
+    recorder->emplace(model, rc);
+  } catch (const DisplayError& e) {
+    throw UsageError(flag, OneLine(e.what()), "a display; on a headless machine run under Xvfb: xvfb-run -a kick_sim ...");
+  } catch (const std::exception& e) {
+    throw UsageError(flag, OneLine(e.what()), "a scene camera, a writable output and ffmpeg on PATH");
+  }
 }
 
 // ---- per-tick CSV -----------------------------------------------------------------------------
@@ -487,6 +517,9 @@ int Run(const Options& o) {
   } catch (const std::exception& e) {
     throw UsageError("--model", OneLine(e.what()), "a MuJoCo scene like models/kick_scene.xml");
   }
+  // rendering reads the plant between ticks; it never runs inside engine->Tick
+  std::optional<Recorder> recorder;
+  MakeRecorder(o, plant->model(), &recorder);
 
   CsvLog log(o.log_path);
   RunMetrics metrics;
@@ -545,6 +578,7 @@ int Run(const Options& o) {
 
     metrics.OnTick(t, cmd, truth);
     log.Row(t, cmd, truth);
+    if (recorder) recorder->OnTick(plant->model(), plant->data(), t, PhaseName(cmd.phase));
 
     if (o.action == KickAction::kKick) {
       if (!kick_started && cmd.status == KickStatus::kUnreachable) {
@@ -642,6 +676,11 @@ int Run(const Options& o) {
     }
   }
 
+  if (recorder && !recorder->Finish(plant->model(), plant->data())) {
+    log.Remove();
+    throw UsageError(o.record_path.empty() ? "--snapshots" : "--record", OneLine(recorder->error()),
+                     "a writable output and a working ffmpeg");
+  }
   if (!log.Close()) {
     log.Remove();
     throw UsageError("--log", Quote(o.log_path) + " could not be written completely", "a writable file path");
