@@ -15,6 +15,7 @@ option(NAOKICK_BUILD_SIM "Build kick_sim (needs MuJoCo 2.2)" ON)
 option(NAOKICK_BUILD_LCM "Build the LCM bridge (needs LCM 1.3)" ON)
 option(NAOKICK_BUILD_BENCHMARKS "Build Google Benchmark binaries" ON)
 option(NAOKICK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(NAOKICK_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; instruments the whole build)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 # before the subdirectories: src/ uses CMAKE_INSTALL_INCLUDEDIR in its INSTALL_INTERFACE.
@@ -24,6 +25,17 @@ include(NaokickWarnings)
 
 if(NAOKICK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(NAOKICK_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "naokick: NAOKICK_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}. "
+                        "Configure a separate build dir with CXX=clang++ (Debian: clang, libclang-rt-14-dev).")
+  endif()
+  # coverage for libFuzzer plus ASan/UBSan in every target, so a finding anywhere is caught
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -46,6 +58,12 @@ endif()
 
 if(NAOKICK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+# fuzz targets: libFuzzer binaries with NAOKICK_BUILD_FUZZERS, else seed-corpus replays in ctest
+if(NAOKICK_BUILD_FUZZERS OR NAOKICK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 # ---- install and export: find_package(naokick) + naokick::naokick --------------------------

@@ -1,0 +1,1 @@
+stance: {torso_height_m: .nan}
