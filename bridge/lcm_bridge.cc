@@ -35,14 +35,14 @@ LcmBridge::LcmBridge(lcm::LCM* lcm, KickEngine* engine, const LcmBridgeConfig& c
     : lcm_(lcm), engine_(engine), config_(config), log_(log) {
   config_.Validate();
   if (lcm_ == nullptr || engine_ == nullptr) throw std::invalid_argument("LcmBridge: lcm and engine must not be null");
-  error_texts_.resize(static_cast<std::size_t>(Status::ERROR_TICK_GAP) + 1);
+  error_texts_.resize(static_cast<std::size_t>(Status::ERROR_BAD_REQUEST) + 1);
   error_texts_[Status::ERROR_NONE] = "";
   error_texts_[Status::ERROR_STALE_STATE] = "state older than the last one (reordered or stale): holding";
   error_texts_[Status::ERROR_STATE_TIMEOUT] =
       "no state for " + Num(config_.state_timeout_s) + " s: holding; the next state starts a new session";
   error_texts_[Status::ERROR_NON_FINITE_STATE] = "state carries NaN/Inf: the engine holds";
-  error_texts_[Status::ERROR_NON_FINITE_REQUEST] =
-      "request refused (NaN/Inf position, enum or id out of range): the previous one stays";
+  error_texts_[Status::ERROR_NON_FINITE_REQUEST] = "request carries NaN/Inf: passed on, the engine holds";
+  error_texts_[Status::ERROR_BAD_REQUEST] = "request refused (action, mode, leg or id out of range): the previous one stays";
   error_texts_[Status::ERROR_UNDECODABLE] = "a message failed to decode and was dropped";
   error_texts_[Status::ERROR_TICK_GAP] = "ticks were skipped (states lost): ticked on the newest state";
   status_msg_.error_text.reserve(kMaxStatusTextBytes);
@@ -120,12 +120,20 @@ void LcmBridge::OnRequest(const void* data, std::uint32_t size, std::int64_t rec
   const std::uint32_t old_id = request_.id;
   if (!FromLcm(request_msg_, &request_)) {
     ++counters_.bad_requests;
-    PublishStatus(Status::ERROR_NON_FINITE_REQUEST);
+    PublishStatus(Status::ERROR_BAD_REQUEST);
     return;
   }
   ++counters_.requests;
   const bool first = !have_request_;
   have_request_ = true;
+  if (!IsFinite(request_msg_)) {
+    // passed on: the engine holds on a non-finite request (KickStatus::kInvalidInput), as in-process
+    ++counters_.non_finite_requests;
+    if (!request_non_finite_) PublishStatus(Status::ERROR_NON_FINITE_REQUEST);
+    request_non_finite_ = true;
+    return;
+  }
+  request_non_finite_ = false;
   if (first || !in_session_ || request_.id != old_id) PublishStatus(Status::ERROR_NONE);
 }
 

@@ -11,6 +11,8 @@
 ///   targets and stiffness, phase hold, status invalid_input), the engine is not ticked;
 /// - a state with NaN/Inf: the engine ticks on it and answers with its own safe hold
 ///   (KickStatus::kInvalidInput), the status says which;
+/// - a request with NaN/Inf is passed on (the engine holds, as in-process) and reported once;
+///   one with an action, mode, leg or id out of range is refused (the previous one stays);
 /// - ticks skipped (lost states): the engine ticks on the newest, the status reports the gap;
 /// - no state for longer than state_timeout_s (OnIdle): one hold command for the last tick and
 ///   a status; the next state starts a new session (engine Reset(), any tick accepted);
@@ -56,7 +58,8 @@ struct BridgeCounters {
   std::uint64_t gaps = 0;          ///< states that skipped ticks
   std::uint64_t timeouts = 0;      ///< state timeouts (hold commands from OnIdle)
   std::uint64_t requests = 0;      ///< valid requests
-  std::uint64_t bad_requests = 0;  ///< requests refused (enum/id range, NaN/Inf)
+  std::uint64_t bad_requests = 0;  ///< requests refused (action/mode/leg/id out of range)
+  std::uint64_t non_finite_requests = 0;  ///< requests with NaN/Inf (passed on to the engine)
   std::uint64_t undecodable = 0;   ///< messages dropped because they did not decode
   std::uint64_t decode_reports = 0;  ///< lines written about undecodable messages
   std::uint64_t publish_errors = 0;  ///< lcm publish() failures
@@ -120,6 +123,7 @@ class LcmBridge {
   RobotState state_{};
   KickRequest request_{};
   bool have_request_ = false;
+  bool request_non_finite_ = false;
 
   // session: between the first state and a timeout
   bool in_session_ = false;

@@ -79,7 +79,6 @@ bool FromLcm(const naokick_lcm::kick_request_t& in, KickRequest* out) noexcept {
   if (in.mode < R::MODE_AUTO || in.mode > R::MODE_STRONG) return false;
   if (in.leg < R::LEG_AUTO || in.leg > R::LEG_RIGHT) return false;
   if (in.id < 0 || in.id > static_cast<std::int64_t>(UINT32_MAX)) return false;
-  if (!AllFinite(in.ball_m) || !AllFinite(in.target_m)) return false;
   out->action = static_cast<KickAction>(in.action);
   out->ball_m = Get(in.ball_m);
   out->target_m = Get(in.target_m);
@@ -88,6 +87,10 @@ bool FromLcm(const naokick_lcm::kick_request_t& in, KickRequest* out) noexcept {
   out->support_left = in.support_left != 0;
   out->id = static_cast<std::uint32_t>(in.id);
   return true;
+}
+
+bool IsFinite(const naokick_lcm::kick_request_t& in) noexcept {
+  return AllFinite(in.ball_m) && AllFinite(in.target_m);
 }
 
 void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,

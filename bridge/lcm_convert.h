@@ -46,9 +46,11 @@ bool FromLcm(const naokick_lcm::robot_state_t& in, RobotState* out) noexcept;
 bool IsFinite(const naokick_lcm::robot_state_t& in) noexcept;
 
 void ToLcm(const KickRequest& in, std::int64_t utime_us, naokick_lcm::kick_request_t* out) noexcept;
-/// Returns false if an enum is out of range, the id is outside [0, 2^32) or a position is
-/// non-finite; `out` is then left unchanged.
+/// Returns false if an enum is out of range or the id is outside [0, 2^32); `out` is then left
+/// unchanged. Non-finite positions are copied: the engine answers them with kInvalidInput.
 bool FromLcm(const naokick_lcm::kick_request_t& in, KickRequest* out) noexcept;
+/// True if ball and target are finite.
+bool IsFinite(const naokick_lcm::kick_request_t& in) noexcept;
 
 /// JointCommand → joint_command_t (diagnostics included; time_s is the answered state's time).
 void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,

@@ -17,7 +17,8 @@ set_target_properties(mujoco::mujoco PROPERTIES
 add_library(naokick_plant STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_util.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/plant.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/run_summary.cc)
+  ${CMAKE_CURRENT_SOURCE_DIR}/run_summary.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop.cc)
 target_link_libraries(naokick_plant PUBLIC naokick mujoco::mujoco PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(naokick_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(naokick_plant PUBLIC NAOKICK_MODEL_DIR="${NAOKICK_MODEL_DIR}")
@@ -26,6 +27,11 @@ naokick_warnings(naokick_plant)
 # kick_sim: the closed loop (engine + MuJoCo plant) with the DESIGN §4 command-line contract.
 add_executable(kick_sim ${CMAKE_CURRENT_SOURCE_DIR}/kick_sim_main.cc)
 target_link_libraries(kick_sim PRIVATE naokick_plant CLI11::CLI11)
+# kick_sim --lcm: the same loop with the engine in naokick_bridge (bridge/remote_engine.h)
+if(TARGET naokick_bridge_core)
+  target_link_libraries(kick_sim PRIVATE naokick_bridge_core)
+  target_compile_definitions(kick_sim PRIVATE NAOKICK_HAVE_LCM)
+endif()
 naokick_warnings(kick_sim)
 install(TARGETS kick_sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

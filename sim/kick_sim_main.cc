@@ -30,22 +30,20 @@
 #include "naokick/kick_engine.h"
 #include "naokick/kick_engine_config.h"
 #include "naokick/robot_model.h"
+#include "closed_loop.h"
 #include "plant.h"
 #include "recorder.h"
 #include "run_summary.h"
+#ifdef NAOKICK_HAVE_LCM
+#include "remote_engine.h"
+#endif
 
 namespace naokick::sim {
 namespace {
 
-constexpr double kTickS = 0.01;
-constexpr double kGravity = 9.81;
 constexpr double kFieldHalfM = 10.0;
 constexpr double kMaxForceN = 500.0;
-constexpr double kKickCapS = 20.0;          // default kick run: at most this long …
-constexpr double kAfterKickS = 2.0;         // … and until this long after the kick ended
-constexpr double kBalanceDefaultS = 5.0;    // stand / lean / lift default
 constexpr double kMaxDurationS = 600.0;
-constexpr double kMinBallMoveM = 0.1;       // a kick must move the ball farther than this
 
 /// Bad input: reported as "kick_sim: <flag>: <problem>; accepted: <accepted>" with exit 2.
 class UsageError : public std::runtime_error {
@@ -251,6 +249,8 @@ struct Options {
   std::string snapshot_dir;  // --snapshots: one PNG per phase
   std::string camera = "side";
   std::string config_path;
+  std::string lcm_url;         // --lcm: the engine is naokick_bridge on this LCM URL
+  double lcm_timeout_s = 2.0;  // --lcm-timeout
   std::string model_path = ModelPath("kick_scene.xml");
   std::string urdf_path = ModelPath("nao.urdf");
   int delay_ticks = 1;
@@ -309,6 +309,10 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   app.add_option("--snapshots", o.snapshot_dir, "render one PNG per phase into this existing directory");
   app.add_option("--camera", o.camera, "scene camera for --record/--snapshots: side|top (default side)");
   app.add_option("--config", o.config_path, "engine parameters (YAML)");
+  std::string lcm_timeout = "2";
+  app.add_option("--lcm", o.lcm_url, "the engine runs in naokick_bridge: lock-step over this LCM URL, "
+                                     "e.g. udpm://239.255.76.67:7667?ttl=0 (the plant alone runs here)");
+  app.add_option("--lcm-timeout", lcm_timeout, "with --lcm: seconds to wait for a command, (0, 600] (default 2)");
   app.add_option("--model", o.model_path, "MuJoCo scene (default models/kick_scene.xml)");
   app.add_option("--urdf", o.urdf_path, "robot model for the engine (default models/nao.urdf)");
   app.add_option("--delay-ticks", delay, "command of tick k acts during tick k+N, 0..10 (default 1)");
@@ -366,6 +370,12 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   }
   if (!broken_joint.empty()) std::tie(o.broken_joint, o.broken_joint_t_s) = ParseBrokenJoint(broken_joint);
   if (!ball_vanish.empty()) o.ball_vanish_s = NonNegativeTime("--ball-vanish", ball_vanish, "T >= 0 s");
+  o.lcm_timeout_s = Bounded("--lcm-timeout", lcm_timeout, 0.001, 600.0, "s");
+#ifndef NAOKICK_HAVE_LCM
+  if (!o.lcm_url.empty()) {
+    throw UsageError("--lcm", "this kick_sim was built without LCM", "a build with NAOKICK_BUILD_LCM=ON");
+  }
+#endif
   if (!o.config_path.empty()) RequireFile("--config", o.config_path, "a readable YAML engine-parameters file");
   RequireFile("--model", o.model_path, "a readable MuJoCo MJCF scene like models/kick_scene.xml");
   RequireFile("--urdf", o.urdf_path, "a readable NAO URDF like models/nao.urdf");
@@ -397,75 +407,50 @@ void MakeRecorder(const Options& o, const mjModel* model, std::optional<Recorder
   }
 }
 
-// ---- per-tick CSV -----------------------------------------------------------------------------
-class CsvLog {
+#ifdef NAOKICK_HAVE_LCM
+// --lcm: the engine is naokick_bridge in another process; each tick publishes the request and the
+// state and waits for the command of that tick (bridge/remote_engine.h).
+class LcmController final : public Controller {
  public:
-  explicit CsvLog(const std::string& path) : path_(path) {
-    if (path.empty()) return;
-    file_ = std::fopen(path.c_str(), "w");
-    if (file_ == nullptr) throw UsageError("--log", Quote(path) + " cannot be written", "a writable file path");
-    std::string header = "t,phase,status,com_ref_x,com_ref_y,com_meas_x,com_meas_y,com_true_x,com_true_y,com_true_z,"
-                         "zmp_ref_x,zmp_ref_y,zmp_model_x,zmp_model_y,zmp_meas_x,zmp_meas_y,zmp_true_x,zmp_true_y,"
-                         "kick_foot_target_x,kick_foot_target_y,kick_foot_target_z,l_sole_x,l_sole_y,l_sole_z,r_sole_x,r_sole_y,r_sole_z,"
-                         "ball_x,ball_y,ball_z,swing_back_x,swing_back_y,swing_back_z,contact_x,contact_y,contact_z";
-    for (int i = 0; i < 4; ++i) {
-      for (const char* a : {"x", "y", "z"}) header += ",cp" + std::to_string(i) + "_" + a;
+  LcmController(const std::string& url, double timeout_s, const KickRequest& first_request) {
+    bridge::RemoteEngineConfig rc;
+    rc.url = url;
+    rc.timeout_s = timeout_s;
+    rc.resend_s = std::min(0.1, timeout_s);
+    try {
+      remote_.emplace(rc);
+    } catch (const std::exception& e) {
+      throw UsageError("--lcm", OneLine(e.what()), "an LCM URL such as udpm://239.255.76.67:7667?ttl=0");
     }
-    header += ",num_control_points";
-    for (const std::string_view name : kJointNames) header += "," + std::string(name);
-    std::fprintf(file_, "%s\n", header.c_str());
+    if (remote_->Connect(first_request) != bridge::RemoteStatus::kOk) {
+      throw UsageError("--lcm", "no naokick_bridge acknowledged the request on " + Quote(url) + " within " +
+                                    Fmt(timeout_s) + " s",
+                       "a URL on which naokick_bridge runs (start it first)");
+    }
+    url_ = url;
+    timeout_s_ = timeout_s;
   }
-  ~CsvLog() { Close(); }
-  CsvLog(const CsvLog&) = delete;
-  CsvLog& operator=(const CsvLog&) = delete;
-
-  void Row(double t, const JointCommand& c, const PlantTruth& truth) {
-    if (file_ == nullptr) return;
-    const KickDiagnostics& d = c.diag;
-    const std::string_view phase = PhaseName(c.phase), status = StatusName(c.status);
-    std::fprintf(file_, "%.3f,%.*s,%.*s", t, static_cast<int>(phase.size()), phase.data(),
-                 static_cast<int>(status.size()), status.data());
-    V(d.com_ref_m.x()); V(d.com_ref_m.y());
-    V(d.com_measured_m.x()); V(d.com_measured_m.y());
-    V3(truth.com_m);
-    V(d.zmp_ref_m.x()); V(d.zmp_ref_m.y());
-    V(d.zmp_model_m.x()); V(d.zmp_model_m.y());
-    V(d.zmp_measured_m.x()); V(d.zmp_measured_m.y());
-    V(truth.floor_contact ? truth.zmp_m.x() : std::nan(""));
-    V(truth.floor_contact ? truth.zmp_m.y() : std::nan(""));
-    V3(d.kick_foot_m);
-    V3(truth.sole_m[0]);
-    V3(truth.sole_m[1]);
-    V3(truth.ball_m);
-    V3(d.swing_back_m);
-    V3(d.contact_m);
-    for (const Eigen::Vector3d& cp : d.control_points_m) V3(cp);
-    std::fprintf(file_, ",%d", d.num_control_points);
-    for (double q : c.angles_rad) V(q);
-    std::fputc('\n', file_);
+  bool Tick(const RobotState& state, const KickRequest& request, JointCommand* command) noexcept override {
+    status_ = remote_->Tick(state, request, command);
+    tick_ = state.tick;
+    return status_ == bridge::RemoteStatus::kOk;
   }
-
-  bool Close() {
-    if (file_ == nullptr) return true;
-    const bool ok = std::fclose(file_) == 0;
-    file_ = nullptr;
-    return ok;
-  }
-  void Remove() {
-    Close();
-    if (!path_.empty()) std::remove(path_.c_str());
+  std::string error() const override {
+    if (status_ == bridge::RemoteStatus::kBadReply) {
+      return "the command for tick " + std::to_string(tick_) + " carried an out-of-range phase or status";
+    }
+    return "no NAOKICK_COMMAND for tick " + std::to_string(tick_) + " within " + Fmt(timeout_s_) + " s on " +
+           Quote(url_) + " (naokick_bridge stopped?)";
   }
 
  private:
-  void V(double v) { std::fprintf(file_, ",%.9g", v); }
-  void V3(const Eigen::Vector3d& v) {
-    V(v.x());
-    V(v.y());
-    V(v.z());
-  }
-  std::string path_;
-  std::FILE* file_ = nullptr;
+  std::optional<bridge::RemoteEngine> remote_;
+  bridge::RemoteStatus status_ = bridge::RemoteStatus::kOk;
+  std::uint64_t tick_ = 0;
+  std::string url_;
+  double timeout_s_ = 2.0;
 };
+#endif
 
 // ---- the run ----------------------------------------------------------------------------------
 int Run(const Options& o) {
@@ -490,7 +475,6 @@ int Run(const Options& o) {
   }
 
   const double duration_cap = o.duration_s ? *o.duration_s : (o.action == KickAction::kKick ? kKickCapS : kBalanceDefaultS);
-  const long max_ticks = std::lround(duration_cap / kTickS);
 
   PlantConfig pc;
   pc.model_path = o.model_path;
@@ -521,168 +505,68 @@ int Run(const Options& o) {
   std::optional<Recorder> recorder;
   MakeRecorder(o, plant->model(), &recorder);
 
-  CsvLog log(o.log_path);
-  RunMetrics metrics;
-  RunSummary summary;
-  summary.scenario = o.scenario;
-  summary.delay_ticks = o.delay_ticks;
-  summary.com_height_m = engine->com_height_m();
-  summary.com_true_height_m = plant->Truth().com_m.z();
-  for (const Push& p : o.pushes) {
-    PushEcho echo;
-    echo.push = p;
-    echo.impulse_ns = std::hypot(p.fx_n, p.fy_n) * p.duration_s;
-    summary.pushes.push_back(echo);
+  std::optional<CsvLog> log;
+  try {
+    log.emplace(o.log_path);
+  } catch (const std::exception&) {
+    throw UsageError("--log", Quote(o.log_path) + " cannot be written", "a writable file path");
   }
 
-  KickRequest request;
-  request.action = o.action;
-  request.target_m = o.target_m;
-  request.mode = o.mode;
-  request.leg = o.leg;
-  request.support_left = o.support_left;
-  request.id = 1;
+  ClosedLoopConfig lc;
+  lc.request.action = o.action;
+  lc.request.target_m = o.target_m;
+  lc.request.mode = o.mode;
+  lc.request.leg = o.leg;
+  lc.request.support_left = o.support_left;
+  lc.request.id = 1;
+  lc.scenario = o.scenario;
+  lc.duration_s = o.duration_s;
+  lc.ball_vanish_s = o.ball_vanish_s;
+  lc.delay_ticks = o.delay_ticks;
+  lc.pushes = o.pushes;
+  lc.com_height_m = engine->com_height_m();
 
-  std::vector<double> tick_us;
-  tick_us.reserve(static_cast<std::size_t>(max_ticks) + 1);
-  bool kick_started = false, kick_ended = false, aborted = false, fell = false, blew_up = false;
-  bool have_choice = false, kick_left = false, strong = false;
-  long end_tick = max_ticks;
-  long ticks = 0;
-  std::string error;
-  const double sqrt_g_over_zc = std::sqrt(kGravity / engine->com_height_m());
-
-  const auto wall_start = std::chrono::steady_clock::now();
-  for (long k = 0; k < end_tick; ++k) {
-    // report times on the tick grid (k · 10 ms): the accumulated mjData::time drifts by ulps
-    const double t = static_cast<double>(k) * kTickS;
-    const RobotState state = plant->ReadState();
-    const PlantTruth truth = plant->Truth();
-    request.ball_m = truth.ball_m.head<2>();
-    if (o.ball_vanish_s && t + 0.5 * kTickS >= *o.ball_vanish_s) request.ball_m.setConstant(std::nan(""));
-
-    const auto t0 = std::chrono::steady_clock::now();
-    const JointCommand cmd = engine->Tick(state, request);
-    const auto t1 = std::chrono::steady_clock::now();
-    tick_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    ++ticks;
-
-    // capture-point bound of each push at the tick it starts in
-    for (PushEcho& p : summary.pushes) {
-      if (p.capture_point_bound_ns < 0.0 && t + 0.5 * kTickS > p.push.t_s) {
-        const Eigen::Vector2d dir(p.push.fx_n, p.push.fy_n);
-        p.d_edge_m = truth.support.DistanceToEdge(truth.com_m.head<2>(), dir);
-        p.capture_point_bound_ns = plant->robot_mass_kg() * p.d_edge_m * sqrt_g_over_zc;
-      }
-    }
-
-    metrics.OnTick(t, cmd, truth);
-    log.Row(t, cmd, truth);
-    if (recorder) recorder->OnTick(plant->model(), plant->data(), t, PhaseName(cmd.phase));
-
-    if (o.action == KickAction::kKick) {
-      if (!kick_started && cmd.status == KickStatus::kUnreachable) {
-        log.Remove();
-        throw UsageError("--ball", "ball " + Fmt(o.ball_m.x()) + "," + Fmt(o.ball_m.y()) +
-                                       " is out of the kicking leg's reach (the engine reported it unreachable)",
-                         "a ball within reach of the chosen leg, e.g. the default 0.17,-0.05");
-      }
-      if (cmd.phase != Phase::kStand && cmd.phase != Phase::kHold) {
-        if (!kick_started) {
-          kick_started = true;
-          have_choice = true;
-          kick_left = cmd.kick_left;
-          strong = cmd.strong;
-        }
-      }
-      if (cmd.status == KickStatus::kAborted) aborted = true;
-      // the engine reports kDone on the last center tick, then the phase is back to kStand
-      const bool ended = kick_started && (cmd.phase == Phase::kStand || cmd.status == KickStatus::kDone);
-      if (ended && !kick_ended) {
-        kick_ended = true;
-        if (!o.duration_s) end_tick = std::min(max_ticks, k + 1 + std::lround(kAfterKickS / kTickS));
-      }
-    }
-
-    plant->Apply(cmd);
-    const PlantStatus st = plant->Step();
-    if (st == PlantStatus::kBlowUp) {
-      blew_up = true;
-      error = plant->ErrorMessage();
-      break;
-    }
-    if (st == PlantStatus::kFell) {
-      fell = true;
-      break;
-    }
+  // the controller: the engine in this process, or (--lcm) naokick_bridge in another one
+  EngineController local(&*engine);
+  Controller* controller = &local;
+#ifdef NAOKICK_HAVE_LCM
+  std::optional<LcmController> remote;
+  if (!o.lcm_url.empty()) {
+    KickRequest first = lc.request;
+    first.ball_m = plant->Truth().ball_m.head<2>();
+    remote.emplace(o.lcm_url, o.lcm_timeout_s, first);
+    controller = &*remote;
   }
-  const auto wall_stop = std::chrono::steady_clock::now();
-  const double t_end = static_cast<double>(ticks) * kTickS;
-  metrics.Finish(t_end);
+#endif
 
-  // ---- summary ----
-  const PlantTruth final_truth = plant->Truth();
-  summary.fell = fell;
-  summary.phases = metrics.phases();
-  summary.kick_duration_s = metrics.KickDuration();
-  summary.kick_leg = o.action == KickAction::kKick ? (have_choice ? (kick_left ? "left" : "right") : "none") : "none";
-  summary.kick_mode = o.action == KickAction::kKick ? (have_choice ? (strong ? "strong" : "precise") : "none") : "none";
-  BallSummary& b = summary.ball;
-  b.start_m = plant->ball_start_m();
-  b.final_m = final_truth.ball_m.head<2>();
-  b.distance_m = (b.final_m - b.start_m).norm();
-  b.touched = plant->ball_touched();
-  b.launch_speed_mps = plant->ball_peak_speed_mps();
-  b.target_direction_deg = BearingDeg(o.target_m - b.start_m);
-  if (b.distance_m > 1e-3) {
-    b.direction_deg = BearingDeg(b.final_m - b.start_m);
-    b.direction_error_deg = std::abs(WrapDeg180(*b.direction_deg - b.target_direction_deg));
+  TickObserver observer;
+  if (recorder) {
+    // rendering reads the plant between ticks; it never runs inside the controller's Tick
+    observer = [&recorder](NaoPlant& p, const JointCommand& cmd, double t) {
+      recorder->OnTick(p.model(), p.data(), t, PhaseName(cmd.phase));
+    };
   }
-  summary.com_max_deviation_m = metrics.com_max_deviation_m();
-  summary.zmp_max_outside_support_m = metrics.zmp_max_outside_support_m();
-  summary.engine_tick_us = ComputeTimingStats(tick_us);
-  summary.mj_step_us = ComputeTimingStats(std::vector<double>(plant->step_times_us().begin(), plant->step_times_us().end()));
-  summary.ticks = static_cast<std::uint64_t>(ticks);
-  summary.sim_time_s = t_end;
-  summary.wall_time_s = std::chrono::duration<double>(wall_stop - wall_start).count();
-  summary.realtime_factor = summary.wall_time_s > 0.0 ? t_end / summary.wall_time_s : 0.0;
-
-  int exit_code = 0;
-  if (blew_up) {
-    summary.status = "error";
-    summary.reason = error;
-    exit_code = 1;
-  } else if (fell) {
-    summary.status = "fell";
-    char buf[96];
-    std::snprintf(buf, sizeof(buf), "the robot fell at t = %.2f s", t_end);
-    summary.reason = buf;
-    exit_code = 1;
-  } else if (o.action == KickAction::kKick) {
-    if (aborted) {
-      summary.reason = "the engine aborted the kick";
-    } else if (!kick_started) {
-      summary.reason = "the kick never started";
-    } else if (!kick_ended) {
-      summary.reason = "the kick did not end within the run";
-    } else if (!b.touched) {
-      summary.reason = "the ball was not touched";
-    } else if (b.distance_m <= kMinBallMoveM) {
-      summary.reason = "the ball moved only " + Fmt(b.distance_m) + " m";
-    }
-    if (!summary.reason.empty()) {
-      summary.status = "aborted";
-      exit_code = 1;
-    }
+  const ClosedLoopResult result = RunClosedLoop(lc, &*plant, controller, &*log, observer);
+  if (result.end == LoopEnd::kUnreachable) {
+    log->Remove();
+    throw UsageError("--ball", "ball " + Fmt(o.ball_m.x()) + "," + Fmt(o.ball_m.y()) +
+                                   " is out of the kicking leg's reach (the engine reported it unreachable)",
+                     "a ball within reach of the chosen leg, e.g. the default 0.17,-0.05");
   }
+  if (result.end == LoopEnd::kControllerFailed) {
+    log->Remove();
+    throw UsageError("--lcm", result.error, "a URL on which naokick_bridge answers (start it first)");
+  }
+  const RunSummary& summary = result.summary;
+  const int exit_code = result.exit_code;
 
   if (recorder && !recorder->Finish(plant->model(), plant->data())) {
-    log.Remove();
+    log->Remove();
     throw UsageError(o.record_path.empty() ? "--snapshots" : "--record", OneLine(recorder->error()),
                      "a writable output and a working ffmpeg");
   }
-  if (!log.Close()) {
-    log.Remove();
+  if (!log->Close()) {
+    log->Remove();
     throw UsageError("--log", Quote(o.log_path) + " could not be written completely", "a writable file path");
   }
   if (!o.json_path.empty()) {
@@ -695,7 +579,7 @@ int Run(const Options& o) {
       out.close();
       if (!out) {
         std::remove(o.json_path.c_str());
-        log.Remove();
+        log->Remove();
         throw UsageError("--json", Quote(o.json_path) + " could not be written", "a writable file path or '-'");
       }
     }

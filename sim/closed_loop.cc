@@ -1,0 +1,258 @@
+#include "closed_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string_view>
+
+namespace naokick::sim {
+namespace {
+
+constexpr double kGravity = 9.81;
+
+std::string Fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+double ClosedLoopConfig::DurationCap() const noexcept {
+  return duration_s ? *duration_s : (request.action == KickAction::kKick ? kKickCapS : kBalanceDefaultS);
+}
+
+// ---- per-tick CSV -----------------------------------------------------------------------------
+CsvLog::CsvLog(const std::string& path) : path_(path) {
+  if (path.empty()) return;
+  file_ = std::fopen(path.c_str(), "w");
+  if (file_ == nullptr) throw std::runtime_error("'" + path + "' cannot be written");
+  std::string header = "t,phase,status,com_ref_x,com_ref_y,com_meas_x,com_meas_y,com_true_x,com_true_y,com_true_z,"
+                       "zmp_ref_x,zmp_ref_y,zmp_model_x,zmp_model_y,zmp_meas_x,zmp_meas_y,zmp_true_x,zmp_true_y,"
+                       "kick_foot_target_x,kick_foot_target_y,kick_foot_target_z,l_sole_x,l_sole_y,l_sole_z,r_sole_x,r_sole_y,r_sole_z,"
+                       "ball_x,ball_y,ball_z,swing_back_x,swing_back_y,swing_back_z,contact_x,contact_y,contact_z";
+  for (int i = 0; i < 4; ++i) {
+    for (const char* a : {"x", "y", "z"}) header += ",cp" + std::to_string(i) + "_" + a;
+  }
+  header += ",num_control_points";
+  for (const std::string_view name : kJointNames) header += "," + std::string(name);
+  std::fprintf(file_, "%s\n", header.c_str());
+}
+
+CsvLog::~CsvLog() { Close(); }
+
+void CsvLog::Row(double t, const JointCommand& c, const PlantTruth& truth) {
+  if (file_ == nullptr) return;
+  const KickDiagnostics& d = c.diag;
+  const std::string_view phase = PhaseName(c.phase), status = StatusName(c.status);
+  std::fprintf(file_, "%.3f,%.*s,%.*s", t, static_cast<int>(phase.size()), phase.data(),
+               static_cast<int>(status.size()), status.data());
+  V(d.com_ref_m.x()); V(d.com_ref_m.y());
+  V(d.com_measured_m.x()); V(d.com_measured_m.y());
+  V3(truth.com_m);
+  V(d.zmp_ref_m.x()); V(d.zmp_ref_m.y());
+  V(d.zmp_model_m.x()); V(d.zmp_model_m.y());
+  V(d.zmp_measured_m.x()); V(d.zmp_measured_m.y());
+  V(truth.floor_contact ? truth.zmp_m.x() : std::nan(""));
+  V(truth.floor_contact ? truth.zmp_m.y() : std::nan(""));
+  V3(d.kick_foot_m);
+  V3(truth.sole_m[0]);
+  V3(truth.sole_m[1]);
+  V3(truth.ball_m);
+  V3(d.swing_back_m);
+  V3(d.contact_m);
+  for (const Eigen::Vector3d& cp : d.control_points_m) V3(cp);
+  std::fprintf(file_, ",%d", d.num_control_points);
+  for (double q : c.angles_rad) V(q);
+  std::fputc('\n', file_);
+}
+
+bool CsvLog::Close() {
+  if (file_ == nullptr) return true;
+  const bool ok = std::fclose(file_) == 0;
+  file_ = nullptr;
+  return ok;
+}
+
+void CsvLog::Remove() {
+  Close();
+  if (!path_.empty()) std::remove(path_.c_str());
+}
+
+void CsvLog::V(double v) { std::fprintf(file_, ",%.9g", v); }
+
+void CsvLog::V3(const Eigen::Vector3d& v) {
+  V(v.x());
+  V(v.y());
+  V(v.z());
+}
+
+// ---- the loop ---------------------------------------------------------------------------------
+ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, Controller* controller,
+                               CsvLog* log, const TickObserver& observer) {
+  ClosedLoopResult result;
+  const double duration_cap = config.DurationCap();
+  const long max_ticks = std::lround(duration_cap / kTickS);
+  const bool kick = config.request.action == KickAction::kKick;
+
+  RunMetrics metrics;
+  RunSummary& summary = result.summary;
+  summary.scenario = config.scenario;
+  summary.delay_ticks = config.delay_ticks;
+  summary.com_height_m = config.com_height_m;
+  summary.com_true_height_m = plant->Truth().com_m.z();
+  for (const Push& p : config.pushes) {
+    PushEcho echo;
+    echo.push = p;
+    echo.impulse_ns = std::hypot(p.fx_n, p.fy_n) * p.duration_s;
+    summary.pushes.push_back(echo);
+  }
+
+  KickRequest request = config.request;
+  std::vector<double> tick_us;
+  tick_us.reserve(static_cast<std::size_t>(max_ticks) + 1);
+  bool kick_started = false, kick_ended = false, aborted = false, fell = false, blew_up = false;
+  bool have_choice = false, kick_left = false, strong = false;
+  long end_tick = max_ticks;
+  long ticks = 0;
+  std::string error;
+  const double sqrt_g_over_zc = std::sqrt(kGravity / config.com_height_m);
+  JointCommand cmd;
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  for (long k = 0; k < end_tick; ++k) {
+    // report times on the tick grid (k · 10 ms): the accumulated mjData::time drifts by ulps
+    const double t = static_cast<double>(k) * kTickS;
+    const RobotState state = plant->ReadState();
+    const PlantTruth truth = plant->Truth();
+    request.ball_m = truth.ball_m.head<2>();
+    if (config.ball_vanish_s && t + 0.5 * kTickS >= *config.ball_vanish_s) request.ball_m.setConstant(std::nan(""));
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = controller->Tick(state, request, &cmd);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!ok) {
+      result.end = LoopEnd::kControllerFailed;
+      result.error = controller->error();
+      result.exit_code = 2;
+      result.ticks = ticks;
+      return result;
+    }
+    tick_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    ++ticks;
+
+    // capture-point bound of each push at the tick it starts in
+    for (PushEcho& p : summary.pushes) {
+      if (p.capture_point_bound_ns < 0.0 && t + 0.5 * kTickS > p.push.t_s) {
+        const Eigen::Vector2d dir(p.push.fx_n, p.push.fy_n);
+        p.d_edge_m = truth.support.DistanceToEdge(truth.com_m.head<2>(), dir);
+        p.capture_point_bound_ns = plant->robot_mass_kg() * p.d_edge_m * sqrt_g_over_zc;
+      }
+    }
+
+    metrics.OnTick(t, cmd, truth);
+    if (log != nullptr) log->Row(t, cmd, truth);
+    if (observer) observer(*plant, cmd, t);
+
+    if (kick) {
+      if (!kick_started && cmd.status == KickStatus::kUnreachable) {
+        result.end = LoopEnd::kUnreachable;
+        result.exit_code = 2;
+        result.ticks = ticks;
+        return result;
+      }
+      if (cmd.phase != Phase::kStand && cmd.phase != Phase::kHold) {
+        if (!kick_started) {
+          kick_started = true;
+          have_choice = true;
+          kick_left = cmd.kick_left;
+          strong = cmd.strong;
+        }
+      }
+      if (cmd.status == KickStatus::kAborted) aborted = true;
+      // the engine reports kDone on the last center tick, then the phase is back to kStand
+      const bool ended = kick_started && (cmd.phase == Phase::kStand || cmd.status == KickStatus::kDone);
+      if (ended && !kick_ended) {
+        kick_ended = true;
+        if (!config.duration_s) end_tick = std::min(max_ticks, k + 1 + std::lround(kAfterKickS / kTickS));
+      }
+    }
+
+    plant->Apply(cmd);
+    const PlantStatus st = plant->Step();
+    if (st == PlantStatus::kBlowUp) {
+      blew_up = true;
+      error = plant->ErrorMessage();
+      break;
+    }
+    if (st == PlantStatus::kFell) {
+      fell = true;
+      break;
+    }
+  }
+  const auto wall_stop = std::chrono::steady_clock::now();
+  const double t_end = static_cast<double>(ticks) * kTickS;
+  metrics.Finish(t_end);
+  result.ticks = ticks;
+
+  // ---- summary ----
+  const PlantTruth final_truth = plant->Truth();
+  summary.fell = fell;
+  summary.phases = metrics.phases();
+  summary.kick_duration_s = metrics.KickDuration();
+  summary.kick_leg = kick ? (have_choice ? (kick_left ? "left" : "right") : "none") : "none";
+  summary.kick_mode = kick ? (have_choice ? (strong ? "strong" : "precise") : "none") : "none";
+  BallSummary& b = summary.ball;
+  b.start_m = plant->ball_start_m();
+  b.final_m = final_truth.ball_m.head<2>();
+  b.distance_m = (b.final_m - b.start_m).norm();
+  b.touched = plant->ball_touched();
+  b.launch_speed_mps = plant->ball_peak_speed_mps();
+  b.target_direction_deg = BearingDeg(config.request.target_m - b.start_m);
+  if (b.distance_m > 1e-3) {
+    b.direction_deg = BearingDeg(b.final_m - b.start_m);
+    b.direction_error_deg = std::abs(WrapDeg180(*b.direction_deg - b.target_direction_deg));
+  }
+  summary.com_max_deviation_m = metrics.com_max_deviation_m();
+  summary.zmp_max_outside_support_m = metrics.zmp_max_outside_support_m();
+  summary.engine_tick_us = ComputeTimingStats(tick_us);
+  summary.mj_step_us = ComputeTimingStats(std::vector<double>(plant->step_times_us().begin(), plant->step_times_us().end()));
+  summary.ticks = static_cast<std::uint64_t>(ticks);
+  summary.sim_time_s = t_end;
+  summary.wall_time_s = std::chrono::duration<double>(wall_stop - wall_start).count();
+  summary.realtime_factor = summary.wall_time_s > 0.0 ? t_end / summary.wall_time_s : 0.0;
+
+  int exit_code = 0;
+  if (blew_up) {
+    summary.status = "error";
+    summary.reason = error;
+    exit_code = 1;
+  } else if (fell) {
+    summary.status = "fell";
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "the robot fell at t = %.2f s", t_end);
+    summary.reason = buf;
+    exit_code = 1;
+  } else if (kick) {
+    if (aborted) {
+      summary.reason = "the engine aborted the kick";
+    } else if (!kick_started) {
+      summary.reason = "the kick never started";
+    } else if (!kick_ended) {
+      summary.reason = "the kick did not end within the run";
+    } else if (!b.touched) {
+      summary.reason = "the ball was not touched";
+    } else if (b.distance_m <= kMinBallMoveM) {
+      summary.reason = "the ball moved only " + Fmt(b.distance_m) + " m";
+    }
+    if (!summary.reason.empty()) {
+      summary.status = "aborted";
+      exit_code = 1;
+    }
+  }
+  result.exit_code = exit_code;
+  return result;
+}
+
+}  // namespace naokick::sim
