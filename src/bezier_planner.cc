@@ -389,9 +389,9 @@ Eigen::Vector3d BezierPlanner::SwingBackPoint(Side kick_side, const Eigen::Vecto
   };
   auto gap = [&q, need](const Eigen::Vector2d& p) { return q.SignedDistance(p) - need; };
 
-  // direction opposite the contact point
+  // direction opposite the contact point (or the kick direction)
   Eigen::Vector2d u = -d;
-  if (ball.allFinite() && target.allFinite()) {
+  if (!config_.swing_back_along_kick_line && ball.allFinite() && target.allFinite()) {
     const Eigen::Vector2d w = n0 - ContactPoint(ball, target).head<2>();
     if (w.norm() > 1e-9) u = w / w.norm();
   }

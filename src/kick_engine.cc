@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "naokick/arm_p_controller.h"
 #include "naokick/bezier_curve.h"
@@ -103,6 +104,9 @@ struct KickEngine::Impl {
   Eigen::Isometry3d foot_from = Eigen::Isometry3d::Identity();  // kicking sole at phase entry
   Eigen::Isometry3d foot_target = Eigen::Isometry3d::Identity();
   Eigen::Vector3d strike_offset = Eigen::Vector3d::Zero();       // sole frame
+  double foot_yaw = 0.0;          // yaw of the kicking foot during swing back and kick [rad]
+  double strike_face_normal = 0.0;  // normal of the striking face in the sole frame [rad]
+  double torso_yaw = 0.0;         // planned torso yaw (the coupled hip yaw-pitch) [rad]
   Eigen::Vector3d swing_back = Eigen::Vector3d::Zero();          // strike point P0
   BezierCurve curve;
   int replans = 0;
@@ -206,6 +210,8 @@ struct KickEngine::Impl {
   void ResetState() noexcept {
     tick = 0;
     torso = stand_torso;
+    torso_yaw = 0.0;
+    foot_yaw = 0.0;
     last_command = stand_pose;
     have_last = false;
     have_com_prev = false;
@@ -227,7 +233,8 @@ struct KickEngine::Impl {
     RobotModel::LinkPoses poses;
     model.ForwardKinematics(state.joint_angles_rad, &poses);
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = (Eigen::AngleAxisd(state.imu_rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+    t.linear() = (Eigen::AngleAxisd(torso_yaw, Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(state.imu_rpy_rad.y(), Eigen::Vector3d::UnitY()) *
                   Eigen::AngleAxisd(state.imu_rpy_rad.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
     int n = 0;
@@ -260,10 +267,73 @@ struct KickEngine::Impl {
     return p;
   }
 
+  // the kicking sole whose strike point is at `strike`, turned by the kick's foot yaw.
   Eigen::Isometry3d SoleAtStrike(const Eigen::Vector3d& strike) const noexcept {
-    Eigen::Isometry3d p = ground_sole[static_cast<std::size_t>(kick_side)];
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.linear() = Eigen::AngleAxisd(foot_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     p.translation() = strike - p.linear() * strike_offset;
     return p;
+  }
+
+  // The faces of the foot that can hit the ball, as normals in the sole frame: toe (0), outer
+  // side (±90°), inner side (∓90°: the cross kick) and heel (180°), ordered by how well they
+  // suit the kick direction d: the foot yaw θ that points the normal along d (|θ| at most
+  // max_foot_yaw_rad; the coupled hip yaw-pitch turns the torso by about θ/2), with a small
+  // preference for the toe. Writes the normals, best first.
+  void RankStrikeFaces(const Eigen::Vector2d& d, std::array<double, 4>* normals) const noexcept {
+    const double bearing = std::atan2(d.y(), d.x());
+    const double out = SideSign(kick_side) * 0.5 * M_PI;
+    const std::array<double, 4> normal = {0.0, out, -out, M_PI};
+    const std::array<double, 4> penalty = {0.0, 0.05, 0.1, 0.05};
+    std::array<double, 4> cost{};
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double yaw = std::remainder(bearing - normal[i], 2.0 * M_PI);
+      cost[i] = std::abs(yaw) + penalty[i] + 10.0 * std::max(0.0, std::abs(yaw) - config.max_foot_yaw_rad);
+    }
+    std::array<std::size_t, 4> order = {0, 1, 2, 3};
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] < cost[b]; });
+    for (std::size_t i = 0; i < 4; ++i) (*normals)[i] = normal[order[i]];
+  }
+
+  // Foot yaw that points the chosen face's normal along d, within max_foot_yaw_rad.
+  double FootYawFor(const Eigen::Vector2d& d) const noexcept {
+    const double yaw = std::remainder(std::atan2(d.y(), d.x()) - strike_face_normal, 2.0 * M_PI);
+    return std::clamp(yaw, -config.max_foot_yaw_rad, config.max_foot_yaw_rad);
+  }
+
+  // The kick geometry for `request`: foot yaw, strike offset, swing-back point and (optionally)
+  // the curve. The planner works in the frame F = the world turned by −θ about z, where the
+  // kicking foot is not yawed, so its strike point, swing-back crop and support-foot clearance
+  // apply unchanged; the results are turned back by +θ.
+  bool PlanKick(const KickRequest& request, bool with_curve) noexcept {
+    const Side support = Other(kick_side);
+    const Eigen::Vector2d d = (request.target_m - request.ball_m).normalized();
+    foot_yaw = FootYawFor(d);
+    Eigen::Isometry3d to_f = Eigen::Isometry3d::Identity();
+    to_f.linear() = Eigen::AngleAxisd(-foot_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix2d back = to_f.linear().topLeftCorner<2, 2>();
+    const Eigen::Vector2d ball_f = back * request.ball_m, target_f = back * request.target_m;
+    const Eigen::Isometry3d support_f = to_f * ground_sole[static_cast<std::size_t>(support)];
+    strike_offset = planner.StrikeOffset(kick_side, back * d);
+    const Eigen::Vector3d neutral_f = to_f * LiftedNeutral().translation() + strike_offset;
+    const Eigen::Vector3d p0_f = planner.SwingBackPoint(kick_side, neutral_f, support_f, ball_f, target_f);
+    swing_back = to_f.inverse() * p0_f;
+    if (!with_curve) return true;
+    BezierCurve curve_f;
+    bool ok = planner.BuildKickCurve(kick_side, p0_f, ball_f, target_f,
+                                     machine.choice().num_control_points, support_f, &curve_f);
+    if (!ok) {
+      // the swing back is blocked (side kicks: the support foot is where the run-up would be):
+      // kick from the lifted neutral position instead.
+      ok = planner.BuildKickCurve(kick_side, neutral_f, ball_f, target_f,
+                                  machine.choice().num_control_points, support_f, &curve_f);
+      if (ok) swing_back = to_f.inverse() * neutral_f;
+    }
+    BezierCurve::ControlPoints points = curve_f.control_points();
+    for (int i = 0; i < curve_f.num_control_points(); ++i) {
+      points[static_cast<std::size_t>(i)] = to_f.inverse() * points[static_cast<std::size_t>(i)];
+    }
+    return curve.Set(points, curve_f.num_control_points()) && ok;
   }
 
   // the kicking foot in the air may roll with the leg: its target is tilted about x so that the
@@ -293,26 +363,32 @@ struct KickEngine::Impl {
     return (reached - relaxed.translation()).norm() < 0.005;
   }
 
-  // the torso over the support foot, for the reachability check of a new kick.
+  // the torso over the support foot (turned by half the foot yaw, as the coupled hip yaw-pitch
+  // will turn it), for the reachability check of a new kick.
+  // Tries the strike faces best first and keeps the first whose kick is collision-free and
+  // reachable.
   bool Reachable(const KickRequest& request) noexcept {
     const Side support = Other(kick_side);
-    Eigen::Isometry3d t = stand_torso;
-    t.translation().head<2>() += SoleCenter(support) - StanceCenter();
-    const Eigen::Vector2d dir = (request.target_m - request.ball_m).normalized();
-    strike_offset = planner.StrikeOffset(kick_side, dir);
-    const Eigen::Vector3d neutral_strike = LiftedNeutral() * strike_offset;
-    const Eigen::Vector3d p0 = planner.SwingBackPoint(kick_side, neutral_strike,
-                                                      ground_sole[static_cast<std::size_t>(support)],
-                                                      request.ball_m, request.target_m);
-    if (!(planner.BuildKickCurve(kick_side, p0, request.ball_m, request.target_m,
-                                 machine.choice().num_control_points,
-                                 ground_sole[static_cast<std::size_t>(support)], &curve))) {
-      return false;
+    std::array<double, 4> faces{};
+    RankStrikeFaces((request.target_m - request.ball_m).normalized(), &faces);
+    for (const double face : faces) {
+      strike_face_normal = face;
+      if (!PlanKick(request, true)) {
+        continue;
+      }
+      Eigen::Isometry3d t = stand_torso;
+      t.translation().head<2>() += SoleCenter(support) - StanceCenter();
+      t.linear() = Eigen::AngleAxisd(0.5 * foot_yaw, Eigen::Vector3d::UnitZ()) * stand_torso.linear();
+      bool reaches = true;
+      for (const Eigen::Vector3d& strike : {swing_back, curve.Evaluate(1.0), curve.Evaluate(0.5)}) {
+        if (!KickLegReaches(t, SoleAtStrike(strike))) {
+          reaches = false;
+          break;
+        }
+      }
+      if (reaches) return true;
     }
-    for (const Eigen::Vector3d& strike : {p0, curve.Evaluate(1.0), curve.Evaluate(0.5)}) {
-      if (!KickLegReaches(t, SoleAtStrike(strike))) return false;
-    }
-    return true;
+    return false;
   }
 
   void StartAction(const KickRequest& request) noexcept {
@@ -358,32 +434,27 @@ struct KickEngine::Impl {
 
   void OnPhaseEntry(const KickRequest& request) noexcept {
     foot_from = foot_target;
-    const Side support = Other(kick_side);
     if (machine.phase() == Phase::kKick) {
-      // build the curve from the latest ball position (the ball may have moved).
-      const Eigen::Vector2d dir = (request.target_m - request.ball_m).normalized();
-      strike_offset = planner.StrikeOffset(kick_side, dir);
-      swing_back = foot_target * strike_offset;
-      (void)planner.BuildKickCurve(kick_side, swing_back, request.ball_m, request.target_m,
-                                   machine.choice().num_control_points,
-                                   ground_sole[static_cast<std::size_t>(support)], &curve);
+      // build the curve from the latest ball position (the ball may have moved), starting where
+      // the foot is.
+      (void)PlanKick(request, true);
+      const Eigen::Vector3d start = foot_target * strike_offset;
+      BezierCurve::ControlPoints points = curve.control_points();
+      points[0] = start;
+      (void)curve.Set(points, curve.num_control_points());
+      swing_back = start;
       ++replans;
     }
   }
 
   void UpdateFootTarget(const KickRequest& request) noexcept {
     const double s = machine.progress();
-    const Side support = Other(kick_side);
     const Eigen::Isometry3d ground = ground_sole[static_cast<std::size_t>(kick_side)];
     switch (machine.phase()) {
       case Phase::kLift: foot_target = Lerp(foot_from, LiftedNeutral(), SmoothStep(s)); break;
       case Phase::kSwingBack: {
         // the swing-back point follows the latest ball.
-        const Eigen::Vector2d dir = (request.target_m - request.ball_m).normalized();
-        strike_offset = planner.StrikeOffset(kick_side, dir);
-        swing_back = planner.SwingBackPoint(kick_side, LiftedNeutral() * strike_offset,
-                                            ground_sole[static_cast<std::size_t>(support)],
-                                            request.ball_m, request.target_m);
+        (void)PlanKick(request, false);
         foot_target = Lerp(foot_from, SoleAtStrike(swing_back), SmoothStep(s));
         break;
       }
@@ -407,7 +478,9 @@ struct KickEngine::Impl {
     const Side primary = in_air ? support : Side::kLeft;
     Eigen::Isometry3d left = ground_sole[0], right = ground_sole[1];
     IkStatus status = IkStatus::kOk;
+    const Eigen::Matrix3d upright = stand_torso.linear();
     for (int i = 0; i < 3; ++i) {
+      torso.linear() = Eigen::AngleAxisd(torso_yaw, Eigen::Vector3d::UnitZ()) * upright;
       const Eigen::Isometry3d kick_sole = in_air ? RelaxedKickSole(torso, foot_target) : foot_target;
       (kick_side == Side::kLeft ? left : right) = kick_sole;
       status = ik.SolveLegs(torso, left, right, primary, q);
@@ -415,7 +488,20 @@ struct KickEngine::Impl {
       const Eigen::Vector2d step = com_shift_gain * (com_target - c);
       if (!step.allFinite()) break;
       torso.translation().head<2>() += step.cwiseMax(-0.05).cwiseMin(0.05);
+      // the coupled hip yaw-pitch: the support leg fixes it, so the kicking foot's yaw is
+      // reached by turning the torso (about half the foot yaw, DESIGN §1's coupling).
+      double desired = 0.0;
+      if (in_air) {
+        std::array<double, 6> leg{};
+        for (int k = 0; k < 6; ++k) leg[static_cast<std::size_t>(k)] = (*q)[static_cast<std::size_t>(LegJoint(kick_side, k))];
+        const Eigen::Matrix3d reached = torso.linear() * ik.ForwardLeg(kick_side, leg).linear();
+        const double want = std::atan2(kick_sole.linear()(1, 0), kick_sole.linear()(0, 0));
+        const double have = std::atan2(reached(1, 0), reached(0, 0));
+        desired = torso_yaw + 0.5 * std::remainder(want - have, 2.0 * M_PI);
+      }
+      if (std::isfinite(desired)) torso_yaw = std::clamp(desired, -0.6, 0.6);
     }
+    torso.linear() = Eigen::AngleAxisd(torso_yaw, Eigen::Vector3d::UnitZ()) * upright;
     status = ik.SolveLegs(torso, left, right, primary, q);
     return status == IkStatus::kOk;
   }

@@ -38,6 +38,7 @@ void AddBool(FieldTable* t, const std::string& key, bool* p) { (*t)[key] = {Fiel
 FieldTable Fields(KickEngineConfig* c) {
   FieldTable t;
   AddDouble(&t, "dt_s", &c->dt_s);
+  AddDouble(&t, "max_foot_yaw_rad", &c->max_foot_yaw_rad);
   AddDouble(&t, "stance.torso_height_m", &c->stance.torso_height_m);
   AddDouble(&t, "stance.foot_y_m", &c->stance.foot_y_m);
   AddDouble(&t, "stance.torso_pitch_rad", &c->stance.torso_pitch_rad);
@@ -69,6 +70,7 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "phases.strong_distance_m", &c->phases.strong_distance_m);
   AddDouble(&t, "phases.central_band_m", &c->phases.central_band_m);
   AddDouble(&t, "phases.cross_kick_bearing_rad", &c->phases.cross_kick_bearing_rad);
+  AddDouble(&t, "phases.cross_kick_max_abs_y_m", &c->phases.cross_kick_max_abs_y_m);
   AddDouble(&t, "arms.kp_pitch_rad_per_m", &c->arms.kp_pitch_rad_per_m);
   AddDouble(&t, "arms.kp_roll_rad_per_m", &c->arms.kp_roll_rad_per_m);
   AddDouble(&t, "arms.max_offset_rad", &c->arms.max_offset_rad);
@@ -77,6 +79,8 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "bezier.strike_height_m", &c->bezier.strike_height_m);
   AddDouble(&t, "bezier.follow_through_m", &c->bezier.follow_through_m);
   AddDouble(&t, "bezier.four_point_ratio", &c->bezier.four_point_ratio);
+  AddDouble(&t, "bezier.strike_face_height_m", &c->bezier.strike_face_height_m);
+  AddBool(&t, "bezier.swing_back_along_kick_line", &c->bezier.swing_back_along_kick_line);
   return t;
 }
 
@@ -131,6 +135,7 @@ void BalanceConfig::Validate() const {
 
 void KickEngineConfig::Validate() const {
   Require(In(dt_s, 1e-3, 0.1), "dt_s", dt_s, "[0.001, 0.1] s");
+  Require(In(max_foot_yaw_rad, 0.0, 1.2), "max_foot_yaw_rad", max_foot_yaw_rad, "[0, 1.2] rad");
   stance.Validate();
   balance.Validate();
   PreviewControllerConfig p = preview;

@@ -42,6 +42,8 @@ void KickStateMachineConfig::Validate() const {
           strong_distance_m, "> 0 m");
   Require(std::isfinite(central_band_m) && central_band_m >= 0.0, "central_band_m",
           central_band_m, ">= 0 m");
+  Require(std::isfinite(cross_kick_max_abs_y_m) && cross_kick_max_abs_y_m > 0.0,
+          "cross_kick_max_abs_y_m", cross_kick_max_abs_y_m, "> 0 m");
   Require(std::isfinite(cross_kick_bearing_rad) && cross_kick_bearing_rad > 0.0 &&
               cross_kick_bearing_rad <= M_PI,
           "cross_kick_bearing_rad", cross_kick_bearing_rad, "(0, pi] rad");
@@ -62,7 +64,10 @@ KickChoice KickStateMachine::Choose(const KickRequest& request) const noexcept {
   } else {
     c.kick_side = ball_y > 0.0 ? Side::kLeft : Side::kRight;
     const double towards_ball_side = ball_y > 0.0 ? bearing : -bearing;
-    if (towards_ball_side >= config_.cross_kick_bearing_rad) c.kick_side = Other(c.kick_side);
+    if (towards_ball_side >= config_.cross_kick_bearing_rad &&
+        std::abs(ball_y) < config_.cross_kick_max_abs_y_m) {
+      c.kick_side = Other(c.kick_side);
+    }
   }
   if (request.leg == KickLeg::kLeft) c.kick_side = Side::kLeft;
   if (request.leg == KickLeg::kRight) c.kick_side = Side::kRight;

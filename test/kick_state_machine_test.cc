@@ -80,6 +80,8 @@ TEST_F(KickStateMachineTest, LegChoiceByBallSideAndTarget) {
   // cross kick: ball in front of the left foot, target far left → the right foot kicks.
   EXPECT_EQ(machine_.Choose(Kick(0.17, 0.05, 0.3, 2.0)).kick_side, Side::kRight);
   EXPECT_EQ(machine_.Choose(Kick(0.17, -0.05, 0.3, -2.0)).kick_side, Side::kLeft);
+  // a ball beside the right foot kicked to the right is a side kick of the right foot.
+  EXPECT_EQ(machine_.Choose(Kick(0.05, -0.18, 0.05, -2.0)).kick_side, Side::kRight);
   // a moderate angle towards the ball's side stays with that leg (below 60°).
   EXPECT_EQ(machine_.Choose(Kick(0.17, 0.05, 2.0, 1.5)).kick_side, Side::kLeft);
   // the request overrides.

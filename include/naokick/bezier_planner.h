@@ -33,6 +33,11 @@ struct BezierPlannerConfig {
   /// foot collision box is 0.035 m high (nao_params.yaml, foot.outline_estimates.
   /// v6_urdf_collision_box); the default hits the ball with the middle of the toe cap.
   double strike_face_height_m = 0.02;
+  /// Where on the swing-back circle P0 lies: false = opposite the contact point (DESIGN §1,
+  /// "the point of the circle opposite the ball"); true = opposite the kick direction,
+  /// P0 = neutral − R·d, so the foot runs up along the kick line — for side and back kicks
+  /// and angled targets the contact point is not ahead of the neutral foot.
+  bool swing_back_along_kick_line = false;
   /// Foot outline: a rectangle in the sole frame, centre for the LEFT foot (y mirrored for the
   /// right), each |component| <= 0.1. nao_params.md §8 / recommended_primitive: 0.160 × 0.090 m
   /// centred at x = +0.0225, y = ±0.0075 (outward).

@@ -40,6 +40,9 @@ struct BalanceConfig {
 
 struct KickEngineConfig {
   double dt_s = 0.01;  ///< tick period [s]; copied into the preview and state-machine configs
+  /// Largest yaw of the kicking foot [rad], [0, 1.2]: the foot turns so that its toe, side or
+  /// heel faces the kick direction (the torso turns by about half of it).
+  double max_foot_yaw_rad = 0.8;
   StanceConfig stance;
   BalanceConfig balance;
   PreviewControllerConfig preview;
@@ -51,6 +54,7 @@ struct KickEngineConfig {
     BezierPlannerConfig b;
     b.support_margin_m = 0.01;
     b.follow_through_m = 0.03;
+    b.swing_back_along_kick_line = true;
     return b;
   }();
   KickStateMachineConfig phases;

@@ -39,6 +39,9 @@ struct KickStateMachineConfig {
   /// A ball clearly on one side whose kick bearing points this far towards that side or more is
   /// kicked by the other leg (cross kick), (0, π] rad.
   double cross_kick_bearing_rad = 1.0471975511965976;
+  /// Cross kicks only for a ball in front of the feet: |ball y| below this [m], > 0. A ball
+  /// beside a foot (further out) kicked outwards is a side kick of that foot.
+  double cross_kick_max_abs_y_m = 0.1;
   void Validate() const;
 };
 
