@@ -1,0 +1,43 @@
+# The thesis' experiments (issue 4) as regression cases: each runs kick_sim closed loop and
+# checks the outcome with tools/check_run.py (or the direction suite). Label "experiments".
+if(NOT TARGET kick_sim)
+  return()
+endif()
+set(_check /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_run.py $<TARGET_FILE:kick_sim>)
+
+function(naokick_experiment name)
+  cmake_parse_arguments(E "" "" "CHECKS;ARGS" ${ARGN})
+  add_test(NAME experiment_${name} COMMAND ${_check} ${E_CHECKS} -- ${E_ARGS})
+  set_tests_properties(experiment_${name} PROPERTIES LABELS "sim;experiments" TIMEOUT 120)
+endfunction()
+
+# 1. both feet, 20 ms pushes on the torso: 60 N from either side, 55 N from behind, 30 N from
+#    the front (the thesis' survived pushes).
+naokick_experiment(push_both_feet_60N_left CHECKS --status ok ARGS --scenario stand --push 1:0,60)
+naokick_experiment(push_both_feet_60N_right CHECKS --status ok ARGS --scenario stand --push 1:0,-60)
+naokick_experiment(push_both_feet_55N_back CHECKS --status ok ARGS --scenario stand --push 1:-55,0)
+naokick_experiment(push_both_feet_30N_front CHECKS --status ok ARGS --scenario stand --push 1:30,0)
+# 2. CoM over the (left) support foot, both feet down: 30 N outwards.
+naokick_experiment(push_lean_30N_outwards CHECKS --status ok ARGS --scenario lean --support left --push 2:0,30)
+# 3. on one foot: lift and hold (3 s after lifting), and a small push while holding.
+naokick_experiment(lift_hold_4s CHECKS --status ok --max-com-deviation 0.02
+                   ARGS --scenario lift --support left --duration 4)
+naokick_experiment(lift_hold_push_15N CHECKS --status ok
+                   ARGS --scenario lift --support right --duration 4 --push 2:0,15)
+# 4. precise kicks over the full circle (ball in front of, beside or behind a foot).
+add_test(NAME experiment_directions_full_circle
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/direction_suite.py $<TARGET_FILE:kick_sim>
+                 --max-median 10 --max-each 30)
+set_tests_properties(experiment_directions_full_circle PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
+# 5. cross kick: ball in front of the left foot, target far to the left → the right foot.
+naokick_experiment(cross_kick CHECKS --status ok --leg right --max-error 15 --min-distance 0.5
+                   ARGS --ball 0.17,0.05 --target 1.0,1.8)
+# 6. strong kick: farther than the thesis' 1.6 m.
+naokick_experiment(strong_kick CHECKS --status ok --min-distance 1.6 --max-error 10
+                   ARGS --kick strong)
+# 7. the ball moved during swing back: re-planned, still goes to the target.
+naokick_experiment(ball_moved_during_swing_back CHECKS --status ok --max-error 10 --min-distance 1.0
+                   ARGS --move-ball 0.8:0.19,-0.06)
+# 8. the whole 7-phase kick within 3 s (aim 2 s), without falling; default kick accurate.
+naokick_experiment(default_kick_duration CHECKS --status ok --leg right --max-duration 3.0
+                   --max-error 5 --min-distance 1.5)

@@ -1,0 +1,72 @@
+#!/usr/bin/python3
+"""Runs kick_sim once and checks its summary against expected outcomes (for ctest).
+
+    tools/check_run.py KICK_SIM [checks...] -- [kick_sim args...]
+
+Checks: --status S, --leg L, --max-error DEG, --min-distance M, --max-duration S,
+--max-com-deviation M, --min-launch-speed MPS. Prints the measured figures; exits 1 on a
+failed check, 2 if kick_sim did not produce a summary.
+"""
+import argparse
+import json
+import subprocess
+import sys
+
+
+def main():
+    argv = sys.argv[1:]
+    if "--" not in argv:
+        sys.exit("check_run: usage: check_run.py KICK_SIM [checks] -- [kick_sim args]")
+    split = argv.index("--")
+    ap = argparse.ArgumentParser()
+    ap.add_argument("kick_sim")
+    ap.add_argument("--status")
+    ap.add_argument("--leg")
+    ap.add_argument("--max-error", type=float)
+    ap.add_argument("--min-distance", type=float)
+    ap.add_argument("--max-duration", type=float)
+    ap.add_argument("--max-com-deviation", type=float)
+    ap.add_argument("--min-launch-speed", type=float)
+    a = ap.parse_args(argv[:split])
+    run = subprocess.run([a.kick_sim, *argv[split + 1:], "--json", "-"], capture_output=True, text=True)
+    try:
+        s = json.loads(run.stdout)
+    except json.JSONDecodeError:
+        print(f"kick_sim exit {run.returncode}, no summary: {run.stderr.strip()}")
+        return 2
+    b = s["ball"]
+    print(f"status {s['status']} leg {s['kick_leg']} mode {s['kick_mode']} fell {s['fell']} "
+          f"distance {b['distance_m']:.3f} m direction {b['direction_deg']} target {b['target_direction_deg']:.1f} "
+          f"error {b['direction_error_deg']} launch {b['launch_speed_mps']:.3f} m/s "
+          f"kick {s['kick_duration_s']} s com_dev {s['com_max_deviation_m']:.4f} m")
+    failed = []
+
+    def check(ok, what):
+        if not ok:
+            failed.append(what)
+
+    if a.status:
+        check(s["status"] == a.status, f"status {s['status']} != {a.status}")
+    if a.leg:
+        check(s["kick_leg"] == a.leg, f"kick_leg {s['kick_leg']} != {a.leg}")
+    if a.max_error is not None:
+        e = b["direction_error_deg"]
+        check(e is not None and e <= a.max_error, f"direction error {e} > {a.max_error}")
+    if a.min_distance is not None:
+        check(b["distance_m"] >= a.min_distance, f"distance {b['distance_m']} < {a.min_distance}")
+    if a.max_duration is not None:
+        d = s["kick_duration_s"]
+        check(d is not None and d <= a.max_duration, f"kick duration {d} > {a.max_duration}")
+    if a.max_com_deviation is not None:
+        check(s["com_max_deviation_m"] <= a.max_com_deviation,
+              f"CoM deviation {s['com_max_deviation_m']} > {a.max_com_deviation}")
+    if a.min_launch_speed is not None:
+        check(b["launch_speed_mps"] >= a.min_launch_speed,
+              f"launch speed {b['launch_speed_mps']} < {a.min_launch_speed}")
+    for f in failed:
+        print("FAILED:", f)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

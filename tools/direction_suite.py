@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""The full circle of kick directions: one precise kick per bearing (-180..150 deg, 30 deg
+steps), the ball placed around the feet where that bearing is kicked (in front, beside or behind
+a foot; the placement a behaviour layer would walk to), target 2 m from the ball.
+
+    tools/direction_suite.py KICK_SIM [--max-median DEG] [--max-each DEG] [--jobs N]
+
+Prints one line per bearing and the median direction error; exits 1 if a kick fails or an
+error bound is exceeded.
+"""
+import argparse
+import json
+import math
+import statistics
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+# bearing [deg] -> ball centre (x, y) [m]; measured with kick_sim (see README, results).
+PLACEMENT = {
+    -180: (-0.15, -0.05), -150: (-0.05, -0.16), -120: (0.05, -0.16), -90: (0.05, -0.16),
+    -60: (0.05, -0.16), -30: (0.10, -0.16), 0: (0.17, -0.05), 30: (0.10, 0.16),
+    60: (0.05, 0.16), 90: (0.05, 0.16), 120: (0.05, 0.16), 150: (-0.05, 0.16),
+}
+
+
+def run(kick_sim, bearing):
+    bx, by = PLACEMENT[bearing]
+    tx = bx + 2.0 * math.cos(math.radians(bearing))
+    ty = by + 2.0 * math.sin(math.radians(bearing))
+    p = subprocess.run([kick_sim, "--ball", f"{bx},{by}", "--target", f"{tx:.4f},{ty:.4f}",
+                        "--kick", "precise", "--json", "-"], capture_output=True, text=True)
+    try:
+        return bearing, json.loads(p.stdout), p.returncode, p.stderr.strip()
+    except json.JSONDecodeError:
+        return bearing, None, p.returncode, p.stderr.strip()
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("kick_sim")
+    ap.add_argument("--max-median", type=float, default=10.0)
+    ap.add_argument("--max-each", type=float, default=30.0)
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args()
+    with ThreadPoolExecutor(a.jobs) as ex:
+        results = list(ex.map(lambda b: run(a.kick_sim, b), sorted(PLACEMENT)))
+    errors, bad = [], []
+    for bearing, s, rc, err in results:
+        if s is None:
+            print(f"{bearing:5d} deg: no summary (exit {rc}): {err}")
+            bad.append(bearing)
+            continue
+        b = s["ball"]
+        e = b["direction_error_deg"]
+        print(f"{bearing:5d} deg: ball {PLACEMENT[bearing]} {s['kick_leg']:>5} leg, status {s['status']}, "
+              f"error {e if e is None else round(e, 1)} deg, distance {b['distance_m']:.2f} m, "
+              f"launch {b['launch_speed_mps']:.2f} m/s")
+        if s["status"] != "ok" or e is None or e > a.max_each:
+            bad.append(bearing)
+        if e is not None:
+            errors.append(e)
+    median = statistics.median(errors) if errors else float("inf")
+    print(f"median direction error {median:.1f} deg over {len(errors)} bearings; failed: {bad}")
+    return 0 if not bad and median <= a.max_median else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
