@@ -13,6 +13,7 @@ packages=(
   libmujoco-dev libglfw3-dev nlohmann-json3-dev
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless
   libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev
   python3-matplotlib python3-numpy python3-yaml
   xvfb xauth ffmpeg iproute2
 )
