@@ -69,7 +69,8 @@ void BM_ClosedLoopTick(benchmark::State& bench) {
   bench.counters["kicks"] = static_cast<double>(kicks);
   bench.counters["falls"] = static_cast<double>(falls);
 }
-BENCHMARK(BM_ClosedLoopTick)->MinTime(3.0)->Unit(benchmark::kMicrosecond);
+// wall-clock rates: the realtime factor is about wall time (tools/bench.sh also prints CPU-time rates)
+BENCHMARK(BM_ClosedLoopTick)->MinTime(3.0)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 // MuJoCo alone: one mj_step of the scene (2 ms) with the robot standing on zero targets.
 void BM_MujocoStep(benchmark::State& bench) {

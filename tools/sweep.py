@@ -136,7 +136,7 @@ def one_run(a, store, mode, params, sim_args, progress=None):
 
 
 def fmt(v):
-    return format(v, ".6g")
+    return format(v, ".12g")
 
 
 # ---- kick ------------------------------------------------------------------------------------
