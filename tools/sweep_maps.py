@@ -87,7 +87,6 @@ def kick_map(recs, out):
             ax = axes[i][j]
             ax.invert_xaxis()  # y left: the left of the robot is on the left of the plot
             ax.tick_params(labelsize=7)
-            ax.plot([0.05, 0.05, -0.05, -0.05], [0.1, -0.06, -0.06, 0.1], color="w", lw=0.6)  # foot toes
             if j == 0:
                 ax.set_ylabel(["direction error", "ball distance", "outcome"][i] + "\nball x [m]", fontsize=8)
             if i == 2:
