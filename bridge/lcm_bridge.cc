@@ -214,7 +214,7 @@ void LcmBridge::Undecodable(const char* channel, const char* type, std::int64_t 
   reported_once_ = true;
   last_report_utime_us_ = now_utime_us;
   unreported_ = 0;
-  if (channel != nullptr) PublishStatus(Status::ERROR_UNDECODABLE);
+  PublishStatus(Status::ERROR_UNDECODABLE);
 }
 
 void LcmBridge::Publish(const std::string& channel, const MessageBuffer& buffer, int size) noexcept {

@@ -76,10 +76,12 @@ RemoteStatus RemoteEngine::WaitFor(bool (RemoteEngine::*done)() const) noexcept 
   const Clock::duration timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.timeout_s));
   const Clock::duration resend = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.resend_s));
   Clock::time_point next_send = start;
+  bool first = true;
   for (;;) {
     const Clock::time_point now = Clock::now();
     if (now >= next_send) {
-      if (now != start) ++resends_;
+      if (!first) ++resends_;
+      first = false;
       SendAll();
       next_send = now + resend;
     }

@@ -35,7 +35,7 @@ rm -f inproc.csv inproc.json lcm.csv lcm.json bridge.json kick.lcmlog bridge.err
 "$sim" --json inproc.json --log inproc.csv; rc_in=$?
 
 # 2. logger and bridge inside the namespace, then kick_sim --lcm
-ip netns exec "$ns" lcm-logger -f -l "$url" kick.lcmlog >logger.err 2>&1 &
+ip netns exec "$ns" lcm-logger -f --lcm-url="$url" kick.lcmlog >logger.err 2>&1 &
 lp=$!
 ip netns exec "$ns" "$bridge" --lcm "$url" --stats bridge.json --exit-after 60 2>bridge.err &
 bp=$!
