@@ -160,3 +160,25 @@ exec /usr/bin/python3 "$dir/check_run.py" "$json" "$log" "$rc" "$@"
   kick_sim_fault(fall_push_during_kick ARGS --push 1.05:-250,0:0.1
                  EXPECT --rc 1 --status fell --engine-reacted falling)
 endif()
+
+# a push in each phase of the kick (tools/push_phases.py bisects the force of a 20 ms push to the
+# left at mid-phase): every phase survives at least 20 N, 300 N topples the robot in every phase
+# (the push is felt), and no survived impulse exceeds twice kick_sim's capture-point bound.
+if(TARGET kick_sim)
+  add_test(NAME kick_sim_fault_push_per_phase
+    COMMAND /bin/sh -c [=[
+/usr/bin/python3 "$1/tools/push_phases.py" --kick-sim "$0" --directions left --tol 20 --max-force 300 --json "$2/push_phases.json" || { echo "CHECK FAILED: push_phases exit $?"; exit 1; }
+/usr/bin/python3 - "$2/push_phases.json" <<'PY' || echo "CHECK FAILED: results"
+import json, sys
+r = json.load(open(sys.argv[1]))["results"]
+assert [x["phase"] for x in r] == ["lean", "lift", "swing_back", "kick", "return", "put_down", "center"], r
+for x in r:
+    assert x["max_survived_n"] >= 20, x
+    assert x["toppled_n"] is not None, x
+    assert x["max_survived_impulse_ns"] <= 2 * x["capture_point_bound_ns"], x
+print("ok: status per phase " + ", ".join("%s %.0f N" % (x["phase"], x["max_survived_n"]) for x in r))
+PY
+]=] $<TARGET_FILE:kick_sim> ${PROJECT_SOURCE_DIR} ${_faults_out})
+  set_tests_properties(kick_sim_fault_push_per_phase PROPERTIES LABELS "faults;sim" TIMEOUT 900
+    PASS_REGULAR_EXPRESSION "ok: status per phase" FAIL_REGULAR_EXPRESSION "CHECK FAILED|Traceback")
+endif()
