@@ -41,9 +41,9 @@ ip netns exec "$ns" "$bridge" --lcm "$url" --stats bridge.json --exit-after 60 2
 bp=$!
 i=0
 while [ ! -e kick.lcmlog ] && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
-sleep 0.3
+sleep 1
 ip netns exec "$ns" "$sim" --lcm "$url" --lcm-timeout 5 --json lcm.json --log lcm.csv; rc_lcm=$?
-sleep 0.3
+sleep 1
 kill -TERM "$bp" 2>/dev/null; wait "$bp"; rc_bridge=$?; bp=""
 kill -INT "$lp" 2>/dev/null; wait "$lp" 2>/dev/null; lp=""
 cat bridge.err

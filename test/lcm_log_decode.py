@@ -50,8 +50,9 @@ def main():
     for c in commands:
         if c.phase != joint_command_t.PHASE_HOLD or c.tick not in answered:
             answered.setdefault(c.tick, c)
-    if not states or state_ticks != list(range(len(state_ticks))):
-        sys.exit("state ticks are not 0..N-1")
+    # the logger may subscribe a moment after the run began: a contiguous run of ticks
+    if not states or state_ticks != list(range(state_ticks[0], state_ticks[0] + len(state_ticks))):
+        sys.exit("state ticks are not contiguous")
     missing = [t for t in state_ticks if t not in answered]
     if missing:
         sys.exit("no command for ticks %s" % missing[:10])
@@ -60,18 +61,19 @@ def main():
     if len(sys.argv) > 2:
         with open(sys.argv[2]) as f:
             rows = list(csv.DictReader(f))
-        if len(rows) != len(state_ticks):
-            sys.exit("CSV has %d rows, the log %d ticks" % (len(rows), len(state_ticks)))
+        if state_ticks[-1] != len(rows) - 1 or state_ticks[0] > 5:
+            sys.exit("CSV has %d rows, the log ticks %d..%d" % (len(rows), state_ticks[0], state_ticks[-1]))
         names = list(rows[0].keys())[-26:]
         worst = 0.0
-        for row, tick in zip(rows, state_ticks):
+        for tick in state_ticks:
+            row = rows[tick]
             cmd = answered[tick]
             for j, name in enumerate(names):
                 v = float(row[name])
                 worst = max(worst, abs(v - cmd.angles_rad[j]) / max(1.0, abs(v)))
         if worst > 1e-8:
             sys.exit("commanded angles differ from the CSV by %g (relative)" % worst)
-        print("log commands match the CSV's joint targets over %d ticks (max rel. diff %.1e)" % (len(rows), worst))
+        print("log commands match the CSV's joint targets over %d ticks (max rel. diff %.1e)" % (len(state_ticks), worst))
 
 
 if __name__ == "__main__":
