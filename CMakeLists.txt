@@ -33,9 +33,11 @@ if(NAOKICK_BUILD_FUZZERS)
     message(FATAL_ERROR "naokick: NAOKICK_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}. "
                         "Configure a separate build dir with CXX=clang++ (Debian: clang, libclang-rt-14-dev).")
   endif()
-  # coverage for libFuzzer plus ASan/UBSan in every target, so a finding anywhere is caught
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+  # coverage for libFuzzer plus ASan/UBSan in every target, so a finding anywhere is caught.
+  # Edge counters only: the comparison tracing of -fsanitize=fuzzer-no-link (trace-cmp) took 60 %
+  # of a Tick in the engine's numeric loops and guides nothing useful on doubles.
+  add_compile_options(-fsanitize=address,undefined -fsanitize-coverage=inline-8bit-counters,pc-table
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

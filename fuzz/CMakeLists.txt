@@ -34,3 +34,7 @@ endfunction()
 
 naokick_fuzz_target(config SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/config_fuzzer.cc LIBS yaml-cpp)
 naokick_fuzz_target(tick SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tick_fuzzer.cc)
+# the bridge's LCM decode path (needs the LCM bridge, NAOKICK_BUILD_LCM)
+if(TARGET naokick_bridge_core)
+  naokick_fuzz_target(lcm SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fuzzer.cc LIBS naokick_bridge_core)
+endif()

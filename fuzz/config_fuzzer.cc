@@ -43,7 +43,7 @@ void Drive(const naokick::KickEngineConfig& config) {
   request.id = 1;
   naokick::JointCommand previous;
   const double dt = engine->config().dt_s;
-  for (std::uint64_t k = 0; k < 400; ++k) {
+  for (std::uint64_t k = 0; k < 250; ++k) {  // through the kick phase
     state.tick = k;
     state.time_s = static_cast<double>(k) * dt;
     state.joint_angles_rad = k == 0 ? engine->StandPose() : previous.angles_rad;

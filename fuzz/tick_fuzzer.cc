@@ -1,7 +1,7 @@
 // libFuzzer target: KickEngine::Tick with arbitrary state and request bytes (issue 7).
 //
 // The input is a sequence of frames; each frame sets a state and a request and ticks the engine
-// 1..64 times. The measured joints follow the last command (perfect tracking, noise or raw bytes),
+// 1..64 times (at most 320 ticks per input). The measured joints follow the last command (perfect tracking, noise or raw bytes),
 // so an input can drive a kick through all its phases while the IMU, FSRs, time, ball, target and
 // the request's enums take any value, NaN and Inf included. Every command must satisfy
 // fuzz::CheckCommand (finite, in limits, rate-limited); a crash, a sanitizer report or an escaped
@@ -36,8 +36,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   naokick::JointCommand previous;
   bool have_previous = false;
   std::uint64_t host_tick = 0;
+  // at most kMaxTicks per input: a whole kick (~220 ticks) plus an abort, and the instrumented
+  // engine still runs several inputs per second
+  constexpr std::uint64_t kMaxTicks = 320;
   int frames = 0;
-  while (!in.empty() && frames++ < 64) {
+  while (!in.empty() && frames++ < 64 && host_tick < kMaxTicks) {
     const std::uint8_t header = in.U8();
     const int repeat = 1 + (header & 63);
 
@@ -66,7 +69,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     request.support_left = (in.U8() & 1) != 0;
     request.id = in.U8();
 
-    for (int r = 0; r < repeat; ++r) {
+    for (int r = 0; r < repeat && host_tick < kMaxTicks; ++r) {
       const naokick::JointArray& base = joint_mode == 3 || !have_previous ? engine.StandPose() : previous.angles_rad;
       for (std::size_t j = 0; j < base.size(); ++j) {
         state.joint_angles_rad[j] = joint_mode == 2 ? noise[j] : base[j] + noise[j];
