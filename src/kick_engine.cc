@@ -566,6 +566,16 @@ struct KickEngine::Impl {
       return cmd;
     }
     const bool request_ok = ValidRequest(request);
+    if (!have_last) {
+      // the first command moves from where the joints are, within the rate limits.
+      for (int j = 0; j < kNumJoints; ++j) {
+        const JointLimits& lim = limits[static_cast<std::size_t>(j)];
+        last_command[static_cast<std::size_t>(j)] =
+            std::clamp(state.joint_angles_rad[static_cast<std::size_t>(j)], lim.lower_rad, lim.upper_rad);
+      }
+      last_command[Index(JointId::kRHipYawPitch)] = last_command[Index(JointId::kLHipYawPitch)];
+      have_last = true;
+    }
 
     // fall detection from the IMU: protective pose, low stiffness, until reset.
     const double tilt = std::max(std::abs(state.imu_rpy_rad.x()), std::abs(state.imu_rpy_rad.y()));
@@ -656,6 +666,19 @@ struct KickEngine::Impl {
     diag.zmp_ref_m = zmp.At(tick);
     diag.com_ref_m = com_target;
     diag.com_measured_m = com_measured;
+    // CoM stabiliser on top of the preview plan while holding a pose on both feet: the commanded
+    // CoM moves against the measured error (c_cmd = c_ref − k_p (c − c_ref) − k_d (ċ − ċ_ref)),
+    // so the position-controlled joints push the body back instead of holding a pose that rode
+    // along with the push. During the kick's planned motion and on one foot it made back-side
+    // kicks fall in kick_sim, so there the preview plan and the arms act alone.
+    const bool holding = machine.phase() == Phase::kStand || machine.phase() == Phase::kHold;
+    if (config.balance.preview_enabled && holding && !machine.FootInAir()) {
+      const Eigen::Vector2d error = com_measured.head<2>() - com_target;
+      const Eigen::Vector2d rate = com_velocity.head<2>() - preview.com_velocity();
+      const Eigen::Vector2d correction = config.balance.com_error_gain * error +
+                                         config.balance.com_rate_gain_s * rate;
+      if (correction.allFinite()) com_target -= correction.cwiseMax(-0.03).cwiseMin(0.03);
+    }
 
     UpdateFootTarget(plan_request);
     JointArray q = last_command;

@@ -48,6 +48,8 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "balance.com_feedback_gain", &c->balance.com_feedback_gain);
   AddDouble(&t, "balance.com_velocity_feedback_gain", &c->balance.com_velocity_feedback_gain);
   AddDouble(&t, "balance.fall_tilt_rad", &c->balance.fall_tilt_rad);
+  AddDouble(&t, "balance.com_error_gain", &c->balance.com_error_gain);
+  AddDouble(&t, "balance.com_rate_gain_s", &c->balance.com_rate_gain_s);
   AddBool(&t, "balance.com_height_from_model", &c->balance.com_height_from_model);
   AddDouble(&t, "preview.com_height_m", &c->preview.com_height_m);
   AddDouble(&t, "preview.q", &c->preview.q);
@@ -131,6 +133,8 @@ void BalanceConfig::Validate() const {
   Require(In(com_velocity_feedback_gain, 0.0, 1.0), "balance.com_velocity_feedback_gain",
           com_velocity_feedback_gain, "[0, 1]");
   Require(In(fall_tilt_rad, 0.1, 1.5), "balance.fall_tilt_rad", fall_tilt_rad, "[0.1, 1.5] rad");
+  Require(In(com_error_gain, 0.0, 5.0), "balance.com_error_gain", com_error_gain, "[0, 5]");
+  Require(In(com_rate_gain_s, 0.0, 1.0), "balance.com_rate_gain_s", com_rate_gain_s, "[0, 1] s");
 }
 
 void KickEngineConfig::Validate() const {

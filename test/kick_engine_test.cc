@@ -3,6 +3,7 @@
 // reaching the ball along the kick direction, re-planning, bad input, determinism.
 #include "naokick/kick_engine.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -58,9 +59,10 @@ class KickEngineTest : public ::testing::Test {
     return run;
   }
 
-  void ExpectSafe(const Run& run) const {
+  // `start`: the joints the robot was in at the first tick (default: the stand pose).
+  void ExpectSafe(const Run& run, const JointArray* start = nullptr) const {
     const RobotModel& m = engine_.model();
-    JointArray prev = engine_.StandPose();
+    JointArray prev = start != nullptr ? *start : engine_.StandPose();
     for (const JointCommand& c : run.commands) {
       for (int j = 0; j < kNumJoints; ++j) {
         const double v = c.angles_rad[static_cast<std::size_t>(j)];
@@ -223,6 +225,7 @@ TEST_F(KickEngineTest, RandomInputsKeepEveryCommandInLimits) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const RobotModel& m = engine_.model();
   Run run;
+  JointArray first{};
   KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
   for (int k = 0; k < 3000; ++k) {
     RobotState s;
@@ -243,9 +246,16 @@ TEST_F(KickEngineTest, RandomInputsKeepEveryCommandInLimits) {
       r.leg = static_cast<KickLeg>(k / 300 % 3);
       r.mode = static_cast<KickMode>(k / 300 % 3);
     }
+    if (k == 0) {
+      first = s.joint_angles_rad;
+      for (int j = 0; j < kNumJoints; ++j) {
+        first[static_cast<std::size_t>(j)] = std::clamp(first[static_cast<std::size_t>(j)], m.limits(j).lower_rad, m.limits(j).upper_rad);
+      }
+      first[Index(JointId::kRHipYawPitch)] = first[Index(JointId::kLHipYawPitch)];
+    }
     run.commands.push_back(engine_.Tick(s, r));
   }
-  ExpectSafe(run);
+  ExpectSafe(run, &first);
 }
 
 TEST_F(KickEngineTest, DeterministicBitForBit) {
@@ -291,5 +301,27 @@ TEST(KickEngineConfigTest, YamlOverridesDefaultsAndNamesBadKeys) {
   EXPECT_THROW(KickEngine(bad, kUrdf), std::invalid_argument);
   EXPECT_THROW(KickEngine(KickEngineConfig{}, "/nonexistent.urdf"), std::runtime_error);
 }
+TEST(KickEngineConfigTest, DefaultYamlMatchesTheCompiledDefaults) {
+  const KickEngineConfig file = LoadKickEngineConfig(std::string(NAOKICK_SOURCE_DIR) + "/config/default.yaml");
+  const KickEngineConfig code;
+  EXPECT_EQ(file.max_foot_yaw_rad, code.max_foot_yaw_rad);
+  EXPECT_EQ(file.stance.torso_height_m, code.stance.torso_height_m);
+  EXPECT_EQ(file.stance.lift_height_m, code.stance.lift_height_m);
+  EXPECT_EQ(file.balance.com_error_gain, code.balance.com_error_gain);
+  EXPECT_EQ(file.balance.fall_tilt_rad, code.balance.fall_tilt_rad);
+  EXPECT_EQ(file.preview.r, code.preview.r);
+  EXPECT_EQ(file.preview.horizon_s, code.preview.horizon_s);
+  EXPECT_EQ(file.phases.durations.lean_s, code.phases.durations.lean_s);
+  EXPECT_EQ(file.phases.durations.center_s, code.phases.durations.center_s);
+  EXPECT_EQ(file.phases.precise_points, code.phases.precise_points);
+  EXPECT_EQ(file.phases.strong_points, code.phases.strong_points);
+  EXPECT_EQ(file.phases.cross_kick_max_abs_y_m, code.phases.cross_kick_max_abs_y_m);
+  EXPECT_EQ(file.arms.kp_pitch_rad_per_m, code.arms.kp_pitch_rad_per_m);
+  EXPECT_EQ(file.bezier.support_margin_m, code.bezier.support_margin_m);
+  EXPECT_EQ(file.bezier.follow_through_m, code.bezier.follow_through_m);
+  EXPECT_EQ(file.bezier.swing_back_along_kick_line, code.bezier.swing_back_along_kick_line);
+  EXPECT_EQ(file.bezier.swing_back_radius_m, code.bezier.swing_back_radius_m);
+}
+
 }  // namespace
 }  // namespace naokick

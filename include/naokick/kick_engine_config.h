@@ -30,6 +30,13 @@ struct BalanceConfig {
   double com_feedback_gain = 0.0;
   /// Fraction of the measured CoM velocity error fed back each tick, [0, 1].
   double com_velocity_feedback_gain = 0.0;
+  /// CoM stabiliser gains (with preview_enabled, while standing or holding a pose on both feet):
+  /// the commanded CoM moves by −com_error_gain·(c − c_ref) − com_rate_gain_s·(ċ − ċ_ref),
+  /// clamped to ±3 cm; [0, 5] and [0, 1] s. Off by default: in kick_sim a gain of 2
+  /// (config/stabilizer.yaml) raises the inward push a robot leaning over one foot survives from
+  /// 50 N to 95 N, but with 30 ms actuator delay and sensor noise it topples the standing robot.
+  double com_error_gain = 0.0;
+  double com_rate_gain_s = 0.0;
   /// Torso tilt (from the IMU) above which the robot is falling, (0.1, 1.5] rad.
   double fall_tilt_rad = 0.7;
   /// The CoM height used by the preview controller comes from the model at the stance
