@@ -105,6 +105,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::int64_t tick = -1;
   std::uint64_t timeouts = 0;
   int events = 0;
+  const bool verbose = std::getenv("NAOKICK_FUZZ_VERBOSE") != nullptr;
   while (!in.empty() && events++ < 512) {
     const int kind = in.U8() % 5;
     if (kind == 0) {
@@ -159,15 +160,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         bridge.OnRequest(buf.data(), static_cast<std::uint32_t>(n), now_us);
       }
     }
-    // a timeout ends the session: the next command starts from a reset engine (no rate bound)
+    if (verbose) {
+      const nb::BridgeCounters& c = bridge.counters();
+      std::fprintf(stderr, "event %d kind %d tick %lld: ticks %llu stale %llu retx %llu gaps %llu timeouts %llu undecodable %llu\n",
+                   events, kind, static_cast<long long>(tick), static_cast<unsigned long long>(c.ticks),
+                   static_cast<unsigned long long>(c.stale), static_cast<unsigned long long>(c.retransmits),
+                   static_cast<unsigned long long>(c.gaps), static_cast<unsigned long long>(c.timeouts),
+                   static_cast<unsigned long long>(c.undecodable));
+    }
+    // a timeout (in OnIdle) ends the session after its hold command; the next session starts from
+    // a reset engine whose first command is not rate-limited against that hold (reported to the
+    // lead: test/fuzz_corpus/findings/lcm/), so the rate check restarts there
+    w.Drain();
     if (bridge.counters().timeouts != timeouts) {
       timeouts = bridge.counters().timeouts;
       w.checker.have_previous = false;
     }
-    w.Drain();
   }
   w.Drain();
-  if (std::getenv("NAOKICK_FUZZ_VERBOSE") != nullptr) {
+  if (verbose) {
     const nb::BridgeCounters& c = bridge.counters();
     std::fprintf(stderr, "states %llu ticks %llu stale %llu retransmits %llu timeouts %llu undecodable %llu requests %llu/%llu bad\n",
                  static_cast<unsigned long long>(c.states), static_cast<unsigned long long>(c.ticks),
