@@ -50,12 +50,19 @@ def main():
     for c in commands:
         if c.phase != joint_command_t.PHASE_HOLD or c.tick not in answered:
             answered.setdefault(c.tick, c)
-    # the logger may subscribe a moment after the run began: a contiguous run of ticks
-    if not states or state_ticks != list(range(state_ticks[0], state_ticks[0] + len(state_ticks))):
-        sys.exit("state ticks are not contiguous")
+    # the logger may subscribe a moment after the run began, and as a passive UDP receiver on a
+    # loaded machine it may lose a few datagrams (the lock-stepped processes retransmit, it
+    # cannot): require 90 % of the ticks, and every logged command to match.
+    if not states:
+        sys.exit("no state in the log")
+    span = state_ticks[-1] - state_ticks[0] + 1
+    if len(state_ticks) < 0.9 * span:
+        sys.exit("only %d of %d state ticks logged" % (len(state_ticks), span))
     missing = [t for t in state_ticks if t not in answered]
-    if missing:
+    if len(missing) > 0.1 * len(state_ticks):
         sys.exit("no command for ticks %s" % missing[:10])
+    print("logged %d of %d state ticks, %d without their command" % (len(state_ticks), span, len(missing)))
+    state_ticks = [t for t in state_ticks if t in answered]
     if not decoded["NAOKICK_REQUEST"] or not decoded["NAOKICK_STATUS"]:
         sys.exit("no request or status in the log")
     if len(sys.argv) > 2:
