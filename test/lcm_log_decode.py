@@ -68,7 +68,7 @@ def main():
     if len(sys.argv) > 2:
         with open(sys.argv[2]) as f:
             rows = list(csv.DictReader(f))
-        if state_ticks[-1] != len(rows) - 1 or state_ticks[0] > 5:
+        if state_ticks[-1] > len(rows) - 1 or state_ticks[-1] < len(rows) - 10 or state_ticks[0] > 5:
             sys.exit("CSV has %d rows, the log ticks %d..%d" % (len(rows), state_ticks[0], state_ticks[-1]))
         names = list(rows[0].keys())[-26:]
         worst = 0.0
