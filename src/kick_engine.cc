@@ -369,6 +369,14 @@ struct KickEngine::Impl {
   // reachable.
   bool Reachable(const KickRequest& request) noexcept {
     const Side support = Other(kick_side);
+    // a ball touching a standing foot cannot be kicked (and is not where a ball can lie).
+    for (Side s : {Side::kLeft, Side::kRight}) {
+      const bool left = s == Side::kLeft;
+      const SupportPolygon foot = SupportPolygon::FromFeet(
+          model.foot_outline(Side::kLeft), ground_sole[0], left, model.foot_outline(Side::kRight),
+          ground_sole[1], !left);
+      if (foot.SignedDistance(request.ball_m) > -config.bezier.ball_radius_m) return false;
+    }
     std::array<double, 4> faces{};
     RankStrikeFaces((request.target_m - request.ball_m).normalized(), &faces);
     for (const double face : faces) {

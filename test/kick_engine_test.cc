@@ -155,6 +155,11 @@ TEST_F(KickEngineTest, BallOutOfReachIsRefused) {
   EXPECT_EQ(run.commands.back().status, KickStatus::kUnreachable);
   for (const auto& c : run.commands) EXPECT_EQ(c.phase, Phase::kStand);
   ExpectSafe(run);
+  // a ball on (or touching) a foot: toe at x = 0.1025, so a ball at x = 0.14 overlaps it.
+  engine_.Reset();
+  EXPECT_EQ(RunKick(Kick(0.14, -0.05, 2.0, 0.0), 20).commands.back().status, KickStatus::kUnreachable);
+  engine_.Reset();
+  EXPECT_EQ(RunKick(Kick(0.0, 0.0, 2.0, 0.0), 20).commands.back().status, KickStatus::kUnreachable);
 }
 
 TEST_F(KickEngineTest, LiftHoldsTheFootUpUntilAStandRequest) {
