@@ -1,0 +1,35 @@
+# naokick engine configuration: every key and its default (KickEngineConfig,
+# include/naokick/kick_engine_config.h). A file passed to kick_sim --config or
+# LoadKickEngineConfig() only needs the keys it changes; unknown keys are refused.
+dt_s: 0.01
+max_foot_yaw_rad: 0.8
+stance: {torso_height_m: 0.305, foot_y_m: 0.05, torso_pitch_rad: 0.0, lift_height_m: 0.035}
+balance:
+  preview_enabled: true
+  arms_enabled: true
+  com_feedback_gain: 0.0
+  com_velocity_feedback_gain: 0.0
+  com_error_gain: 0.0
+  com_rate_gain_s: 0.0
+  fall_tilt_rad: 0.7
+  com_height_from_model: true
+preview: {q: 1.0, r: 1.0e-6, horizon_s: 1.6, integral: false}
+phases:
+  durations: {lean_s: 0.5, lift_s: 0.25, swing_back_s: 0.25, return_s: 0.25, put_down_s: 0.25, center_s: 0.5}
+  precise_points: 20
+  strong_points: 14
+  precise_control_points: 4
+  strong_control_points: 3
+  strong_distance_m: 2.5
+  central_band_m: 0.03
+  cross_kick_bearing_rad: 1.0471975511965976
+  cross_kick_max_abs_y_m: 0.1
+arms: {kp_pitch_rad_per_m: 25.0, kp_roll_rad_per_m: 25.0, max_offset_rad: 0.6}
+bezier:
+  swing_back_radius_m: 0.07
+  support_margin_m: 0.01
+  strike_height_m: 0.05
+  follow_through_m: 0.03
+  four_point_ratio: 0.35
+  strike_face_height_m: 0.02
+  swing_back_along_kick_line: true
