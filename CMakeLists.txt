@@ -24,7 +24,11 @@ include(NaokickDependencies)
 include(NaokickWarnings)
 
 if(NAOKICK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -fno-sanitize=vptr: UBSan's dynamic-type check rejects every callback of Debian's LCM 1.3.1
+  # (lcm-cpp-impl.hpp:108, LCMMHUntypedSubscription::cb_func, "possibly invalid vptr"), a header we
+  # cannot change; all other UBSan checks stay on and fatal.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
