@@ -563,7 +563,6 @@ struct KickEngine::Impl {
     JointCommand cmd;
     cmd.tick = state.tick;
     cmd.stiffness.fill(1.0);
-    ++tick;
     if (!ValidState(state)) {
       // hold the last command; the machine does not advance.
       JointArray hold = have_last ? last_command : stand_pose;
@@ -573,6 +572,7 @@ struct KickEngine::Impl {
       cmd.diag = diag;
       return cmd;
     }
+    ++tick;  // the plan's clock runs with the state machine: held (invalid) ticks do not count
     const bool request_ok = ValidRequest(request);
     if (!have_last) {
       // the first command moves from where the joints are, within the rate limits.

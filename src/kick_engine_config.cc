@@ -1,6 +1,7 @@
 #include "naokick/kick_engine_config.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -86,17 +87,29 @@ FieldTable Fields(KickEngineConfig* c) {
   return t;
 }
 
+// the configuration nests three levels deep (phases.durations.lean_s); anything deeper, such as
+// a self-referencing alias, is refused before it can recurse without end.
+constexpr int kMaxDepth = 4;
+
 void Apply(const YAML::Node& node, const std::string& prefix, const FieldTable& fields,
-           const std::string& source) {
+           const std::string& source, int depth = 0) {
+  if (depth > kMaxDepth) {
+    throw std::runtime_error("config '" + source + "': '" + prefix +
+                             "' nests deeper than the configuration does (see config/default.yaml)");
+  }
   if (!node.IsMap()) {
     throw std::runtime_error("config '" + source + "': '" + (prefix.empty() ? "<top>" : prefix) +
                              "' must be a mapping of keys to values");
   }
   for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) {
+      throw std::runtime_error("config '" + source + "': a key under '" +
+                               (prefix.empty() ? "<top>" : prefix) + "' is not a plain name");
+    }
     const std::string key = prefix.empty() ? kv.first.as<std::string>()
                                            : prefix + "." + kv.first.as<std::string>();
     if (kv.second.IsMap()) {
-      Apply(kv.second, key, fields, source);
+      Apply(kv.second, key, fields, source, depth + 1);
       continue;
     }
     const auto it = fields.find(key);
@@ -155,6 +168,9 @@ void KickEngineConfig::Validate() const {
 KickEngineConfig ParseKickEngineConfig(const std::string& yaml_text, const std::string& source) {
   KickEngineConfig config;
   const FieldTable fields = Fields(&config);
+  if (yaml_text.find('\0') != std::string::npos) {
+    throw std::runtime_error("config '" + source + "': contains a NUL byte; accepted: YAML text");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -162,7 +178,11 @@ KickEngineConfig ParseKickEngineConfig(const std::string& yaml_text, const std::
     throw std::runtime_error("config '" + source + "': not valid YAML (" + e.msg + ", line " +
                              std::to_string(e.mark.line + 1) + ")");
   }
-  if (!root.IsNull()) Apply(root, "", fields, source);
+  try {
+    if (!root.IsNull()) Apply(root, "", fields, source);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("config '" + source + "': " + e.msg);
+  }
   try {
     config.Validate();
   } catch (const std::invalid_argument& e) {
@@ -172,7 +192,11 @@ KickEngineConfig ParseKickEngineConfig(const std::string& yaml_text, const std::
 }
 
 KickEngineConfig LoadKickEngineConfig(const std::string& yaml_path) {
-  std::ifstream in(yaml_path);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(yaml_path, ec)) {
+    throw std::runtime_error("config '" + yaml_path + "': not a readable file; accepted: a YAML file");
+  }
+  std::ifstream in(yaml_path, std::ios::binary);
   if (!in) throw std::runtime_error("config '" + yaml_path + "': cannot open the file");
   std::stringstream buffer;
   buffer << in.rdbuf();

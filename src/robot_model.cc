@@ -93,12 +93,17 @@ void RobotModel::Load(const std::string& urdf_xml, const std::string& source) {
         Fail(source, "joint '" + j.name + "' must be revolute or fixed");
       }
     }
+    // every link that moves (a revolute joint) or is the root carries mass; urdfdom silently
+    // drops a malformed <inertial>, which would otherwise load as a massless link.
+    if (!link->inertial && (out.joint >= 0 || out.parent < 0)) {
+      Fail(source, "link '" + link->name + "' has no valid <inertial> (mass, origin)");
+    }
     if (link->inertial) {
       out.mass_kg = link->inertial->mass;
       const urdf::Pose& c = link->inertial->origin;
       out.com_m = Eigen::Vector3d(c.position.x, c.position.y, c.position.z);
-      if (!(out.mass_kg >= 0.0) || !std::isfinite(out.mass_kg)) {
-        Fail(source, "link '" + link->name + "' has a negative or non-finite mass");
+      if (!(out.mass_kg > 0.0) || !std::isfinite(out.mass_kg) || !out.com_m.allFinite()) {
+        Fail(source, "link '" + link->name + "' needs a positive, finite mass and a finite CoM");
       }
     }
     for (const auto& collision : link->collision_array) {

@@ -293,7 +293,7 @@ TEST(ConfigBadInputTest, FilesThatAreNotConfigurations) {
 // with a NUL byte is read as empty and also gives the defaults. Both should be refused naming the
 // path. (kick_sim --config checks for a regular file itself.) Enable once kick_engine_config.cc
 // is fixed.
-TEST(ConfigBadInputTest, DISABLED_DirectoriesAndNulFilesAreRefused) {
+TEST(ConfigBadInputTest, DirectoriesAndNulFilesAreRefused) {
   const std::filesystem::path dir = std::filesystem::path(NAOKICK_BINARY_DIR) / "config_bad_input";
   std::filesystem::create_directories(dir);
   EXPECT_THROW((void)LoadKickEngineConfig(dir.string()), std::runtime_error);

@@ -149,8 +149,13 @@ TEST(RobotModelLoad, MissingFileNamesTheFile) {
 TEST(RobotModelLoad, BadXmlAndMissingJointsAreRefused) {
   EXPECT_THROW(RobotModel::FromString("", "empty"), std::runtime_error);
   EXPECT_THROW(RobotModel::FromString("<robot name='x'><link", "truncated"), std::runtime_error);
+  EXPECT_THROW(RobotModel::FromString("<robot name='x'><link name='torso'/></robot>", "massless"),
+               std::runtime_error);
   try {
-    RobotModel::FromString("<robot name='x'><link name='torso'/></robot>", "tiny.urdf");
+    RobotModel::FromString(
+        "<robot name='x'><link name='torso'><inertial><mass value='1'/><inertia ixx='1' ixy='0' "
+        "ixz='0' iyy='1' iyz='0' izz='1'/></inertial></link></robot>",
+        "tiny.urdf");
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("tiny.urdf"), std::string::npos);

@@ -131,7 +131,7 @@ TEST_F(TickBadInputTest, EveryNonFiniteStateFieldHoldsTheLastCommandInEveryPhase
 // checks the state, so held (invalid-input) ticks move the ZMP plan's clock while the state
 // machine stands still — after 60 held ticks in the lift phase the ZMP reference has left the
 // support foot although the kicking foot is still up (60 held ticks = 0.6 s). Enable once src/kick_engine.cc is fixed.
-TEST_F(TickBadInputTest, DISABLED_HeldTicksDoNotAdvanceThePlanClock) {
+TEST_F(TickBadInputTest, HeldTicksDoNotAdvanceThePlanClock) {
   const KickRequest r = DefaultKick();
   RunUntil(Phase::kLift);
   for (int k = 0; k < 60; ++k) (void)Tick(WithField(Following(), 1, kNan), r);

@@ -143,7 +143,7 @@ TEST_F(UrdfBadInputTest, BrokenElementsAreNamed) {
 // and RobotModel loads the link as massless instead of refusing the file (the torso case: a
 // 4.31 kg NAO without its 1.05 kg torso, CoM 2 cm off). Enable once robot_model.cc refuses a NAO
 // link without <inertial>.
-TEST_F(UrdfBadInputTest, DISABLED_AMalformedInertialIsRefused) {
+TEST_F(UrdfBadInputTest, AMalformedInertialIsRefused) {
   for (const char* link : {"<link name=\"torso\"", "<link name=\"LThigh\""}) {
     for (const char* mass : {"nan", "inf", "heavy"}) {
       EXPECT_FALSE(Refusal(Replace(urdf_, "<mass value=\"", std::string("<mass value=\"") + mass + "\" old=\"", link)).empty())
