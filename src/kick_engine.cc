@@ -207,13 +207,18 @@ struct KickEngine::Impl {
     com_height = preview.config().com_height_m;
   }
 
-  void ResetState() noexcept {
+  // `keep_last_command`: the next command stays within the rate limits of the last one sent (a
+  // host that resets the engine mid-run, e.g. the LCM bridge after a timeout, must not see a
+  // jump); otherwise, as at construction, the first command starts from the measured joints.
+  void ResetState(bool keep_last_command = false) noexcept {
     tick = 0;
     torso = stand_torso;
     torso_yaw = 0.0;
     foot_yaw = 0.0;
-    last_command = stand_pose;
-    have_last = false;
+    if (!keep_last_command || !have_last) {
+      last_command = stand_pose;
+      have_last = false;
+    }
     have_com_prev = false;
     falling = false;
     request_done = false;
@@ -741,7 +746,7 @@ JointCommand KickEngine::Tick(const RobotState& state, const KickRequest& reques
   return impl_->Tick(state, request);
 }
 
-void KickEngine::Reset() noexcept { impl_->ResetState(); }
+void KickEngine::Reset(bool keep_last_command) noexcept { impl_->ResetState(keep_last_command); }
 const JointArray& KickEngine::StandPose() const noexcept { return impl_->stand_pose; }
 const Eigen::Isometry3d& KickEngine::StandTorsoPose() const noexcept { return impl_->stand_torso; }
 double KickEngine::com_height_m() const noexcept { return impl_->com_height; }

@@ -328,5 +328,24 @@ TEST(KickEngineConfigTest, DefaultYamlMatchesTheCompiledDefaults) {
   EXPECT_EQ(file.bezier.swing_back_radius_m, code.bezier.swing_back_radius_m);
 }
 
+TEST_F(KickEngineTest, ResetMidKickNeverJumps) {
+  // a host resets the engine in the middle of a kick (the LCM bridge after a timeout), and the
+  // measured joints are far from the last command: the commands after the reset still stay within
+  // the rate limits of the last one sent.
+  const Run run = RunKick(Kick(0.17, -0.05, 2.0, 0.0), 110);  // into the kick phase
+  ASSERT_NE(run.commands.back().phase, Phase::kStand);
+  const JointArray last = run.commands.back().angles_rad;
+  engine_.Reset();
+  Run after;
+  JointArray measured = engine_.StandPose();
+  measured[Index(JointId::kHeadYaw)] = 2.0;
+  for (int k = 0; k < 200; ++k) {
+    after.commands.push_back(engine_.Tick(StateFrom(measured, 1000 + k), KickRequest{}));
+    measured = after.commands.back().angles_rad;
+  }
+  ExpectSafe(after, &last);
+  EXPECT_EQ(after.commands.back().phase, Phase::kStand);
+}
+
 }  // namespace
 }  // namespace naokick

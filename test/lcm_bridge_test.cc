@@ -473,9 +473,18 @@ TEST_F(LcmBridgeTest, StateTimeoutHoldsOnceAndTheNextStateStartsANewSession) {
   Drain();
   EXPECT_EQ(out_.commands.size(), n + 1);  // one hold per outage
   EXPECT_EQ(bridge_.counters().timeouts, 1U);
-  // a new host starts again at tick 0: accepted, engine reset → the same as a fresh engine
+  // a new host starts again at tick 0: accepted, the engine reset; its first command moves from
+  // the last hold within the rate limits (KickEngine::Reset keeps the last command: no jump)
+  const naokick_lcm::joint_command_t hold = out_.commands.back();
   SendState(Standing(0), 5000000);
-  ExpectSame(out_.commands.back(), reference_.Tick(Standing(0), request_));
+  JointCommand g;
+  ASSERT_TRUE(FromLcm(out_.commands.back(), &g));
+  EXPECT_EQ(g.tick, 0U);
+  EXPECT_NE(g.phase, Phase::kHold);
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double step = reference_.model().limits(j).velocity_rad_s * reference_.config().dt_s;
+    EXPECT_LE(std::abs(g.angles_rad[static_cast<std::size_t>(j)] - hold.angles_rad[j]), step + 1e-12) << j;
+  }
 }
 
 TEST_F(LcmBridgeTest, BadRequestIsRefusedAndNanRequestIsPassedOn) {

@@ -266,7 +266,7 @@ TEST_F(TickBadInputTest, ResetAfterBadInputEqualsAFreshEngine) {
     if (k == 250) s.imu_rpy_rad.x() = 1.0;  // ends falling
     (void)Tick(s, left);
   }
-  engine_.Reset();
+  engine_.Reset(/*keep_last_command=*/false);
   KickEngine fresh(config_, kUrdf);
   const KickRequest r = DefaultKick();
   JointArray qa = engine_.StandPose(), qb = fresh.StandPose();
