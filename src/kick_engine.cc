@@ -209,15 +209,18 @@ struct KickEngine::Impl {
 
   // `keep_last_command`: the next command stays within the rate limits of the last one sent (a
   // host that resets the engine mid-run, e.g. the LCM bridge after a timeout, must not see a
-  // jump); otherwise, as at construction, the first command starts from the measured joints.
+  // jump); otherwise, as at construction, from the stand pose.
   void ResetState(bool keep_last_command = false) noexcept {
     tick = 0;
     torso = stand_torso;
     torso_yaw = 0.0;
     foot_yaw = 0.0;
     if (!keep_last_command || !have_last) {
+      // commands start from the stand pose the host is asked to start the robot in (StandPose());
+      // a host's holds before the first tick are that pose too, so the first tick is rate-limited
+      // against it.
       last_command = stand_pose;
-      have_last = false;
+      have_last = true;
     }
     have_com_prev = false;
     falling = false;
@@ -579,16 +582,6 @@ struct KickEngine::Impl {
     }
     ++tick;  // the plan's clock runs with the state machine: held (invalid) ticks do not count
     const bool request_ok = ValidRequest(request);
-    if (!have_last) {
-      // the first command moves from where the joints are, within the rate limits.
-      for (int j = 0; j < kNumJoints; ++j) {
-        const JointLimits& lim = limits[static_cast<std::size_t>(j)];
-        last_command[static_cast<std::size_t>(j)] =
-            std::clamp(state.joint_angles_rad[static_cast<std::size_t>(j)], lim.lower_rad, lim.upper_rad);
-      }
-      last_command[Index(JointId::kRHipYawPitch)] = last_command[Index(JointId::kLHipYawPitch)];
-      have_last = true;
-    }
 
     // fall detection from the IMU: protective pose, low stiffness, until reset.
     const double tilt = std::max(std::abs(state.imu_rpy_rad.x()), std::abs(state.imu_rpy_rad.y()));

@@ -230,7 +230,6 @@ TEST_F(KickEngineTest, RandomInputsKeepEveryCommandInLimits) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const RobotModel& m = engine_.model();
   Run run;
-  JointArray first{};
   KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
   for (int k = 0; k < 3000; ++k) {
     RobotState s;
@@ -251,16 +250,9 @@ TEST_F(KickEngineTest, RandomInputsKeepEveryCommandInLimits) {
       r.leg = static_cast<KickLeg>(k / 300 % 3);
       r.mode = static_cast<KickMode>(k / 300 % 3);
     }
-    if (k == 0) {
-      first = s.joint_angles_rad;
-      for (int j = 0; j < kNumJoints; ++j) {
-        first[static_cast<std::size_t>(j)] = std::clamp(first[static_cast<std::size_t>(j)], m.limits(j).lower_rad, m.limits(j).upper_rad);
-      }
-      first[Index(JointId::kRHipYawPitch)] = first[Index(JointId::kLHipYawPitch)];
-    }
     run.commands.push_back(engine_.Tick(s, r));
   }
-  ExpectSafe(run, &first);
+  ExpectSafe(run);
 }
 
 TEST_F(KickEngineTest, DeterministicBitForBit) {

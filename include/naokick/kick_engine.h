@@ -42,7 +42,7 @@ class KickEngine {
   /// Back to the stand phase and plan (not real-time: call between kicks or after a lost
   /// connection). With `keep_last_command` (default) the next commands move from the last
   /// command sent, within the rate limits, so a reset never makes a joint jump; without it the
-  /// engine is as freshly constructed (its first command starts from the measured joints).
+  /// engine is as freshly constructed (its first command is rate-limited against StandPose()).
   void Reset(bool keep_last_command = true) noexcept;
 
   /// The joint angles of the stand pose (what a host should start the robot in).
