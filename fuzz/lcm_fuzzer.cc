@@ -92,7 +92,7 @@ int Encode(const Message& msg, ByteReader* in, nb::MessageBuffer* buf) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   World& w = TheWorld();
-  w.engine.Reset();
+  w.engine.Reset(/*keep_last_command=*/false);  // each input: a fresh engine
   w.Drain();
   w.checker.have_previous = false;
   nb::LcmBridgeConfig config;

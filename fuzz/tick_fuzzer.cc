@@ -29,7 +29,7 @@ naokick::KickEngine& Engine() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   naokick::KickEngine& engine = Engine();
-  engine.Reset();
+  engine.Reset(/*keep_last_command=*/false);  // each input: a fresh engine
   const double dt = engine.config().dt_s;
   ByteReader in(data, size);
 
