@@ -316,6 +316,7 @@ struct KickEngine::Impl {
   bool PlanKick(const KickRequest& request, bool with_curve) noexcept {
     const Side support = Other(kick_side);
     const Eigen::Vector2d d = (request.target_m - request.ball_m).normalized();
+    if (!d.allFinite() || !request.ball_m.allFinite()) return false;  // keep the last plan
     foot_yaw = FootYawFor(d);
     Eigen::Isometry3d to_f = Eigen::Isometry3d::Identity();
     to_f.linear() = Eigen::AngleAxisd(-foot_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -636,8 +637,10 @@ struct KickEngine::Impl {
       final_status = KickStatus::kAborted;
       status = KickStatus::kAborted;
     }
-    const KickRequest& plan_request = request_ok ? request : last_good_request;
-    if (request_ok) last_good_request = request;
+    const bool plan_ok = request_ok && request.ball_m.allFinite() && request.target_m.allFinite() &&
+                         (request.target_m - request.ball_m).norm() > 0.05;
+    const KickRequest& plan_request = plan_ok ? request : last_good_request;
+    if (plan_ok) last_good_request = request;  // the last request whose ball and target are usable
 
     // measured CoM (and velocity), in the ground frame.
     const bool double_support = !machine.FootInAir();
