@@ -49,6 +49,10 @@ set(NAOKICK_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 
 add_subdirectory(src)
 
+# command-line helpers shared by kick_sim and naokick_bridge (header only, not installed)
+add_library(naokick_cli INTERFACE)
+target_include_directories(naokick_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+
 if(NAOKICK_BUILD_LCM)
   add_subdirectory(bridge)
 endif()

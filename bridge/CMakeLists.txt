@@ -66,7 +66,7 @@ target_link_libraries(naokick_bridge_core PUBLIC naokick naokick_lcm_types)
 naokick_warnings(naokick_bridge_core)
 
 add_executable(naokick_bridge ${CMAKE_CURRENT_SOURCE_DIR}/naokick_bridge_main.cc)
-target_link_libraries(naokick_bridge PRIVATE naokick_bridge_core CLI11::CLI11)
+target_link_libraries(naokick_bridge PRIVATE naokick_bridge_core naokick_cli CLI11::CLI11)
 target_compile_definitions(naokick_bridge PRIVATE NAOKICK_MODEL_DIR="${NAOKICK_MODEL_DIR}")
 naokick_warnings(naokick_bridge)
 install(TARGETS naokick_bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -20,6 +20,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+
+#include "cli_util.h"
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcm_bridge.h"
@@ -31,42 +33,10 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void OnSignal(int) { g_stop = 1; }
 
-std::string OneLine(std::string text) {
-  for (char& c : text) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
-}
 
-struct UsageError : std::runtime_error {
-  UsageError(const std::string& flag, const std::string& problem, const std::string& accepted)
-      : std::runtime_error(flag + ": " + problem + "; accepted: " + accepted) {}
-};
-
-// urdfdom prints its parse errors on stderr itself; the error reaches the user through the exception.
-class SilencedStderr {
- public:
-  SilencedStderr() {
-    std::fflush(stderr);
-    saved_ = ::dup(STDERR_FILENO);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
-    if (null >= 0) ::close(null);
-  }
-  ~SilencedStderr() {
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, STDERR_FILENO);
-      ::close(saved_);
-    }
-  }
-  SilencedStderr(const SilencedStderr&) = delete;
-  SilencedStderr& operator=(const SilencedStderr&) = delete;
-
- private:
-  int saved_ = -1;
-};
+using naokick::cli::OneLine;
+using naokick::cli::SilencedStderr;
+using naokick::cli::UsageError;
 
 int Run(int argc, char** argv) {
   CLI::App app{"naokick_bridge: the naokick KickEngine behind LCM (NAOKICK_STATE/REQUEST in, NAOKICK_COMMAND/STATUS out)",

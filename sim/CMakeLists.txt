@@ -26,7 +26,7 @@ naokick_warnings(naokick_plant)
 
 # kick_sim: the closed loop (engine + MuJoCo plant) with the DESIGN §4 command-line contract.
 add_executable(kick_sim ${CMAKE_CURRENT_SOURCE_DIR}/kick_sim_main.cc)
-target_link_libraries(kick_sim PRIVATE naokick_plant CLI11::CLI11)
+target_link_libraries(kick_sim PRIVATE naokick_plant naokick_cli CLI11::CLI11)
 # kick_sim --lcm: the same loop with the engine in naokick_bridge (bridge/remote_engine.h)
 if(TARGET naokick_bridge_core)
   target_link_libraries(kick_sim PRIVATE naokick_bridge_core)

@@ -25,6 +25,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+
+#include "cli_util.h"
 #include <mujoco/mujoco.h>
 
 #include "naokick/kick_engine.h"
@@ -46,44 +48,9 @@ constexpr double kMaxForceN = 500.0;
 constexpr double kMaxDurationS = 600.0;
 
 /// Bad input: reported as "kick_sim: <flag>: <problem>; accepted: <accepted>" with exit 2.
-class UsageError : public std::runtime_error {
- public:
-  UsageError(const std::string& flag, const std::string& problem, const std::string& accepted)
-      : std::runtime_error(flag + ": " + problem + "; accepted: " + accepted) {}
-};
-
-std::string OneLine(std::string text) {
-  for (char& c : text) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
-}
-
-// urdfdom (console_bridge) prints its parse errors on stderr by itself; the contract allows one
-// line there, and the error reaches the user through the exception. Restores fd 2 when destroyed.
-class SilencedStderr {
- public:
-  SilencedStderr() {
-    std::fflush(stderr);
-    saved_ = ::dup(STDERR_FILENO);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
-    if (null >= 0) ::close(null);
-  }
-  ~SilencedStderr() {
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, STDERR_FILENO);
-      ::close(saved_);
-    }
-  }
-  SilencedStderr(const SilencedStderr&) = delete;
-  SilencedStderr& operator=(const SilencedStderr&) = delete;
-
- private:
-  int saved_ = -1;
-};
+using naokick::cli::OneLine;
+using naokick::cli::SilencedStderr;
+using naokick::cli::UsageError;
 
 // MuJoCo's default warning handler prints to stdout (which may carry the JSON) and appends to
 // MUJOCO_LOG.TXT in the working directory; the plant reads d->warning itself and reports the
