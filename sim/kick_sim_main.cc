@@ -463,6 +463,8 @@ int Run(const Options& o) {
   std::optional<NaoPlant> plant;
   try {
     plant.emplace(pc, engine->StandPose(), engine->StandTorsoPose(), vmax);
+  } catch (const SceneError& e) {
+    throw UsageError("--model", OneLine(e.what()), e.accepted());
   } catch (const std::exception& e) {
     throw UsageError("--model", OneLine(e.what()), "a MuJoCo scene like models/kick_scene.xml");
   }

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
+
+#include <mujoco/mjxmacro.h>
 
 namespace naokick::sim {
 namespace {
@@ -35,6 +38,94 @@ int RequireId(const mjModel* m, mjtObj type, const char* name, const char* what)
   const int id = mj_name2id(m, type, name);
   if (id < 0) throw std::runtime_error(std::string("scene has no ") + what + " '" + name + "'");
   return id;
+}
+
+// ---- numeric checks of the loaded scene (issue 7) ----
+// A NaN in the MJCF (kp="nan", mass="inf", ...) loads without complaint and only shows up as a
+// blow-up in the first mj_step; these checks refuse such a scene at construction instead.
+
+std::string Quoted(const std::string& s) { return "'" + s + "'"; }
+
+// the name of an element, or "#id" if it has none
+std::string NameOf(const mjModel* m, mjtObj type, int id) {
+  const char* name = mj_id2name(m, type, id);
+  return name != nullptr && name[0] != '\0' ? std::string(name) : "#" + std::to_string(id);
+}
+
+// the object a model array belongs to, by its name prefix (mjxmacro.h naming)
+mjtObj ObjectOfField(const char* field) {
+  struct Prefix {
+    const char* prefix;
+    mjtObj type;
+  };
+  static constexpr Prefix kPrefixes[] = {
+      {"body_", mjOBJ_BODY},       {"jnt_", mjOBJ_JOINT},         {"geom_", mjOBJ_GEOM},
+      {"site_", mjOBJ_SITE},       {"cam_", mjOBJ_CAMERA},        {"light_", mjOBJ_LIGHT},
+      {"mesh_", mjOBJ_MESH},       {"skin_", mjOBJ_SKIN},         {"hfield_", mjOBJ_HFIELD},
+      {"tex_", mjOBJ_TEXTURE},     {"mat_", mjOBJ_MATERIAL},      {"pair_", mjOBJ_PAIR},
+      {"eq_", mjOBJ_EQUALITY},     {"tendon_", mjOBJ_TENDON},     {"actuator_", mjOBJ_ACTUATOR},
+      {"sensor_", mjOBJ_SENSOR},   {"numeric_", mjOBJ_NUMERIC},   {"tuple_", mjOBJ_TUPLE},
+      {"key_", mjOBJ_KEY}};
+  for (const Prefix& p : kPrefixes) {
+    if (std::strncmp(field, p.prefix, std::strlen(p.prefix)) == 0) return p.type;
+  }
+  return mjOBJ_UNKNOWN;
+}
+
+// "actuator_gainprm of actuator 'RKneePitch' (row 12, column 0)"
+std::string ElementName(const mjModel* m, const char* field, int row, int col) {
+  std::string text = std::string(field);
+  const mjtObj type = ObjectOfField(field);
+  const char* name = type != mjOBJ_UNKNOWN ? mj_id2name(m, type, row) : nullptr;
+  if (name != nullptr && name[0] != '\0') {
+    text += " of " + std::string(mju_type2Str(type)) + " " + Quoted(name);
+  } else if (std::strncmp(field, "dof_", 4) == 0 && row < m->nv) {
+    text += " of joint " + Quoted(NameOf(m, mjOBJ_JOINT, m->dof_jntid[row]));
+  }
+  return text + " (row " + std::to_string(row) + ", column " + std::to_string(col) + ")";
+}
+
+template <typename T>
+void CheckFiniteArray(const mjModel*, const T*, int, int, const char*, const std::string&, const std::string&) {}
+
+template <>
+void CheckFiniteArray<mjtNum>(const mjModel* m, const mjtNum* data, int rows, int cols, const char* field,
+                              const std::string& path, const std::string& accepted) {
+  if (data == nullptr) return;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const mjtNum v = data[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(c)];
+      if (!std::isfinite(v)) throw SceneError(Quoted(path) + ": " + ElementName(m, field, r, c) + " = " + Num(v), accepted);
+    }
+  }
+}
+
+// every real-valued array of the model and of its mjOption is finite
+void RequireFiniteModel(const mjModel* m, const std::string& path) {
+  const std::string accepted = "finite numbers in every attribute of the scene (no nan/inf)";
+#define X(type, name)                                                                                      \
+  if (!std::isfinite(m->opt.name)) {                                                                        \
+    throw SceneError(Quoted(path) + ": option " #name " = " + Num(m->opt.name), accepted);                  \
+  }
+  MJOPTION_FLOATS
+#undef X
+#define X(name, n)                                                                                         \
+  for (int i = 0; i < (n); ++i) {                                                                           \
+    if (!std::isfinite(m->opt.name[i])) {                                                                   \
+      throw SceneError(Quoted(path) + ": option " #name "[" + std::to_string(i) + "] = " + Num(m->opt.name[i]), \
+                       accepted);                                                                           \
+    }                                                                                                       \
+  }
+  MJOPTION_VECTORS
+#undef X
+  MJMODEL_POINTERS_PREAMBLE(m)
+  (void)nq; (void)nv; (void)na; (void)nu; (void)nmocap;
+  (void)nuser_body; (void)nuser_jnt; (void)nuser_geom; (void)nuser_site; (void)nuser_cam;
+  (void)nuser_tendon; (void)nuser_actuator; (void)nuser_sensor;
+  // only the mjtNum arrays: the int, byte, float and char ones cannot hold a NaN that matters here
+#define X(type, name, nr, nc) CheckFiniteArray<type>(m, m->name, m->nr, nc, #name, path, accepted);
+  MJMODEL_POINTERS
+#undef X
 }
 
 }  // namespace
@@ -92,7 +183,12 @@ NaoPlant::NaoPlant(const PlantConfig& config, const JointArray& joints, const Ei
   model_ = LoadModel(config_.model_path);
   data_ = MakeData(model_.get());
   const mjModel* m = model_.get();
+  const std::string& path = config_.model_path;
 
+  if (!(std::isfinite(m->opt.timestep) && m->opt.timestep > 0.0)) {
+    throw SceneError(Quoted(path) + ": option timestep = " + Num(m->opt.timestep) + " s",
+                     "a timestep > 0 s that divides the " + Num(config_.tick_s) + " s engine tick 1..50 times");
+  }
   const double ratio = config_.tick_s / m->opt.timestep;
   steps_per_tick_ = static_cast<int>(std::lround(ratio));
   if (steps_per_tick_ < 1 || steps_per_tick_ > 50 || std::abs(ratio - steps_per_tick_) > 1e-6) {
@@ -108,12 +204,31 @@ NaoPlant::NaoPlant(const PlantConfig& config, const JointArray& joints, const Ei
   ball_qvel_ = m->jnt_dofadr[ball_joint];
   ball_geom_ = RequireId(m, mjOBJ_GEOM, "ball", "geom");
   ball_radius_m_ = m->geom_size[3 * ball_geom_];
+  if (!(std::isfinite(ball_radius_m_) && ball_radius_m_ > 0.0)) {
+    throw SceneError(Quoted(path) + ": geom 'ball' radius (size[0]) = " + Num(ball_radius_m_) + " m",
+                     "a sphere 'ball' with a finite radius > 0 m");
+  }
   floor_geom_ = RequireId(m, mjOBJ_GEOM, "floor", "geom");
   const int target_body = RequireId(m, mjOBJ_BODY, "target", "body");
   target_mocap_ = m->body_mocapid[target_body];
   if (target_mocap_ < 0) throw std::runtime_error("body 'target' is not a mocap body");
   foot_geom_ = {RequireId(m, mjOBJ_GEOM, "l_foot", "geom"), RequireId(m, mjOBJ_GEOM, "r_foot", "geom")};
   sole_site_ = {RequireId(m, mjOBJ_SITE, "l_sole", "site"), RequireId(m, mjOBJ_SITE, "r_sole", "site")};
+  for (int s = 0; s < 2; ++s) {
+    const int g = foot_geom_[static_cast<std::size_t>(s)];
+    if (m->geom_type[g] != mjGEOM_BOX) {
+      throw SceneError(Quoted(path) + ": geom " + Quoted(NameOf(m, mjOBJ_GEOM, g)) + " is not a box",
+                       "box feet 'l_foot' and 'r_foot' with finite half sizes > 0 m");
+    }
+    for (int i = 0; i < 3; ++i) {
+      const double h = m->geom_size[3 * g + i];
+      if (!(std::isfinite(h) && h > 0.0)) {
+        throw SceneError(Quoted(path) + ": geom " + Quoted(NameOf(m, mjOBJ_GEOM, g)) + " size[" +
+                             std::to_string(i) + "] = " + Num(h) + " m",
+                         "box feet 'l_foot' and 'r_foot' with finite half sizes > 0 m");
+      }
+    }
+  }
   const int root = RequireId(m, mjOBJ_JOINT, "root", "joint");
   if (m->jnt_type[root] != mjJNT_FREE || m->jnt_bodyid[root] != torso_body_ || m->jnt_qposadr[root] != 0) {
     throw std::runtime_error("joint 'root' must be the torso's free joint at qpos[0]");
@@ -137,12 +252,28 @@ NaoPlant::NaoPlant(const PlantConfig& config, const JointArray& joints, const Ei
     }
     actuator_[static_cast<std::size_t>(k)] = a;
     kp_[static_cast<std::size_t>(k)] = a >= 0 ? m->actuator_gainprm[a * mjNGAIN] : 0.0;
+    if (a >= 0 && !(std::isfinite(kp_[static_cast<std::size_t>(k)]) && kp_[static_cast<std::size_t>(k)] > 0.0)) {
+      throw SceneError(Quoted(path) + ": actuator " + Quoted(name) + " kp (gainprm[0]) = " +
+                           Num(kp_[static_cast<std::size_t>(k)]),
+                       "a position actuator per joint with a finite kp > 0 N*m/rad");
+    }
     const double v = velocity_limits_rad_s[static_cast<std::size_t>(k)];
     if (!(std::isfinite(v) && v > 0.0)) {
       throw std::invalid_argument("velocity limit of " + name + " = " + Num(v) + "; accepted: (0, inf) rad/s");
     }
   }
   velocity_limits_ = velocity_limits_rad_s;
+
+  // everything else MuJoCo will integrate with: no NaN/Inf anywhere (masses, inertias, damping,
+  // armature, gear, ranges, solver parameters, ...)
+  RequireFiniteModel(m, path);
+  for (int b = 0; b < m->nbody; ++b) {
+    if (m->body_rootid[b] == torso_body_ && !(m->body_mass[b] >= 0.0)) {
+      throw SceneError(Quoted(path) + ": body " + Quoted(NameOf(m, mjOBJ_BODY, b)) + " mass = " +
+                           Num(m->body_mass[b]) + " kg",
+                       "robot link masses >= 0 kg");
+    }
+  }
 
   // FSR rectangle per foot: mean x of the front / rear pairs, mean y of the left / right pairs,
   // in the foot body frame (the sites are children of l_ankle / r_ankle like the foot geoms).

@@ -15,7 +15,9 @@
 #include <chrono>
 #include <cstdint>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -77,6 +79,20 @@ struct PlantConfig {
   void Validate() const;
 };
 
+/// A scene the plant cannot run on: a numeric model attribute that is non-finite or out of the
+/// range the plant needs (actuator kp, timestep, ball radius, foot sizes, masses, ...). what()
+/// names the file and the field ("'scene.xml': actuator 'RKneePitch' kp (gainprm[0]) = nan"),
+/// accepted() says what the plant accepts for it.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(const std::string& what, std::string accepted)
+      : std::runtime_error(what), accepted_(std::move(accepted)) {}
+  const std::string& accepted() const noexcept { return accepted_; }
+
+ private:
+  std::string accepted_;
+};
+
 /// Result of one Step().
 enum class PlantStatus : int {
   kOk = 0,
@@ -115,7 +131,9 @@ class NaoPlant {
   /// to LHipYawPitch), torso free joint = `torso_pose` (ground frame), ball and target from the
   /// config; mj_forward. `velocity_limits_rad_s` are the per-joint rate limits the plant enforces
   /// on the targets (target change per tick ≤ v·tick_s).
-  /// Throws std::invalid_argument (config) or std::runtime_error (model load, a missing
+  /// Throws std::invalid_argument (config), SceneError (a non-finite or out-of-range number in
+  /// the loaded scene: every real-valued mjModel/mjOption array is checked for NaN/Inf, and the
+  /// values the plant reads for their ranges) or std::runtime_error (model load, a missing
   /// body/joint/site/sensor, tick_s not a multiple of the timestep).
   NaoPlant(const PlantConfig& config, const JointArray& joints, const Eigen::Isometry3d& torso_pose,
            const JointArray& velocity_limits_rad_s);

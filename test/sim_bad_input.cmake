@@ -109,6 +109,27 @@ printf '%s\n' "$err"; [ "$rc" -eq 2 ] || { echo "CHECK FAILED: exit $rc"; exit 1
   file(WRITE ${_bad_out}/scene_nan_timestep.xml "${_scene_nan}")
   string(REPLACE "name=\"RKneePitch\" joint=\"RKneePitch\"" "name=\"RKneeMotor\" joint=\"RKneePitch\"" _scene_act "${_scene}")
   file(WRITE ${_bad_out}/scene_no_actuator.xml "${_scene_act}")
+  # non-finite / out-of-range numbers the plant reads or MuJoCo integrates with (kp="nan" used to
+  # load and blow up in the first mj_step: exit 1)
+  function(kick_sim_bad_scene name from to)
+    string(FIND "${_scene}" "${from}" _at)
+    if(_at LESS 0)
+      message(FATAL_ERROR "sim_bad_input.cmake: '${from}' is not in models/kick_scene.xml")
+    endif()
+    string(REPLACE "${from}" "${to}" _text "${_scene}")
+    file(WRITE ${_bad_out}/scene_${name}.xml "${_text}")
+  endfunction()
+  kick_sim_bad_scene(nan_kp "<position kp=\"150\"/>" "<position kp=\"nan\"/>")
+  kick_sim_bad_scene(negative_kp "<position kp=\"30\"/>" "<position kp=\"-30\"/>")
+  kick_sim_bad_scene(inf_timestep "timestep=\"0.002\"" "timestep=\"inf\"")
+  kick_sim_bad_scene(nan_damping "damping=\"1.084\"" "damping=\"nan\"")
+  kick_sim_bad_scene(inf_armature "armature=\"0.045\"" "armature=\"inf\"")
+  kick_sim_bad_scene(nan_forcerange "forcerange=\"-8.505 8.505\"" "forcerange=\"-8.505 nan\"")
+  kick_sim_bad_scene(nan_fsr_site "<site name=\"LFsrFL\" pos=\"0.07025" "<site name=\"LFsrFL\" pos=\"nan")
+  kick_sim_bad_scene(nan_ball_radius "<geom name=\"ball\" type=\"sphere\" size=\"0.05\""
+                     "<geom name=\"ball\" type=\"sphere\" size=\"nan\"")
+  kick_sim_bad_scene(nan_foot_size "size=\"0.08 0.045 0.0175\"" "size=\"0.08 nan 0.0175\"")
+  kick_sim_bad_scene(nan_gravity "gravity=\"0 0 -9.81\"" "gravity=\"0 0 nan\"")
   file(READ ${PROJECT_SOURCE_DIR}/models/nao.urdf _urdf)
   string(LENGTH "${_urdf}" _urdf_len)
   math(EXPR _urdf_cut "${_urdf_len} * 2 / 3")
@@ -124,6 +145,26 @@ printf '%s\n' "$err"; [ "$rc" -eq 2 ] || { echo "CHECK FAILED: exit $rc"; exit 1
   kick_sim_bad_input(model_no_robot "--model: scene has no body 'torso'" --model ${_bad_out}/scene_no_robot.xml)
   kick_sim_bad_input(model_nan_timestep "--model: .*timestep" --model ${_bad_out}/scene_nan_timestep.xml)
   kick_sim_bad_input(model_no_actuator "--model: scene has no actuator 'RKneePitch'" --model ${_bad_out}/scene_no_actuator.xml)
+  kick_sim_bad_input(model_nan_kp "--model: '.*scene_nan_kp.xml': actuator 'LHipYawPitch' kp \\(gainprm\\[0\\]\\) = nan; accepted: .*finite kp > 0"
+                     --model ${_bad_out}/scene_nan_kp.xml)
+  kick_sim_bad_input(model_negative_kp "--model: .*actuator 'LShoulderPitch' kp \\(gainprm\\[0\\]\\) = -30; accepted: .*finite kp > 0"
+                     --model ${_bad_out}/scene_negative_kp.xml)
+  kick_sim_bad_input(model_inf_timestep "--model: '.*scene_inf_timestep.xml': option timestep = inf s; accepted: a timestep > 0 s"
+                     --model ${_bad_out}/scene_inf_timestep.xml)
+  kick_sim_bad_input(model_nan_damping "--model: .*dof_damping of joint 'LHipYawPitch' .* = nan; accepted: finite numbers"
+                     --model ${_bad_out}/scene_nan_damping.xml)
+  kick_sim_bad_input(model_inf_armature "--model: .*dof_armature of joint .* = inf; accepted: finite numbers"
+                     --model ${_bad_out}/scene_inf_armature.xml)
+  kick_sim_bad_input(model_nan_forcerange "--model: .*actuator_forcerange of actuator '.*' \\(row [0-9]+, column 1\\) = nan"
+                     --model ${_bad_out}/scene_nan_forcerange.xml)
+  kick_sim_bad_input(model_nan_fsr_site "--model: .*site_pos of site 'LFsrFL' \\(row [0-9]+, column 0\\) = nan"
+                     --model ${_bad_out}/scene_nan_fsr_site.xml)
+  kick_sim_bad_input(model_nan_ball_radius "--model: .*geom 'ball' radius \\(size\\[0\\]\\) = nan m; accepted: .*radius > 0 m"
+                     --model ${_bad_out}/scene_nan_ball_radius.xml)
+  kick_sim_bad_input(model_nan_foot_size "--model: .*geom 'l_foot' size\\[1\\] = nan m; accepted: box feet"
+                     --model ${_bad_out}/scene_nan_foot_size.xml)
+  kick_sim_bad_input(model_nan_gravity "--model: .*option gravity\\[2\\] = nan; accepted: finite numbers"
+                     --model ${_bad_out}/scene_nan_gravity.xml)
   kick_sim_bad_input(model_directory "--model: .* is not a readable file" --model ${_bad_out})
   kick_sim_bad_input(urdf_truncated "--urdf: .*nao_truncated.urdf" --urdf ${_bad_out}/nao_truncated.urdf)
   kick_sim_bad_input(urdf_scene "--urdf: " --urdf ${PROJECT_SOURCE_DIR}/models/kick_scene.xml)
