@@ -3,7 +3,8 @@
 // Each 10 ms tick: plant sensors → RobotState → KickEngine::Tick → JointCommand → plant
 // (rate limit, delay line, actuators) → 5 × mj_step. Headless. Exit status: 0 the robot stayed
 // up (and for --scenario kick the ball was kicked), 1 it fell / the kick failed / MuJoCo blew up,
-// 2 bad input or a load error (one line on stderr, no result files).
+// 2 bad input or a load error (one line on stderr, no result files). `--json -` and `--log -`
+// write to stdout (one of them at a time).
 
 #include <algorithm>
 #include <chrono>
@@ -21,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
@@ -269,7 +271,8 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   app.add_flag("--no-arms", o.no_arms, "ablation: arms held still");
   app.add_option("--duration", duration, "simulated seconds (default: kick until 2 s after it ends, max 20 s; else 5 s)");
   app.add_option("--json", o.json_path, "run summary JSON to PATH, or '-' for stdout");
-  app.add_option("--log", o.log_path, "per-tick CSV log to PATH");
+  app.add_option("--log", o.log_path, "per-tick CSV log to PATH, or '-' for stdout (written when the run ends; "
+                                     "not together with --json -)");
   app.add_option("--record", o.record_path, "render the run to an mp4 video (needs a display: xvfb-run -a kick_sim ...)");
   app.add_option("--snapshots", o.snapshot_dir, "render one PNG per phase into this existing directory");
   app.add_option("--camera", o.camera, "scene camera for --record/--snapshots: side|top (default side)");
@@ -345,7 +348,11 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   RequireFile("--model", o.model_path, "a readable MuJoCo MJCF scene like models/kick_scene.xml");
   RequireFile("--urdf", o.urdf_path, "a readable NAO URDF like models/nao.urdf");
   if (!o.json_path.empty()) RequireOutput("--json", o.json_path, true);
-  if (!o.log_path.empty()) RequireOutput("--log", o.log_path, false);
+  if (!o.log_path.empty()) RequireOutput("--log", o.log_path, true);
+  if (o.log_path == "-" && o.json_path == "-") {
+    throw UsageError("--log", "'-' (stdout) is already taken by --json -",
+                     "stdout for one of --json and --log, a file path for the other");
+  }
   if (!o.record_path.empty()) RequireOutput("--record", o.record_path, false);
   std::error_code snapshot_ec;
   if (!o.snapshot_dir.empty() && !std::filesystem::is_directory(o.snapshot_dir, snapshot_ec)) {
@@ -417,6 +424,36 @@ class LcmController final : public Controller {
 };
 #endif
 
+// A file made by mkstemp in the temporary directory, deleted when the object goes (also when a
+// UsageError unwinds the run). Empty path: it could not be made.
+class TempFile {
+ public:
+  TempFile() = default;
+  static TempFile Make() {
+    TempFile t;
+    std::error_code ec;
+    const std::filesystem::path dir = std::filesystem::temp_directory_path(ec);
+    if (ec) return t;
+    std::string name = (dir / "kick_sim_log.XXXXXX").string();
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) return t;
+    ::close(fd);
+    t.path_ = name;
+    return t;
+  }
+  TempFile(TempFile&& other) noexcept : path_(std::move(other.path_)) { other.path_.clear(); }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  TempFile& operator=(TempFile&&) = delete;
+  ~TempFile() {
+    if (!path_.empty()) std::remove(path_.c_str());
+  }
+  const std::string& path() const noexcept { return path_; }
+
+ private:
+  std::string path_;
+};
+
 // ---- the run ----------------------------------------------------------------------------------
 int Run(const Options& o) {
   KickEngineConfig config;
@@ -472,9 +509,17 @@ int Run(const Options& o) {
   std::optional<Recorder> recorder;
   MakeRecorder(o, plant->model(), &recorder);
 
+  // --log -: the CSV goes to a temporary file first and reaches stdout only when the run has
+  // ended, so a run refused on the way (exit 2) still prints nothing
+  const bool log_to_stdout = o.log_path == "-";
+  const TempFile spool = log_to_stdout ? TempFile::Make() : TempFile();
+  if (log_to_stdout && spool.path().empty()) {
+    throw UsageError("--log", "'-': no temporary file for the stdout log could be made",
+                     "a writable temporary directory (TMPDIR), or a file path");
+  }
   std::optional<CsvLog> log;
   try {
-    log.emplace(o.log_path);
+    log.emplace(log_to_stdout ? spool.path() : o.log_path);
   } catch (const std::exception&) {
     throw UsageError("--log", Quote(o.log_path) + " cannot be written", "a writable file path");
   }
@@ -550,6 +595,11 @@ int Run(const Options& o) {
         throw UsageError("--json", Quote(o.json_path) + " could not be written", "a writable file path or '-'");
       }
     }
+  }
+  if (log_to_stdout) {
+    std::ifstream in(spool.path(), std::ios::binary);
+    std::cout << in.rdbuf() << std::flush;
+    if (!in || !std::cout) throw UsageError("--log", "the CSV could not be written to stdout", "a writable stdout");
   }
   if (exit_code != 0) std::fprintf(stderr, "kick_sim: %s (status %s)\n", summary.reason.c_str(), summary.status.c_str());
   return exit_code;

@@ -84,7 +84,6 @@ case "$err" in "kick_sim: "*"; accepted: "*) ;; *) echo "CHECK FAILED: not 'kick
   kick_sim_bad_input(positional "command line: .*" stray)
 
   # ---- output paths (no --json/--log of the helper can be combined with these) ----
-  # (--log - is taken as a file named '-'; reported, not asserted here)
   add_test(NAME kick_sim_bad_input_json_empty
     COMMAND /bin/sh -c [=[
 err=$("$0" --scenario stand --duration 0.1 --json= 2>&1 >/dev/null); rc=$?
@@ -92,6 +91,39 @@ printf '%s\n' "$err"; [ "$rc" -eq 2 ] || { echo "CHECK FAILED: exit $rc"; exit 1
 ]=] $<TARGET_FILE:kick_sim>)
   set_tests_properties(kick_sim_bad_input_json_empty PROPERTIES LABELS sim TIMEOUT 60
     PASS_REGULAR_EXPRESSION "kick_sim: --json: empty path; accepted" FAIL_REGULAR_EXPRESSION "CHECK FAILED")
+
+  # --log - and --json - cannot both have stdout
+  add_test(NAME kick_sim_bad_input_log_json_both_stdout
+    COMMAND /bin/sh -c [=[
+"$0" --scenario stand --duration 0.1 --json - --log - >stdout.$$ 2>stderr.$$; rc=$?
+err=$(cat stderr.$$); out=$(cat stdout.$$); rm -f stdout.$$ stderr.$$
+printf '%s\n' "$err"
+[ "$rc" -eq 2 ] || { echo "CHECK FAILED: exit $rc, expected 2"; exit 1; }
+[ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || { echo "CHECK FAILED: expected one stderr line"; exit 1; }
+[ -z "$out" ] || { echo "CHECK FAILED: stdout not empty"; exit 1; }
+[ ! -e ./- ] || { echo "CHECK FAILED: a file named '-' was written"; exit 1; }
+]=] $<TARGET_FILE:kick_sim>)
+  set_tests_properties(kick_sim_bad_input_log_json_both_stdout PROPERTIES LABELS sim TIMEOUT 60
+    WORKING_DIRECTORY ${_bad_out}
+    PASS_REGULAR_EXPRESSION "kick_sim: --log: '-' \\(stdout\\) is already taken by --json -; accepted: "
+    FAIL_REGULAR_EXPRESSION "CHECK FAILED")
+
+  # --log - refused mid-run (the engine refuses the ball on its first tick): exit 2, nothing on
+  # stdout, and the temporary file the CSV was spooled to is gone
+  add_test(NAME kick_sim_bad_input_log_stdout_unreachable
+    COMMAND /bin/sh -c [=[
+tmp=$1/log_stdout_tmp; rm -rf "$tmp"; mkdir -p "$tmp"
+TMPDIR=$tmp "$0" --ball 0.6,0 --log - >stdout.$$ 2>stderr.$$; rc=$?
+err=$(cat stderr.$$); out=$(cat stdout.$$); rm -f stdout.$$ stderr.$$
+printf '%s\n' "$err"
+[ "$rc" -eq 2 ] || { echo "CHECK FAILED: exit $rc, expected 2"; exit 1; }
+[ -z "$out" ] || { echo "CHECK FAILED: stdout not empty"; exit 1; }
+[ -z "$(ls -A "$tmp")" ] || { echo "CHECK FAILED: temporary file left: $(ls -A "$tmp")"; exit 1; }
+[ ! -e ./- ] || { echo "CHECK FAILED: a file named '-' was written"; exit 1; }
+]=] $<TARGET_FILE:kick_sim> ${_bad_out})
+  set_tests_properties(kick_sim_bad_input_log_stdout_unreachable PROPERTIES LABELS sim TIMEOUT 60
+    WORKING_DIRECTORY ${_bad_out}
+    PASS_REGULAR_EXPRESSION "kick_sim: --ball: .*out of the kicking leg's reach" FAIL_REGULAR_EXPRESSION "CHECK FAILED")
 
   # ---- broken files, made at configure time from the real ones ----
   file(READ ${PROJECT_SOURCE_DIR}/models/kick_scene.xml _scene)

@@ -117,6 +117,25 @@ EOF
   set_tests_properties(kick_sim_stand_json PROPERTIES LABELS sim TIMEOUT 120
     PASS_REGULAR_EXPRESSION "ok: rtf" FAIL_REGULAR_EXPRESSION "CHECK FAILED")
 
+  # --log -: the CSV on stdout, byte-identical to --log FILE of the same run (also for a run that
+  # falls, exit 1), and no file named '-' or temporary file left behind
+  add_test(NAME kick_sim_log_stdout
+    COMMAND /bin/sh -c [=[
+bin=$0; dir=$1; tmp=$dir/log_stdout_tmp; rm -rf "$tmp" "$dir/-"; mkdir -p "$tmp"; cd "$dir" || exit 1
+for args in "--scenario stand --duration 0.5" "--scenario stand --duration 1 --push 0.2:300,0:0.2"; do
+  TMPDIR=$tmp "$bin" $args --log - >log_stdout.csv 2>/dev/null; rc_a=$?
+  "$bin" $args --log log_file.csv >/dev/null 2>&1; rc_b=$?
+  [ "$rc_a" -eq "$rc_b" ] || { echo "CHECK FAILED: exit $rc_a with --log -, $rc_b with a file"; exit 1; }
+  [ "$(head -c 9 log_stdout.csv)" = "t,phase,s" ] || { echo "CHECK FAILED: no CSV header on stdout"; exit 1; }
+  cmp log_stdout.csv log_file.csv || { echo "CHECK FAILED: stdout CSV differs from the file ($args)"; exit 1; }
+  echo "ok: $args: exit $rc_a, $(wc -l <log_stdout.csv) lines"
+done
+[ ! -e ./- ] || { echo "CHECK FAILED: a file named '-' was written"; exit 1; }
+[ -z "$(ls -A "$tmp")" ] || { echo "CHECK FAILED: temporary file left: $(ls -A "$tmp")"; exit 1; }
+]=] ${_kick_sim} ${_cli_out})
+  set_tests_properties(kick_sim_log_stdout PROPERTIES LABELS sim TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "ok: .*exit 1" FAIL_REGULAR_EXPRESSION "CHECK FAILED")
+
   # determinism: a kick with noise, a push and a ball move, twice → byte-identical CSV, and the
   # same JSON apart from the wall-clock fields. The kick's outcome may be 0 or 1, never 2 or a crash.
   add_test(NAME kick_sim_deterministic
