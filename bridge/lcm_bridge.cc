@@ -3,11 +3,22 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace naokick::bridge {
 namespace {
 
 using Status = naokick_lcm::kick_status_t;
+
+// lcm-cpp's subscription wrapper builds a std::string of the channel name for every message it
+// dispatches (lcm-cpp-impl.hpp, LCMMHUntypedSubscription): names that fit libstdc++'s 15-character
+// short-string buffer keep that allocation-free (test/lcm_bridge_alloc_test.cc).
+constexpr std::size_t kShortStringChars = 15;
+static_assert(std::char_traits<char>::length(kStateChannel) <= kShortStringChars &&
+                  std::char_traits<char>::length(kRequestChannel) <= kShortStringChars &&
+                  std::char_traits<char>::length(kCommandChannel) <= kShortStringChars &&
+                  std::char_traits<char>::length(kStatusChannel) <= kShortStringChars,
+              "LCM channel names longer than 15 characters allocate on every dispatched message");
 
 std::string Num(double v) {
   char buf[48];

@@ -23,7 +23,11 @@
 ///
 /// The class does no socket I/O of its own: On*() take raw message bytes (as an lcm::LCM
 /// subscription delivers them) and results are published on the given lcm::LCM, so tests drive it
-/// with memq://. On*() are noexcept and allocation-free; messages are encoded into fixed buffers.
+/// with memq://. On*() are noexcept and allocation-free after the first message of each kind
+/// (test/lcm_bridge_alloc_test.cc counts operator new and malloc): the decoded types have
+/// fixed-size arrays only, messages are encoded into fixed buffers, and the status text is
+/// assigned into capacity reserved at construction. (memq:// itself copies each message it
+/// delivers with malloc; that is the transport's cost.)
 
 #include <cstdint>
 #include <cstdio>
