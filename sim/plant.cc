@@ -41,7 +41,7 @@ int RequireId(const mjModel* m, mjtObj type, const char* name, const char* what)
 }
 
 // ---- numeric checks of the loaded scene (issue 7) ----
-// A NaN in the MJCF (kp="nan", mass="inf", ...) loads without complaint and only shows up as a
+// A NaN in the MJCF (kp="nan", damping="inf", ...) loads without complaint and only shows up as a
 // blow-up in the first mj_step; these checks refuse such a scene at construction instead.
 
 std::string Quoted(const std::string& s) { return "'" + s + "'"; }

@@ -21,9 +21,9 @@
 #include <new>
 
 namespace {
-std::atomic<long> g_news{0};
-std::atomic<long> g_mallocs{0};
-std::atomic<bool> g_counting{false};
+[[maybe_unused]] std::atomic<long> g_news{0};
+[[maybe_unused]] std::atomic<long> g_mallocs{0};
+[[maybe_unused]] std::atomic<bool> g_counting{false};
 }  // namespace
 
 #if !defined(__SANITIZE_ADDRESS__)
