@@ -44,8 +44,12 @@ Eigen::Matrix3d HipYawPitchRotation(Side side, double q) noexcept {
   return RotX(sigma * kQuarterPi) * RotZ(-sigma * q) * RotX(-sigma * kQuarterPi);
 }
 
-// Wraps an angle to (−π, π].
-double Wrap(double a) noexcept { return std::atan2(std::sin(a), std::cos(a)); }
+// Wraps an angle to (−π, π] (IEEE remainder by 2π, with −π mapped to π); exact, and no
+// trigonometry on the per-tick path.
+double Wrap(double a) noexcept {
+  const double r = std::remainder(a, 2.0 * M_PI);
+  return r <= -M_PI ? r + 2.0 * M_PI : r;
+}
 
 double Clamp(double v, double lo, double hi) noexcept { return std::min(std::max(v, lo), hi); }
 

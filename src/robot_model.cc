@@ -76,12 +76,19 @@ void RobotModel::Load(const std::string& urdf_xml, const std::string& source) {
       out.parent = LinkIndex(j.parent_link_name);
       if (out.parent < 0) Fail(source, "link '" + link->name + "' has an unknown parent");
       out.origin = ToIsometry(j.parent_to_joint_origin_transform);
+      out.origin_translation_only = out.origin.linear() == Eigen::Matrix3d::Identity();
       if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS) {
         out.joint = JointIndexByName(j.name);
         if (out.joint < 0) Fail(source, "joint '" + j.name + "' is not a NAO joint name");
         out.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
         if (out.axis.norm() < 1e-9) Fail(source, "joint '" + j.name + "' has a zero axis");
         out.axis.normalize();
+        for (int k = 0; k < 3; ++k) {
+          if (std::abs(std::abs(out.axis[k]) - 1.0) < 1e-12) {
+            out.axis_index = k;
+            out.axis_sign = out.axis[k] > 0.0 ? 1.0 : -1.0;
+          }
+        }
         if (!j.limits) Fail(source, "joint '" + j.name + "' has no <limit>");
         JointLimits& lim = limits_[static_cast<std::size_t>(out.joint)];
         lim = {j.limits->lower, j.limits->upper, j.limits->velocity, j.limits->effort};
@@ -173,12 +180,29 @@ void RobotModel::ForwardKinematics(const JointArray& q, LinkPoses* poses) const 
       pose.setIdentity();
       continue;
     }
-    pose = (*poses)[static_cast<std::size_t>(link.parent)] * link.origin;
-    if (link.joint >= 0) {
-      pose.linear() =
-          pose.linear() * Eigen::AngleAxisd(q[static_cast<std::size_t>(link.joint)], link.axis)
-                              .toRotationMatrix();
+    const Eigen::Isometry3d& parent = (*poses)[static_cast<std::size_t>(link.parent)];
+    if (link.origin_translation_only) {
+      pose.linear() = parent.linear();
+      pose.translation() = parent.translation() + parent.linear() * link.origin.translation();
+    } else {
+      pose = parent * link.origin;
     }
+    if (link.joint < 0) continue;
+    const double angle = q[static_cast<std::size_t>(link.joint)];
+    if (link.axis_index < 0) {
+      pose.linear() = pose.linear() * Eigen::AngleAxisd(angle, link.axis).toRotationMatrix();
+      continue;
+    }
+    // R · Rot(e_k, θ) touches only the two columns a, b with (k, a, b) cyclic:
+    // col_a' = c·col_a + s·col_b, col_b' = c·col_b − s·col_a.
+    const double s = link.axis_sign * std::sin(angle);
+    const double c = std::cos(angle);
+    const int a = (link.axis_index + 1) % 3;
+    const int b = (link.axis_index + 2) % 3;
+    auto r = pose.linear();
+    const Eigen::Vector3d col_a = r.col(a);
+    r.col(a) = c * col_a + s * r.col(b);
+    r.col(b) = c * r.col(b) - s * col_a;
   }
 }
 

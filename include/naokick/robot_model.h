@@ -92,6 +92,9 @@ class RobotModel {
     int joint = -1;                   // JointId index of the joint to the parent, -1 if fixed
     Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // parent → joint frame
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+    int axis_index = -1;              // 0/1/2 if `axis` is ±x/±y/±z (fast path), else -1
+    double axis_sign = 1.0;           // sign of that unit axis
+    bool origin_translation_only = false;  // origin has no rotation (fast path)
     double mass_kg = 0.0;
     Eigen::Vector3d com_m = Eigen::Vector3d::Zero();
   };
