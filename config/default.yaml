@@ -33,3 +33,4 @@ bezier:
   four_point_ratio: 0.35
   strike_face_height_m: 0.02
   swing_back_along_kick_line: true
+joint_follow: {enabled: true, leg_error_limit_rad: 0.1, error_limit_rad: 0.3, ticks: 5, history_ticks: 5, min_speed_rad_s: 0.5}

@@ -17,6 +17,23 @@ std::string Fmt(double v) {
   return buf;
 }
 
+// the summary's reason for an engine abort.
+std::string AbortText(AbortReason reason, int fault_joint) {
+  switch (reason) {
+    case AbortReason::kJointNotFollowing:
+      if (fault_joint >= 0 && fault_joint < kNumJoints) {
+        return "the engine aborted: joint " +
+               std::string(kJointNames[static_cast<std::size_t>(fault_joint)]) +
+               " stopped following its commands";
+      }
+      return "the engine aborted: a joint stopped following its commands";
+    case AbortReason::kRequestInvalid:
+      return "the engine aborted the kick: the ball or target became invalid";
+    case AbortReason::kNone: break;
+  }
+  return "the engine aborted the kick";
+}
+
 }  // namespace
 
 double ClosedLoopConfig::DurationCap() const noexcept {
@@ -113,6 +130,8 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   std::vector<double> tick_us;
   tick_us.reserve(static_cast<std::size_t>(max_ticks) + 1);
   bool kick_started = false, kick_ended = false, aborted = false, fell = false, blew_up = false;
+  AbortReason abort_reason = AbortReason::kNone;
+  int fault_joint = -1;
   bool have_choice = false, kick_left = false, strong = false;
   long end_tick = max_ticks;
   long ticks = 0;
@@ -154,6 +173,11 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
     metrics.OnTick(t, cmd, truth);
     if (log != nullptr) log->Row(t, cmd, truth);
     if (observer) observer(*plant, cmd, t);
+    if (cmd.status == KickStatus::kAborted && !aborted) {
+      aborted = true;
+      abort_reason = cmd.abort_reason;
+      fault_joint = cmd.fault_joint;
+    }
 
     if (kick) {
       if (!kick_started && cmd.status == KickStatus::kUnreachable) {
@@ -170,7 +194,6 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
           strong = cmd.strong;
         }
       }
-      if (cmd.status == KickStatus::kAborted) aborted = true;
       // the engine reports kDone on the last center tick, then the phase is back to kStand
       const bool ended = kick_started && (cmd.phase == Phase::kStand || cmd.status == KickStatus::kDone);
       if (ended && !kick_ended) {
@@ -234,10 +257,13 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
     std::snprintf(buf, sizeof(buf), "the robot fell at t = %.2f s", t_end);
     summary.reason = buf;
     exit_code = 1;
+  } else if (aborted && (kick || abort_reason != AbortReason::kNone)) {
+    // the engine gave up (a balance scenario counts only when the engine says why)
+    summary.status = "aborted";
+    summary.reason = AbortText(abort_reason, fault_joint);
+    exit_code = 1;
   } else if (kick) {
-    if (aborted) {
-      summary.reason = "the engine aborted the kick";
-    } else if (!kick_started) {
+    if (!kick_started) {
       summary.reason = "the kick never started";
     } else if (!kick_ended) {
       summary.reason = "the kick did not end within the run";

@@ -7,6 +7,7 @@
 #include "naokick/arm_p_controller.h"
 #include "naokick/bezier_curve.h"
 #include "naokick/bezier_planner.h"
+#include "naokick/joint_follow_monitor.h"
 #include "naokick/kick_state_machine.h"
 #include "naokick/nao_leg_ik.h"
 #include "naokick/preview_controller.h"
@@ -88,6 +89,7 @@ struct KickEngine::Impl {
   ArmPController arms;
   BezierPlanner planner;
   KickStateMachine machine;
+  JointFollowMonitor follow;
   std::array<JointLimits, kNumJoints> limits{};
 
   // stance, fixed at construction
@@ -122,6 +124,7 @@ struct KickEngine::Impl {
   Eigen::Vector3d com_measured_prev = Eigen::Vector3d::Zero();
   bool have_com_prev = false;
   bool falling = false;
+  AbortReason abort_reason = AbortReason::kNone;  // of the current/last kick
   KickDiagnostics diag;
 
   Impl(const KickEngineConfig& c, const std::string& urdf)
@@ -131,7 +134,8 @@ struct KickEngine::Impl {
         preview(PreviewConfig(config, model)),
         arms(config.arms, Limits(model)),
         planner(config.bezier),
-        machine(config.phases) {
+        machine(config.phases),
+        follow(config.joint_follow) {
     limits = Limits(model);
     BuildStance();
     ResetState();
@@ -140,6 +144,7 @@ struct KickEngine::Impl {
   static KickEngineConfig Prepared(KickEngineConfig c) {
     c.preview.dt_s = c.dt_s;
     c.phases.dt_s = c.dt_s;
+    c.joint_follow.dt_s = c.dt_s;
     c.Validate();
     return c;
   }
@@ -224,6 +229,8 @@ struct KickEngine::Impl {
     }
     have_com_prev = false;
     falling = false;
+    abort_reason = AbortReason::kNone;
+    follow.Reset();
     request_done = false;
     final_status = KickStatus::kIdle;
     replans = 0;
@@ -417,6 +424,7 @@ struct KickEngine::Impl {
     kick_side = choice.kick_side;
     machine.Start(request.action, choice);
     replans = 0;
+    abort_reason = AbortReason::kNone;
     const Side support = Other(kick_side);
     const std::int64_t lean_end = tick + machine.PhaseTicks(Phase::kLean);
     zmp.Constant(StanceCenter());
@@ -434,13 +442,14 @@ struct KickEngine::Impl {
     foot_target = foot_from;
   }
 
-  // after an abort: the ZMP goes back to the middle from where it is now.
-  void PlanReturnToCenter() noexcept {
+  // after an abort: the ZMP goes back to `goal` (the middle) from where it is now.
+  void PlanReturnToCenter() noexcept { PlanReturnTo(StanceCenter()); }
+  void PlanReturnTo(const Eigen::Vector2d& goal) noexcept {
     const Eigen::Vector2d now = zmp.At(tick);
     std::int64_t start = tick;
     if (machine.phase() == Phase::kPutDown) start += machine.PhaseTicks(Phase::kPutDown);
     zmp.Constant(now);
-    zmp.Add(start, start + machine.PhaseTicks(Phase::kCenter), now, StanceCenter());
+    zmp.Add(start, start + machine.PhaseTicks(Phase::kCenter), now, goal);
     RefillPreview();
   }
 
@@ -516,7 +525,10 @@ struct KickEngine::Impl {
         const double have = std::atan2(reached(1, 0), reached(0, 0));
         desired = torso_yaw + 0.5 * std::remainder(want - have, 2.0 * M_PI);
       }
+      const double yaw_change = std::isfinite(desired) ? std::abs(std::clamp(desired, -0.6, 0.6) - torso_yaw) : 0.0;
       if (std::isfinite(desired)) torso_yaw = std::clamp(desired, -0.6, 0.6);
+      // converged: the CoM is within 1 µm of its target and the yaw settled.
+      if (step.norm() < 1e-6 && yaw_change < 1e-6) break;
     }
     torso.linear() = Eigen::AngleAxisd(torso_yaw, Eigen::Vector3d::UnitZ()) * upright;
     status = ik.SolveLegs(torso, left, right, primary, q);
@@ -551,6 +563,9 @@ struct KickEngine::Impl {
         limits[Index(JointId::kRHipYawPitch)].lower_rad, limits[Index(JointId::kRHipYawPitch)].upper_rad);
     last_command = cmd->angles_rad;
     have_last = true;
+    follow.Commanded(last_command);
+    cmd->abort_reason = abort_reason;
+    cmd->fault_joint = follow.failed_joint();
   }
 
   static bool ValidState(const RobotState& s) noexcept {
@@ -598,9 +613,26 @@ struct KickEngine::Impl {
       return cmd;
     }
 
+    // a joint that stopped following its commands: abort, and start nothing until Reset().
+    const bool joint_fault = follow.Check(state.joint_angles_rad) >= 0;
+    diag.joint_error_rad = follow.max_error_rad();
+
     KickStatus status = machine.phase() == Phase::kStand ? KickStatus::kIdle : KickStatus::kRunning;
     // requests: start a new action from standing; a stand request (or a bad one) ends a hold.
-    if (machine.phase() == Phase::kStand) {
+    if (joint_fault && (machine.phase() == Phase::kStand || machine.aborted())) {
+      if (machine.phase() == Phase::kStand) status = KickStatus::kAborted;
+    } else if (joint_fault) {
+      // both feet down; a leg joint failed: the CoM goes over the other, healthy leg instead of
+      // the middle, so the failed leg carries as little weight as possible.
+      machine.Abort();
+      const int j = follow.failed_joint();
+      const bool left_leg = j >= LegJoint(Side::kLeft, 0) && j < LegJoint(Side::kLeft, kNumLegJoints);
+      const bool right_leg = j >= LegJoint(Side::kRight, 0) && j < LegJoint(Side::kRight, kNumLegJoints);
+      PlanReturnTo(left_leg ? SoleCenter(Side::kRight) : right_leg ? SoleCenter(Side::kLeft) : StanceCenter());
+      abort_reason = AbortReason::kJointNotFollowing;
+      final_status = KickStatus::kAborted;
+      status = KickStatus::kAborted;
+    } else if (machine.phase() == Phase::kStand) {
       const bool fresh = !request_done || request.id != last_request_id;
       if (request_ok && fresh && request.action != KickAction::kStand) {
         last_request_id = request.id;
@@ -633,6 +665,7 @@ struct KickEngine::Impl {
       // the ball vanished or went bad before the kick: abort into a safe stance. After the
       // kick (the ball rolling away, perhaps onto the target) the request no longer matters.
       machine.Abort();
+      abort_reason = AbortReason::kRequestInvalid;
       PlanReturnToCenter();
       final_status = KickStatus::kAborted;
       status = KickStatus::kAborted;

@@ -84,6 +84,12 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "bezier.four_point_ratio", &c->bezier.four_point_ratio);
   AddDouble(&t, "bezier.strike_face_height_m", &c->bezier.strike_face_height_m);
   AddBool(&t, "bezier.swing_back_along_kick_line", &c->bezier.swing_back_along_kick_line);
+  AddBool(&t, "joint_follow.enabled", &c->joint_follow.enabled);
+  AddDouble(&t, "joint_follow.leg_error_limit_rad", &c->joint_follow.leg_error_limit_rad);
+  AddDouble(&t, "joint_follow.error_limit_rad", &c->joint_follow.error_limit_rad);
+  AddInt(&t, "joint_follow.ticks", &c->joint_follow.ticks);
+  AddInt(&t, "joint_follow.history_ticks", &c->joint_follow.history_ticks);
+  AddDouble(&t, "joint_follow.min_speed_rad_s", &c->joint_follow.min_speed_rad_s);
   return t;
 }
 
@@ -163,6 +169,9 @@ void KickEngineConfig::Validate() const {
   KickStateMachineConfig m = phases;
   m.dt_s = dt_s;
   m.Validate();
+  JointFollowConfig f = joint_follow;
+  f.dt_s = dt_s;
+  f.Validate();
 }
 
 KickEngineConfig ParseKickEngineConfig(const std::string& yaml_text, const std::string& source) {

@@ -194,8 +194,11 @@ TEST_F(KickEngineTest, NonFiniteInputHoldsAndNeverPassesNaN) {
   JointArray q = engine_.StandPose();
   KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
   Run run;
-  for (int k = 0; k < 40; ++k) run.commands.push_back(engine_.Tick(StateFrom(q, k), r));
-  q = run.commands.back().angles_rad;
+  // the joints follow the commands (a robot whose joints stay put is a joint fault, below)
+  for (int k = 0; k < 40; ++k) {
+    run.commands.push_back(engine_.Tick(StateFrom(q, k), r));
+    q = run.commands.back().angles_rad;
+  }
   for (int field = 0; field < 6; ++field) {
     RobotState s = StateFrom(q, 100 + field);
     switch (field) {
@@ -337,6 +340,101 @@ TEST_F(KickEngineTest, ResetMidKickNeverJumps) {
   }
   ExpectSafe(after, &last);
   EXPECT_EQ(after.commands.back().phase, Phase::kStand);
+}
+
+
+// A knee that stops following mid-kick (it stays where it was): the engine aborts with the
+// reason and the joint, brings the foot down, and starts no new kick until Reset().
+TEST(KickEngineJointFault, StuckKneeAbortsAndBlocksNewKicksUntilReset) {
+  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  KickRequest r;
+  r.id = 1;
+  r.action = KickAction::kKick;
+  r.ball_m = Eigen::Vector2d(0.17, -0.05);
+  r.target_m = Eigen::Vector2d(2.0, 0.0);
+  const int knee = static_cast<int>(JointId::kRKneePitch);
+  JointArray q = engine.StandPose();
+  double stuck = 0.0;
+  bool aborted = false, kicked = false;
+  JointCommand c;
+  for (int k = 0; k < 400; ++k) {
+    RobotState s;
+    s.tick = static_cast<std::uint64_t>(k);
+    s.time_s = 0.01 * k;
+    s.joint_angles_rad = q;
+    c = engine.Tick(s, r);
+    if (c.phase == Phase::kKick) kicked = true;
+    if (c.status == KickStatus::kAborted && !aborted) {
+      aborted = true;
+      EXPECT_EQ(c.abort_reason, AbortReason::kJointNotFollowing);
+      EXPECT_EQ(c.fault_joint, knee);
+      EXPECT_TRUE(c.phase == Phase::kPutDown || c.phase == Phase::kCenter) << PhaseName(c.phase);
+      EXPECT_LT(k, 75 + 20) << "reported late";
+    }
+    for (double v : c.angles_rad) ASSERT_TRUE(std::isfinite(v));
+    // the knee freezes from tick 60 (the lift phase) on
+    if (k == 60) stuck = q[static_cast<std::size_t>(knee)];
+    q = c.angles_rad;
+    if (k >= 60) q[static_cast<std::size_t>(knee)] = stuck;
+  }
+  EXPECT_TRUE(aborted);
+  EXPECT_FALSE(kicked);
+  EXPECT_EQ(c.phase, Phase::kStand);
+  EXPECT_EQ(c.fault_joint, knee);
+  // a new kick request is refused while the fault is latched...
+  r.id = 2;
+  RobotState s;
+  s.joint_angles_rad = q;
+  for (int k = 0; k < 20; ++k) {
+    s.tick = static_cast<std::uint64_t>(400 + k);
+    c = engine.Tick(s, r);
+    EXPECT_EQ(c.phase, Phase::kStand);
+    EXPECT_EQ(c.status, KickStatus::kAborted);
+  }
+  // ...and accepted after Reset() (the knee repaired)
+  engine.Reset();
+  q = c.angles_rad;
+  r.id = 3;
+  bool started = false;
+  for (int k = 0; k < 60 && !started; ++k) {
+    s.tick = static_cast<std::uint64_t>(500 + k);
+    s.joint_angles_rad = q;
+    c = engine.Tick(s, r);
+    q = c.angles_rad;
+    started = c.phase == Phase::kLean;
+  }
+  EXPECT_TRUE(started);
+  EXPECT_EQ(c.fault_joint, -1);
+  EXPECT_EQ(c.abort_reason, AbortReason::kNone);
+}
+
+// With the check disabled the same stuck knee goes unnoticed (the check is what aborts).
+TEST(KickEngineJointFault, DisabledCheckDoesNotAbort) {
+  KickEngineConfig config;
+  config.joint_follow.enabled = false;
+  KickEngine engine(config, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  KickRequest r;
+  r.id = 1;
+  r.action = KickAction::kKick;
+  r.ball_m = Eigen::Vector2d(0.17, -0.05);
+  r.target_m = Eigen::Vector2d(2.0, 0.0);
+  const std::size_t knee = static_cast<std::size_t>(JointId::kRKneePitch);
+  JointArray q = engine.StandPose();
+  double stuck = 0.0;
+  bool kicked = false;
+  for (int k = 0; k < 300; ++k) {
+    RobotState s;
+    s.tick = static_cast<std::uint64_t>(k);
+    s.time_s = 0.01 * k;
+    s.joint_angles_rad = q;
+    const JointCommand c = engine.Tick(s, r);
+    EXPECT_NE(c.status, KickStatus::kAborted);
+    kicked = kicked || c.phase == Phase::kKick;
+    if (k == 60) stuck = q[knee];
+    q = c.angles_rad;
+    if (k >= 60) q[knee] = stuck;
+  }
+  EXPECT_TRUE(kicked);
 }
 
 }  // namespace

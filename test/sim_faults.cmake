@@ -20,6 +20,8 @@ ap.add_argument("--max-dir-error", type=float, help="direction error at most [de
 ap.add_argument("--engine-reacted", nargs="+", help="one of these engine statuses appears in the log")
 ap.add_argument("--before", type=float, default=0.0, help="... at least this long before the end [s]")
 ap.add_argument("--safe-stance", action="store_true", help="ends on both feet, CoM centred")
+ap.add_argument("--com-over", choices=["l", "r"], help="ends standing with the CoM over this sole")
+ap.add_argument("--reason", help="the summary's reason contains this text")
 a = ap.parse_args()
 
 def fail(msg):
@@ -84,6 +86,15 @@ if a.safe_stance:
     if max(feet) > 0.005: fail("a foot is still up at the end: sole z %s" % feet)
     if math.hypot(com[0] - mid[0], com[1] - mid[1]) > 0.03:
         fail("CoM %s is not centred between the feet %s at the end" % (com, mid))
+if a.com_over:
+    last = body[-1]
+    com = [float(last[col[c]]) for c in ("com_true_x", "com_true_y")]
+    sole = [float(last[col[a.com_over + "_sole_" + c]]) for c in ("x", "y")]
+    if float(last[col[a.com_over + "_sole_z"]]) > 0.005: fail("the %s foot is not down at the end" % a.com_over)
+    if math.hypot(com[0] - sole[0], com[1] - sole[1]) > 0.03:
+        fail("CoM %s is not over the %s sole %s at the end" % (com, a.com_over, sole))
+if a.reason is not None and a.reason not in d.get("reason", ""):
+    fail("reason %r does not contain %r" % (d.get("reason", ""), a.reason))
 print("ok: status %s, %d ticks, ball %.2f m (dir err %s), CoM dev %.3f m%s" % (
     d["status"], d["ticks"], b["distance_m"], b["direction_error_deg"], d["com_max_deviation_m"],
     "" if reacted is None else ", engine %s at %.2f s in %s" % (reacted[1], reacted[0], reacted[2])))
@@ -144,8 +155,24 @@ exec /usr/bin/python3 "$dir/check_run.py" "$json" "$log" "$rc" "$@"
   # the run; the summary says "fell" and both files are complete.
   kick_sim_fault(broken_support_knee ARGS --broken-joint LKneePitch:0.6
                  EXPECT --rc 1 --status fell aborted --engine-reacted falling aborted)
+  # the kicking knee goes limp in the lift phase: the engine sees the knee not following its
+  # commands (JointFollowMonitor), aborts, lowers the foot and keeps the CoM over the healthy
+  # left leg (the limp leg hangs a few mm to cm above the ground: unloaded, the knee stays bent);
+  # the summary names the joint.
   kick_sim_fault(broken_kick_knee ARGS --broken-joint RKneePitch:0.6
-                 EXPECT --rc 1 --status fell aborted --engine-reacted falling aborted)
+                 EXPECT --rc 1 --status aborted --engine-reacted aborted --com-over l
+                        --reason "joint RKneePitch stopped following")
+  # the same while holding on one foot (lift scenario): aborted, still up (the limp leg, lowered,
+  # touches the ground bent and pushes the robot 3 cm sideways, so no stance check here)
+  kick_sim_fault(broken_lifted_knee_hold ARGS --scenario lift --support left --broken-joint RKneePitch:1 --duration 4
+                 EXPECT --rc 1 --status aborted --engine-reacted aborted
+                        --reason "joint RKneePitch stopped following")
+  kick_sim_fault(broken_kick_hip_pitch ARGS --broken-joint RHipPitch:0.8
+                 EXPECT --rc 1 --status aborted fell --engine-reacted aborted)
+  # a broken arm is reported too (the kick is not worth the risk)
+  kick_sim_fault(broken_shoulder ARGS --broken-joint LShoulderPitch:0.6
+                 EXPECT --rc 1 --status aborted --engine-reacted aborted --safe-stance
+                        --reason "joint LShoulderPitch stopped following")
   # the ball vanishes (NaN in the request) before the kick: abort into a safe stance
   kick_sim_fault(ball_vanish_lift ARGS --ball-vanish 0.6
                  EXPECT --rc 1 --status aborted --engine-reacted aborted --safe-stance)

@@ -27,6 +27,7 @@ struct KickDiagnostics {
                                          Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   bool ik_clamped = false;  ///< a leg target was unreachable this tick and was clamped
   int replans = 0;          ///< times the kick curve was (re)built in this kick
+  double joint_error_rad = 0.0;  ///< largest joint tracking error this tick (JointFollowMonitor)
 };
 
 /// The command of one tick: all 26 joint targets (within position limits; changed per tick no
@@ -40,6 +41,8 @@ struct JointCommand {
   bool kick_left = false;   ///< kicking leg of the current/last kick (true: left)
   bool strong = false;      ///< strength of the current/last kick (true: strong)
   double phase_progress = 0.0;  ///< 0..1 within the current phase
+  AbortReason abort_reason = AbortReason::kNone;  ///< why the current/last kick was aborted
+  int fault_joint = -1;  ///< JointId of a joint that stopped following (latched until Reset), or −1
   KickDiagnostics diag;
 };
 

@@ -7,6 +7,7 @@
 
 #include "naokick/arm_p_controller.h"
 #include "naokick/bezier_planner.h"
+#include "naokick/joint_follow_monitor.h"
 #include "naokick/kick_state_machine.h"
 #include "naokick/preview_controller.h"
 
@@ -65,6 +66,8 @@ struct KickEngineConfig {
     return b;
   }();
   KickStateMachineConfig phases;
+  /// The check that every joint follows its commands (a limp or blocked motor aborts the kick).
+  JointFollowConfig joint_follow;
   /// Throws std::invalid_argument naming the first bad field and the accepted range.
   void Validate() const;
 };

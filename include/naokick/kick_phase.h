@@ -47,6 +47,22 @@ enum class KickStatus : int {
   kFalling,        ///< a fall was detected; protective pose, low stiffness
 };
 
+/// Why a kick was aborted (JointCommand::abort_reason), kNone otherwise.
+enum class AbortReason : int {
+  kNone = 0,
+  kRequestInvalid,     ///< the ball or target became non-finite or out of range before the kick
+  kJointNotFollowing,  ///< a joint stopped following its commands (JointCommand::fault_joint)
+};
+
+constexpr std::string_view AbortReasonName(AbortReason r) noexcept {
+  switch (r) {
+    case AbortReason::kNone: return "none";
+    case AbortReason::kRequestInvalid: return "request_invalid";
+    case AbortReason::kJointNotFollowing: return "joint_not_following";
+  }
+  return "unknown";
+}
+
 constexpr std::string_view StatusName(KickStatus s) noexcept {
   switch (s) {
     case KickStatus::kIdle: return "idle";
