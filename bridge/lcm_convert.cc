@@ -107,6 +107,8 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   out->kick_left = in.kick_left ? 1 : 0;
   out->strong = in.strong ? 1 : 0;
   out->phase_progress = in.phase_progress;
+  out->abort_reason = static_cast<std::int8_t>(in.abort_reason);
+  out->fault_joint = static_cast<std::int8_t>(in.fault_joint);
   const KickDiagnostics& d = in.diag;
   naokick_lcm::kick_diagnostics_t& o = out->diag;
   Put(d.zmp_ref_m, o.zmp_ref_m);
@@ -122,12 +124,15 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   for (int i = 0; i < 4; ++i) Put(d.control_points_m[i], o.control_points_m[i]);
   o.ik_clamped = d.ik_clamped ? 1 : 0;
   o.replans = d.replans;
+  o.joint_error_rad = d.joint_error_rad;
 }
 
 bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept {
   using C = naokick_lcm::joint_command_t;
   if (in.phase < C::PHASE_STAND || in.phase > C::PHASE_HOLD) return false;
   if (in.status < C::STATUS_IDLE || in.status > C::STATUS_FALLING) return false;
+  if (in.abort_reason < C::ABORT_NONE || in.abort_reason > C::ABORT_JOINT_NOT_FOLLOWING) return false;
+  if (in.fault_joint < -1 || in.fault_joint >= kNumJoints) return false;
   out->tick = in.tick < 0 ? 0 : static_cast<std::uint64_t>(in.tick);
   for (int j = 0; j < kNumJoints; ++j) {
     out->angles_rad[static_cast<std::size_t>(j)] = in.angles_rad[j];
@@ -138,6 +143,8 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   out->kick_left = in.kick_left != 0;
   out->strong = in.strong != 0;
   out->phase_progress = in.phase_progress;
+  out->abort_reason = static_cast<AbortReason>(in.abort_reason);
+  out->fault_joint = in.fault_joint;
   const naokick_lcm::kick_diagnostics_t& d = in.diag;
   KickDiagnostics& o = out->diag;
   o.zmp_ref_m = Get(d.zmp_ref_m);
@@ -153,6 +160,7 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   for (int i = 0; i < 4; ++i) o.control_points_m[i] = Get(d.control_points_m[i]);
   o.ik_clamped = d.ik_clamped != 0;
   o.replans = d.replans;
+  o.joint_error_rad = d.joint_error_rad;
   return true;
 }
 

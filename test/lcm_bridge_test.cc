@@ -139,6 +139,8 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
     in.kick_left = trial % 2 == 1;
     in.strong = trial % 3 == 1;
     in.phase_progress = std::abs(Bits(rng)) / 3.0;
+    in.abort_reason = static_cast<AbortReason>(trial % 3);
+    in.fault_joint = trial % (kNumJoints + 1) - 1;
     KickDiagnostics& d = in.diag;
     d.zmp_ref_m = Eigen::Vector2d(Bits(rng), Bits(rng));
     d.zmp_model_m = Eigen::Vector2d(Bits(rng), Bits(rng));
@@ -153,6 +155,7 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
     for (Eigen::Vector3d& cp : d.control_points_m) cp = Eigen::Vector3d(Bits(rng), Bits(rng), Bits(rng));
     d.ik_clamped = trial % 4 == 0;
     d.replans = trial;
+    d.joint_error_rad = Bits(rng);
     naokick_lcm::joint_command_t msg;
     ToLcm(in, 0.25, 77, &msg);
     const std::vector<std::uint8_t> bytes = Encode(msg);
@@ -169,6 +172,8 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
     EXPECT_EQ(out.status, in.status);
     EXPECT_EQ(out.kick_left, in.kick_left);
     EXPECT_EQ(out.strong, in.strong);
+    EXPECT_EQ(out.abort_reason, in.abort_reason);
+    EXPECT_EQ(out.fault_joint, in.fault_joint);
     EXPECT_TRUE(SameBits(out.phase_progress, in.phase_progress));
     for (int j = 0; j < kNumJoints; ++j) {
       EXPECT_TRUE(SameBits(out.angles_rad[static_cast<std::size_t>(j)], in.angles_rad[static_cast<std::size_t>(j)]));
@@ -188,6 +193,7 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
     for (int i = 0; i < 4; ++i) EXPECT_EQ(o.control_points_m[i], d.control_points_m[i]);
     EXPECT_EQ(o.ik_clamped, d.ik_clamped);
     EXPECT_EQ(o.replans, d.replans);
+    EXPECT_TRUE(SameBits(o.joint_error_rad, d.joint_error_rad));
   }
   naokick_lcm::joint_command_t msg;
   ToLcm(JointCommand{}, 0.0, 0, &msg);
@@ -197,6 +203,16 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
   msg.phase = 0;
   msg.status = 7;
   EXPECT_FALSE(FromLcm(msg, &out));
+  msg.status = 0;
+  msg.abort_reason = 3;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.abort_reason = 0;
+  msg.fault_joint = 26;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.fault_joint = -2;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.fault_joint = -1;
+  EXPECT_TRUE(FromLcm(msg, &out));
 }
 
 TEST(LcmConvertTest, KickStatusRoundTripAndDecodeRejectsBadBytes) {
