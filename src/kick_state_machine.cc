@@ -38,12 +38,14 @@ void KickStateMachineConfig::Validate() const {
           precise_control_points, "3 or 4");
   Require(strong_control_points == 3 || strong_control_points == 4, "strong_control_points",
           strong_control_points, "3 or 4");
-  Require(std::isfinite(strong_distance_m) && strong_distance_m > 0.0, "strong_distance_m",
-          strong_distance_m, "> 0 m");
-  Require(std::isfinite(central_band_m) && central_band_m >= 0.0, "central_band_m",
-          central_band_m, ">= 0 m");
-  Require(std::isfinite(cross_kick_max_abs_y_m) && cross_kick_max_abs_y_m > 0.0,
-          "cross_kick_max_abs_y_m", cross_kick_max_abs_y_m, "> 0 m");
+  // requests lie within ±20 m (KickEngine), so no ball-target distance exceeds 57 m; a ball
+  // more than 0.5 m to the side is beside the robot, not in front of it.
+  Require(std::isfinite(strong_distance_m) && strong_distance_m > 0.0 && strong_distance_m <= 60.0,
+          "strong_distance_m", strong_distance_m, "(0, 60] m");
+  Require(std::isfinite(central_band_m) && central_band_m >= 0.0 && central_band_m <= 0.5,
+          "central_band_m", central_band_m, "[0, 0.5] m");
+  Require(std::isfinite(cross_kick_max_abs_y_m) && cross_kick_max_abs_y_m > 0.0 && cross_kick_max_abs_y_m <= 0.5,
+          "cross_kick_max_abs_y_m", cross_kick_max_abs_y_m, "(0, 0.5] m");
   Require(std::isfinite(cross_kick_bearing_rad) && cross_kick_bearing_rad > 0.0 &&
               cross_kick_bearing_rad <= M_PI,
           "cross_kick_bearing_rad", cross_kick_bearing_rad, "(0, pi] rad");

@@ -69,6 +69,14 @@ const Key kKeys[] = {
     {"bezier.strike_height_m", 'd'},
     {"bezier.follow_through_m", 'd'},
     {"bezier.four_point_ratio", 'd'},
+    {"bezier.strike_face_height_m", 'd'},
+    {"phases.cross_kick_max_abs_y_m", 'd'},
+    {"joint_follow.enabled", 'b'},
+    {"joint_follow.leg_error_limit_rad", 'd'},
+    {"joint_follow.error_limit_rad", 'd'},
+    {"joint_follow.ticks", 'i'},
+    {"joint_follow.history_ticks", 'i'},
+    {"joint_follow.min_speed_rad_s", 'd'},
 };
 
 // "a.b.c" = value as nested YAML flow mappings: {a: {b: {c: value}}}
@@ -154,13 +162,6 @@ TEST(ConfigBadInputTest, EveryNumericKeyRefusesNonFiniteAndFarOutOfRangeValues) 
     if (k.kind != 'd') continue;
     for (const char* bad : {".nan", ".inf", "-.inf", "1e300", "-1e300"}) {
       const std::string msg = Refusal(Yaml(k.path, bad));
-      // thresholds without an upper bound (reported: a bound at the field size would be clearer):
-      // 1e300 m just means "never strong" / "every ball is central"
-      const std::string key = k.path;
-      if (msg.empty() && std::string(bad) == "1e300" &&
-          (key == "phases.strong_distance_m" || key == "phases.central_band_m")) {
-        continue;
-      }
       ASSERT_FALSE(msg.empty()) << k.path << " = " << bad << " was accepted";
       EXPECT_TRUE(Contains(msg, Leaf(k.path))) << k.path << " = " << bad << ": " << msg;
       EXPECT_TRUE(NamesRange(msg)) << k.path << " = " << bad << ": " << msg;

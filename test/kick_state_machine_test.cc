@@ -176,6 +176,14 @@ TEST(KickStateMachineConfigTest, BadValuesAreRefusedWithTheFieldName) {
   c = {};
   c.strong_distance_m = -1.0;
   EXPECT_TRUE(refused(c, "strong_distance_m"));
+  c.strong_distance_m = 61.0;
+  EXPECT_TRUE(refused(c, "strong_distance_m"));
+  c = {};
+  c.central_band_m = 0.6;
+  EXPECT_TRUE(refused(c, "central_band_m"));
+  c = {};
+  c.cross_kick_max_abs_y_m = 0.6;
+  EXPECT_TRUE(refused(c, "cross_kick_max_abs_y_m"));
   c = {};
   c.cross_kick_bearing_rad = 4.0;
   EXPECT_TRUE(refused(c, "cross_kick_bearing_rad"));

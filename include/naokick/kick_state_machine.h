@@ -34,8 +34,8 @@ struct KickStateMachineConfig {
   int strong_points = 14;
   int precise_control_points = 4;     ///< Bézier control points of a precise kick, 3 or 4
   int strong_control_points = 3;      ///< Bézier control points of a strong kick, 3 or 4
-  double strong_distance_m = 2.5;     ///< ball→target distance above which kAuto kicks strong, > 0
-  double central_band_m = 0.03;       ///< |ball y| below this: the ball is "central", >= 0
+  double strong_distance_m = 2.5;     ///< ball→target distance above which kAuto kicks strong, (0, 60] m
+  double central_band_m = 0.03;       ///< |ball y| below this: the ball is "central", [0, 0.5] m
   /// A ball clearly on one side whose kick bearing points this far towards that side or more is
   /// kicked by the other leg (cross kick), (0, π] rad.
   double cross_kick_bearing_rad = 1.0471975511965976;

@@ -19,3 +19,4 @@ phases:
   cross_kick_bearing_rad: 1.0471975511965976
 arms: {kp_pitch_rad_per_m: 25.0, kp_roll_rad_per_m: 25.0, max_offset_rad: 0.6}
 bezier: {swing_back_radius_m: 0.07, support_margin_m: 0.01, strike_height_m: 0.05, follow_through_m: 0.03, four_point_ratio: 0.35}
+joint_follow: {enabled: true, leg_error_limit_rad: 0.1, error_limit_rad: 0.3, ticks: 5, history_ticks: 5, min_speed_rad_s: 0.5}
