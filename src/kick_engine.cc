@@ -111,6 +111,11 @@ struct KickEngine::Impl {
   double torso_yaw = 0.0;         // planned torso yaw (the coupled hip yaw-pitch) [rad]
   Eigen::Vector3d swing_back = Eigen::Vector3d::Zero();          // strike point P0
   BezierCurve curve;
+  // time scaling of the kick curve: kick_time[i] is the time [s] the kicking leg needs, at
+  // kick_speed_fraction of its joints' velocity limits, to go from C(0) to C(i / kTimingSamples).
+  static constexpr int kTimingSamples = 40;
+  std::array<double, kTimingSamples + 1> kick_time{};
+  bool kick_time_scaled = false;  // the kick follows kick_time (else t = k / ticks)
   int replans = 0;
   std::uint32_t last_request_id = 0;
   bool request_done = false;    // the action of last_request_id has run
@@ -425,6 +430,8 @@ struct KickEngine::Impl {
     machine.Start(request.action, choice);
     replans = 0;
     abort_reason = AbortReason::kNone;
+    // the kick phase's length from the curve planned by Reachable() (re-timed when it starts)
+    if (request.action == KickAction::kKick) TimeKickCurve();
     const Side support = Other(kick_side);
     const std::int64_t lean_end = tick + machine.PhaseTicks(Phase::kLean);
     zmp.Constant(StanceCenter());
@@ -470,7 +477,74 @@ struct KickEngine::Impl {
       (void)curve.Set(points, curve.num_control_points());
       swing_back = start;
       ++replans;
+      const int planned = machine.PhaseTicks(Phase::kKick);
+      TimeKickCurve();
+      if (machine.PhaseTicks(Phase::kKick) != planned) RescheduleCenter();
     }
+  }
+
+  // The kick curve's timing. Each joint of the kicking leg moves at most v_j·Δt per tick
+  // (Finalize), so a curve followed faster than its joints allow is distorted joint by joint
+  // (the knee arrives, the hip lags: the foot rises instead of going forward, and misses the
+  // ball). Sampling the curve at t_i = i/K through the leg IK gives the least time per
+  // segment, Δτ_i = max_j |q_j(t_{i+1}) − q_j(t_i)| / (η v_j) with η = kick_speed_fraction;
+  // when a strong kick's configured points are fewer than ⌈Στ/Δt⌉, its kick phase lasts
+  // ⌈Στ/Δt⌉ ticks and follows t(τ) from these samples, so the foot keeps its path and moves as
+  // fast as the joints allow.
+  void TimeKickCurve() noexcept {
+    const Side s = kick_side;
+    const double hip_yaw_pitch = last_command[Index(JointId::kLHipYawPitch)];
+    std::array<double, 6> previous{}, q{};
+    kick_time[0] = 0.0;
+    for (int i = 0; i <= kTimingSamples; ++i) {
+      const double t = static_cast<double>(i) / kTimingSamples;
+      const Eigen::Isometry3d sole = RelaxedKickSole(torso, SoleAtStrike(curve.Evaluate(t)));
+      (void)ik.SolveLegWithHipYawPitch(s, torso, sole, hip_yaw_pitch, &q);
+      if (i > 0) {
+        double dt = 0.0;
+        for (int k = 0; k < 6; ++k) {
+          const double v = limits[static_cast<std::size_t>(LegJoint(s, k))].velocity_rad_s * config.kick_speed_fraction;
+          dt = std::max(dt, std::abs(q[static_cast<std::size_t>(k)] - previous[static_cast<std::size_t>(k)]) / v);
+        }
+        kick_time[static_cast<std::size_t>(i)] = kick_time[static_cast<std::size_t>(i - 1)] + (std::isfinite(dt) ? dt : 0.0);
+      }
+      previous = q;
+    }
+    const double total = kick_time[kTimingSamples];
+    const int needed = static_cast<int>(std::ceil(total / config.dt_s - 1e-9));
+    // only a strong kick is re-timed. A precise one keeps its points and the uniform t = k /
+    // points, which aims better in kick_sim: time-scaled, the 150° side-back kick erred 49°
+    // instead of 22°, and with its phase merely stretched the cross kick 15.8° instead of 8.4°.
+    if (!machine.choice().strong) {
+      kick_time_scaled = false;
+      return;
+    }
+    const int points = config.phases.strong_points;
+    kick_time_scaled = needed > points;
+    machine.SetKickTicks(std::min(std::max(points, needed), 100));
+  }
+
+  // curve parameter t at the fraction `f` of the kick phase's time (inverse of kick_time).
+  double KickCurveParameter(double f) const noexcept {
+    const double total = kick_time[kTimingSamples];
+    if (!kick_time_scaled || !(total > 0.0)) return std::clamp(f, 0.0, 1.0);
+    const double tau = std::clamp(f, 0.0, 1.0) * total;
+    int i = 0;
+    while (i < kTimingSamples - 1 && kick_time[static_cast<std::size_t>(i + 1)] < tau) ++i;
+    const double a = kick_time[static_cast<std::size_t>(i)], b = kick_time[static_cast<std::size_t>(i + 1)];
+    const double w = b > a ? (tau - a) / (b - a) : 1.0;
+    return (static_cast<double>(i) + std::clamp(w, 0.0, 1.0)) / kTimingSamples;
+  }
+
+  // the kick phase changed its length: the ZMP's way back to the middle
+  // (planned at the start of the kick) moves with it.
+  void RescheduleCenter() noexcept {
+    const Side support = Other(kick_side);
+    std::int64_t center_start = tick + 1 + machine.PhaseTicks(Phase::kKick);  // the kick starts next tick
+    for (Phase p : {Phase::kReturn, Phase::kPutDown}) center_start += machine.PhaseTicks(p);
+    zmp.Constant(SoleCenter(support));
+    zmp.Add(center_start, center_start + machine.PhaseTicks(Phase::kCenter), SoleCenter(support), StanceCenter());
+    RefillPreview();
   }
 
   void UpdateFootTarget(const KickRequest& request) noexcept {
@@ -485,7 +559,8 @@ struct KickEngine::Impl {
         break;
       }
       case Phase::kKick:
-        foot_target = SoleAtStrike(curve.Point(machine.ticks_in_phase() + 1, machine.choice().num_points));
+        foot_target = SoleAtStrike(curve.Evaluate(KickCurveParameter(
+            static_cast<double>(machine.ticks_in_phase() + 1) / machine.PhaseTicks(Phase::kKick))));
         break;
       case Phase::kReturn: foot_target = Lerp(foot_from, LiftedNeutral(), SmoothStep(s)); break;
       case Phase::kPutDown: foot_target = Lerp(foot_from, ground, SmoothStep(s)); break;

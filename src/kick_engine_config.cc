@@ -40,6 +40,7 @@ FieldTable Fields(KickEngineConfig* c) {
   FieldTable t;
   AddDouble(&t, "dt_s", &c->dt_s);
   AddDouble(&t, "max_foot_yaw_rad", &c->max_foot_yaw_rad);
+  AddDouble(&t, "kick_speed_fraction", &c->kick_speed_fraction);
   AddDouble(&t, "stance.torso_height_m", &c->stance.torso_height_m);
   AddDouble(&t, "stance.foot_y_m", &c->stance.foot_y_m);
   AddDouble(&t, "stance.torso_pitch_rad", &c->stance.torso_pitch_rad);
@@ -159,6 +160,8 @@ void BalanceConfig::Validate() const {
 void KickEngineConfig::Validate() const {
   Require(In(dt_s, 1e-3, 0.1), "dt_s", dt_s, "[0.001, 0.1] s");
   Require(In(max_foot_yaw_rad, 0.0, 1.2), "max_foot_yaw_rad", max_foot_yaw_rad, "[0, 1.2] rad");
+  Require(In(kick_speed_fraction, 0.1, 1.0) && kick_speed_fraction > 0.1, "kick_speed_fraction",
+          kick_speed_fraction, "(0.1, 1]");
   stance.Validate();
   balance.Validate();
   PreviewControllerConfig p = preview;

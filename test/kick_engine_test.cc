@@ -145,9 +145,27 @@ TEST_F(KickEngineTest, LegAndStrengthFollowTheRequest) {
   ExpectSafe(run);
   EXPECT_TRUE(run.commands.back().kick_left);
   EXPECT_TRUE(run.commands.back().strong);
+  // the strong kick lasts its points, or longer if the kicking leg's joints need longer at
+  // kick_speed_fraction of their velocity limits, so that the rate limit does not bend the
+  // foot's path: the kicking sole of the commanded joints (FK, relative to the support sole)
+  // stays on the planned curve.
   int kick_ticks = 0;
-  for (const auto& c : run.commands) kick_ticks += c.phase == Phase::kKick;
-  EXPECT_EQ(kick_ticks, config_.phases.strong_points);
+  double worst = 0.0;
+  const RobotModel& model = engine_.model();
+  for (const JointCommand& c : run.commands) {
+    if (c.phase != Phase::kKick) continue;
+    ++kick_ticks;
+    RobotModel::LinkPoses poses;
+    model.ForwardKinematics(c.angles_rad, &poses);
+    const Eigen::Isometry3d left = poses[static_cast<std::size_t>(model.sole_link(Side::kLeft))];
+    const Eigen::Isometry3d right = poses[static_cast<std::size_t>(model.sole_link(Side::kRight))];
+    const Eigen::Vector3d reached = (right.inverse() * left).translation();
+    const Eigen::Vector3d planned = c.diag.kick_foot_m - c.diag.support_foot_m;
+    worst = std::max(worst, (reached - planned).norm());
+  }
+  EXPECT_GE(kick_ticks, config_.phases.strong_points);
+  EXPECT_LE(kick_ticks, 100);
+  EXPECT_LT(worst, 0.01) << "the commanded foot left the kick curve by " << worst << " m";
 }
 
 TEST_F(KickEngineTest, BallOutOfReachIsRefused) {

@@ -51,6 +51,10 @@ struct KickEngineConfig {
   /// Largest yaw of the kicking foot [rad], [0, 1.2]: the foot turns so that its toe, side or
   /// heel faces the kick direction (the torso turns by about half of it).
   double max_foot_yaw_rad = 0.8;
+  /// Fraction of the joints' velocity limits the kick curve is timed for, (0.1, 1]: the kick
+  /// phase lasts at least as long as the kicking leg needs at this speed (the servos lag a
+  /// little, so not quite 1).
+  double kick_speed_fraction = 0.9;
   StanceConfig stance;
   BalanceConfig balance;
   PreviewControllerConfig preview;

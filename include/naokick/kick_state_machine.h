@@ -80,6 +80,10 @@ class KickStateMachine {
   /// Leaves the current action safely (see the class comment). No-op in kStand.
   void Abort() noexcept;
 
+  /// Sets the length of the kick phase [ticks, >= 1] (the engine stretches it so that the
+  /// kicking leg's joints stay within their velocity limits); takes effect at once.
+  void SetKickTicks(int ticks) noexcept { choice_.num_points = ticks < 1 ? 1 : ticks; }
+
   Phase phase() const noexcept { return phase_; }
   KickAction action() const noexcept { return action_; }
   const KickChoice& choice() const noexcept { return choice_; }
