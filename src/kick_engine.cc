@@ -801,7 +801,13 @@ struct KickEngine::Impl {
     JointArray q = last_command;
     q[Index(JointId::kHeadYaw)] = 0.0;
     q[Index(JointId::kHeadPitch)] = 0.0;
-    if (config.balance.arms_enabled && machine.phase() != Phase::kStand) {
+    // No arm feedback while holding a pose on both feet (as in kStand). SolveBody places the
+    // whole-body CoM (arms included) on com_target, so the legs cancel the arms' CoM shift by
+    // moving the torso the other way: along the CoM error, a positive feedback. In the lean hold
+    // it toppled the robot over the support foot's outer edge after a 55 N inward push (100 N
+    // survived without it). The kick's phases keep the arms (their pushes are not affected).
+    const bool holding_both = machine.phase() == Phase::kHold && !machine.FootInAir();
+    if (config.balance.arms_enabled && machine.phase() != Phase::kStand && !holding_both) {
       (void)arms.Update(com_measured.head<2>() - com_target, &q);
     } else {
       arms.Neutral(&q);

@@ -17,12 +17,12 @@ naokick_experiment(push_both_feet_60N_left CHECKS --status ok ARGS --scenario st
 naokick_experiment(push_both_feet_60N_right CHECKS --status ok ARGS --scenario stand --push 1:0,-60)
 naokick_experiment(push_both_feet_55N_back CHECKS --status ok ARGS --scenario stand --push 1:-55,0)
 naokick_experiment(push_both_feet_30N_front CHECKS --status ok ARGS --scenario stand --push 1:30,0)
-# 2. CoM over the support foot, both feet down: 90 N towards the other foot (with the CoM
-#    stabiliser, config/stabilizer.yaml; without it the limit is 50 N) and 30 N outwards.
+# 2. CoM over the support foot, both feet down: 90 N towards the other foot and 30 N outwards,
+#    with the default configuration; 120 N inwards with the CoM stabiliser (config/stabilizer.yaml).
 set(_stab --config ${PROJECT_SOURCE_DIR}/config/stabilizer.yaml)
-naokick_experiment(push_lean_left_90N_inwards CHECKS --status ok ARGS --scenario lean --support left --push 2:0,-90 ${_stab})
-naokick_experiment(push_lean_right_90N_inwards CHECKS --status ok ARGS --scenario lean --support right --push 2:0,90 ${_stab})
-naokick_experiment(push_lean_left_50N_inwards_default CHECKS --status ok ARGS --scenario lean --support left --push 2:0,-50)
+naokick_experiment(push_lean_left_90N_inwards CHECKS --status ok ARGS --scenario lean --support left --push 2:0,-90)
+naokick_experiment(push_lean_right_90N_inwards CHECKS --status ok ARGS --scenario lean --support right --push 2:0,90)
+naokick_experiment(push_lean_left_120N_inwards_stabilizer CHECKS --status ok ARGS --scenario lean --support left --push 2:0,-120 ${_stab})
 naokick_experiment(push_lean_left_30N_outwards CHECKS --status ok ARGS --scenario lean --support left --push 2:0,30)
 naokick_experiment(push_lean_right_30N_outwards CHECKS --status ok ARGS --scenario lean --support right --push 2:0,-30)
 # 3. on one foot: lift and hold (3 s after lifting), and a small push while holding.

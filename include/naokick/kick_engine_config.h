@@ -33,9 +33,9 @@ struct BalanceConfig {
   double com_velocity_feedback_gain = 0.0;
   /// CoM stabiliser gains (with preview_enabled, while standing or holding a pose on both feet):
   /// the commanded CoM moves by −com_error_gain·(c − c_ref) − com_rate_gain_s·(ċ − ċ_ref),
-  /// clamped to ±3 cm; [0, 5] and [0, 1] s. Off by default: in kick_sim a gain of 2
+  /// clamped to ±3 cm; [0, 5] and [0, 1] s. Off by default: in kick_sim a gain of 0.5
   /// (config/stabilizer.yaml) raises the inward push a robot leaning over one foot survives from
-  /// 50 N to 95 N, but with 30 ms actuator delay and sensor noise it topples the standing robot.
+  /// 100 N to 120 N; a gain of 2 topples the standing robot with 30 ms delay and sensor noise.
   double com_error_gain = 0.0;
   double com_rate_gain_s = 0.0;
   /// Torso tilt (from the IMU) above which the robot is falling, (0.1, 1.5] rad.
