@@ -88,6 +88,7 @@ struct KickEngine::Impl {
   PreviewController preview;
   ArmPController arms;
   BezierPlanner planner;
+  BezierPlanner strong_toe_planner;  // the same with strong_toe_follow_through_m
   KickStateMachine machine;
   JointFollowMonitor follow;
   std::array<JointLimits, kNumJoints> limits{};
@@ -139,11 +140,18 @@ struct KickEngine::Impl {
         preview(PreviewConfig(config, model)),
         arms(config.arms, Limits(model)),
         planner(config.bezier),
+        strong_toe_planner(StrongToeBezier(config)),
         machine(config.phases),
         follow(config.joint_follow) {
     limits = Limits(model);
     BuildStance();
     ResetState();
+  }
+
+  static BezierPlannerConfig StrongToeBezier(const KickEngineConfig& c) {
+    BezierPlannerConfig b = c.bezier;
+    b.follow_through_m = c.strong_toe_follow_through_m;
+    return b;
   }
 
   static KickEngineConfig Prepared(KickEngineConfig c) {
@@ -341,13 +349,17 @@ struct KickEngine::Impl {
     swing_back = to_f.inverse() * p0_f;
     if (!with_curve) return true;
     BezierCurve curve_f;
-    bool ok = planner.BuildKickCurve(kick_side, p0_f, ball_f, target_f,
-                                     machine.choice().num_control_points, support_f, &curve_f);
+    // a strong, straight kick with the toe drives further through the ball (the foot lags its
+    // command); with the foot yawed 30° it aimed 10° off (kick_sim), so only up to ~9°.
+    const BezierPlanner& curve_planner =
+        machine.choice().strong && strike_face_normal == 0.0 && std::abs(foot_yaw) <= 0.15 ? strong_toe_planner : planner;
+    bool ok = curve_planner.BuildKickCurve(kick_side, p0_f, ball_f, target_f,
+                                           machine.choice().num_control_points, support_f, &curve_f);
     if (!ok) {
       // the swing back is blocked (side kicks: the support foot is where the run-up would be):
       // kick from the lifted neutral position instead.
-      ok = planner.BuildKickCurve(kick_side, neutral_f, ball_f, target_f,
-                                  machine.choice().num_control_points, support_f, &curve_f);
+      ok = curve_planner.BuildKickCurve(kick_side, neutral_f, ball_f, target_f,
+                                        machine.choice().num_control_points, support_f, &curve_f);
       if (ok) swing_back = to_f.inverse() * neutral_f;
     }
     BezierCurve::ControlPoints points = curve_f.control_points();

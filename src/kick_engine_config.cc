@@ -41,6 +41,7 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "dt_s", &c->dt_s);
   AddDouble(&t, "max_foot_yaw_rad", &c->max_foot_yaw_rad);
   AddDouble(&t, "kick_speed_fraction", &c->kick_speed_fraction);
+  AddDouble(&t, "strong_toe_follow_through_m", &c->strong_toe_follow_through_m);
   AddDouble(&t, "stance.torso_height_m", &c->stance.torso_height_m);
   AddDouble(&t, "stance.foot_y_m", &c->stance.foot_y_m);
   AddDouble(&t, "stance.torso_pitch_rad", &c->stance.torso_pitch_rad);
@@ -162,6 +163,8 @@ void KickEngineConfig::Validate() const {
   Require(In(max_foot_yaw_rad, 0.0, 1.2), "max_foot_yaw_rad", max_foot_yaw_rad, "[0, 1.2] rad");
   Require(In(kick_speed_fraction, 0.1, 1.0) && kick_speed_fraction > 0.1, "kick_speed_fraction",
           kick_speed_fraction, "(0.1, 1]");
+  Require(In(strong_toe_follow_through_m, 0.0, 0.2), "strong_toe_follow_through_m",
+          strong_toe_follow_through_m, "[0, 0.2] m");
   stance.Validate();
   balance.Validate();
   PreviewControllerConfig p = preview;

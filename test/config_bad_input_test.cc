@@ -71,6 +71,8 @@ const Key kKeys[] = {
     {"bezier.four_point_ratio", 'd'},
     {"bezier.strike_face_height_m", 'd'},
     {"phases.cross_kick_max_abs_y_m", 'd'},
+    {"kick_speed_fraction", 'd'},
+    {"strong_toe_follow_through_m", 'd'},
     {"joint_follow.enabled", 'b'},
     {"joint_follow.leg_error_limit_rad", 'd'},
     {"joint_follow.error_limit_rad", 'd'},

@@ -38,8 +38,8 @@ set_tests_properties(experiment_directions_full_circle PROPERTIES LABELS "sim;ex
 # 5. cross kick: ball in front of the left foot, target far to the left → the right foot.
 naokick_experiment(cross_kick CHECKS --status ok --leg right --max-error 15 --min-distance 0.5
                    ARGS --ball 0.17,0.05 --target 1.0,1.8)
-# 6. strong kick: farther than the thesis' 1.6 m.
-naokick_experiment(strong_kick CHECKS --status ok --min-distance 1.6 --max-error 10
+# 6. strong kick: farther than the thesis' 1.6 m, and farther than the precise kick (2.8 m).
+naokick_experiment(strong_kick CHECKS --status ok --min-distance 3.2 --max-error 10
                    ARGS --kick strong)
 # 7. the ball moved during swing back: re-planned, still goes to the target.
 naokick_experiment(ball_moved_during_swing_back CHECKS --status ok --max-error 10 --min-distance 1.0

@@ -55,6 +55,12 @@ struct KickEngineConfig {
   /// phase lasts at least as long as the kicking leg needs at this speed (the servos lag a
   /// little, so not quite 1).
   double kick_speed_fraction = 0.9;
+  /// Follow-through of a strong kick with the toe, the foot yawed at most 0.15 rad [m], [0, 0.2]
+  /// (bezier.follow_through_m for the others). The foot lags its command by about 4 cm at kick speed (10 ms actuator delay
+  /// plus the servo), so with 3 cm it met the ball while its command had stopped; with 7 cm it
+  /// is still driven through it (kick_sim --kick strong: 2.8 → 4.0 m). Other kicks keep the
+  /// short follow-through: longer, the ±90° side kicks fell and ±30° kicks erred 10°.
+  double strong_toe_follow_through_m = 0.07;
   StanceConfig stance;
   BalanceConfig balance;
   PreviewControllerConfig preview;

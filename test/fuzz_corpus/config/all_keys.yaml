@@ -1,4 +1,6 @@
 dt_s: 0.01
+kick_speed_fraction: 0.9
+strong_toe_follow_through_m: 0.07
 stance: {torso_height_m: 0.305, foot_y_m: 0.05, torso_pitch_rad: 0.0, lift_height_m: 0.035}
 balance:
   preview_enabled: true
