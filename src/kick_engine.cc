@@ -25,6 +25,16 @@ constexpr double kFsrXy[kNumFsr][2] = {
 
 // total FSR force below which a foot is not considered loaded [N].
 constexpr double kMinFootLoadN = 2.0;
+// Swing-back re-planning (issue 4): a planned swing back whose foot passes within kBallTouchM
+// of the ball [m] is replaced by the point of a disk of radius ≤ 2·swing_back_radius_m (in
+// kSwingBackRadii × kSwingBackAngles candidates, at most kSwingBackMaxTurnRad off the ideal
+// direction) whose path, checked at kSwingBackSamples poses, keeps kBallClearanceM [m].
+constexpr double kBallTouchM = 0.002;
+constexpr double kBallClearanceM = 0.005;
+constexpr int kSwingBackRadii = 7;
+constexpr int kSwingBackAngles = 36;
+constexpr int kSwingBackSamples = 8;
+constexpr double kSwingBackMaxTurnRad = 0.5 * M_PI;
 
 double SmoothStep(double s) noexcept {
   s = std::clamp(s, 0.0, 1.0);
@@ -111,6 +121,14 @@ struct KickEngine::Impl {
   double strike_face_normal = 0.0;  // normal of the striking face in the sole frame [rad]
   double torso_yaw = 0.0;         // planned torso yaw (the coupled hip yaw-pitch) [rad]
   Eigen::Vector3d swing_back = Eigen::Vector3d::Zero();          // strike point P0
+  // the last swing-back re-planning (PlanKick), reused while ball, direction and face stay
+  bool swing_back_cache_valid = false;
+  bool swing_back_cache_replanned = false;
+  Side swing_back_cache_side = Side::kLeft;
+  double swing_back_cache_face = 0.0;
+  Eigen::Vector2d swing_back_cache_ball = Eigen::Vector2d::Zero();
+  Eigen::Vector2d swing_back_cache_dir = Eigen::Vector2d::Zero();
+  Eigen::Vector3d swing_back_cache_point = Eigen::Vector3d::Zero();
   BezierCurve curve;
   // time scaling of the kick curve: kick_time[i] is the time [s] the kicking leg needs, at
   // kick_speed_fraction of its joints' velocity limits, to go from C(0) to C(i / kTimingSamples).
@@ -229,6 +247,7 @@ struct KickEngine::Impl {
   // host that resets the engine mid-run, e.g. the LCM bridge after a timeout, must not see a
   // jump); otherwise, as at construction, from the stand pose.
   void ResetState(bool keep_last_command = false) noexcept {
+    swing_back_cache_valid = false;
     tick = 0;
     torso = stand_torso;
     torso_yaw = 0.0;
@@ -345,8 +364,62 @@ struct KickEngine::Impl {
     const Eigen::Isometry3d support_f = to_f * ground_sole[static_cast<std::size_t>(support)];
     strike_offset = planner.StrikeOffset(kick_side, back * d);
     const Eigen::Vector3d neutral_f = to_f * LiftedNeutral().translation() + strike_offset;
-    const Eigen::Vector3d p0_f = planner.SwingBackPoint(kick_side, neutral_f, support_f, ball_f, target_f);
+    Eigen::Vector3d p0_f = planner.SwingBackPoint(kick_side, neutral_f, support_f, ball_f, target_f);
     swing_back = to_f.inverse() * p0_f;
+    const bool cached = swing_back_cache_valid && swing_back_cache_side == kick_side &&
+                        swing_back_cache_face == strike_face_normal &&
+                        (swing_back_cache_ball - request.ball_m).norm() < 1e-4 &&
+                        (swing_back_cache_dir - d).norm() < 1e-4;
+    if (cached) {
+      if (swing_back_cache_replanned) {
+        swing_back = swing_back_cache_point;
+        p0_f = to_f * swing_back;
+      }
+    } else if (!SwingBackClearsBall(request.ball_m, swing_back, kBallTouchM)) {
+      // The swing back would push the ball before the kick: the support-foot crop moves its
+      // point sideways, towards the ball, and the yaw about the sole origin sweeps the toe
+      // (yaw > 0) or heel (yaw < 0) outwards through it (kick_sim, side-back 120–150°: the ball
+      // is hit during the swing back, at 7–19° of foot yaw, and leaves along that face's normal).
+      // Instead: the candidate nearest (in angle, then radius) to the ideal swing back whose
+      // whole path keeps the yawed foot off the ball and the support foot, and that the leg
+      // reaches; none → the planned one.
+      const Eigen::Vector3d neutral = to_f.inverse() * neutral_f;
+      const double base = std::atan2(-d.y(), -d.x());
+      const double nominal = config.bezier.swing_back_radius_m;
+      const double need = config.bezier.support_margin_m + 0.001;
+      Eigen::Isometry3d torso_guess = stand_torso;  // as in Reachable()
+      torso_guess.translation().head<2>() += SoleCenter(support) - StanceCenter();
+      torso_guess.linear() = Eigen::AngleAxisd(0.5 * foot_yaw, Eigen::Vector3d::UnitZ()) * stand_torso.linear();
+      double best_cost = std::numeric_limits<double>::infinity();
+      for (int i = kSwingBackRadii; i >= 1; --i) {
+        const double radius = 2.0 * nominal * i / kSwingBackRadii;
+        for (int j = 0; j < kSwingBackAngles; ++j) {
+          const double delta = std::remainder(2.0 * M_PI * j / kSwingBackAngles, 2.0 * M_PI);
+          const double cost = std::abs(delta) + 0.2 * std::abs(radius - nominal) / nominal;
+          if (cost >= best_cost || std::abs(delta) > kSwingBackMaxTurnRad) continue;
+          const Eigen::Vector3d p =
+              neutral + radius * Eigen::Vector3d(std::cos(base + delta), std::sin(base + delta), 0.0);
+          const Eigen::Vector3d p_f = to_f * p;
+          if (planner.FootGap(kick_side, p_f, back * d, support_f) < need) continue;
+          if (!SwingBackClearsBall(request.ball_m, p, kBallClearanceM)) continue;
+          if (!KickLegReaches(torso_guess, SoleAtStrike(p))) continue;
+          best_cost = cost;
+          swing_back = p;
+          p0_f = p_f;
+        }
+      }
+      swing_back_cache_replanned = std::isfinite(best_cost);
+      swing_back_cache_point = swing_back;
+    } else {
+      swing_back_cache_replanned = false;
+    }
+    if (!cached) {  // the search runs once per ball, direction and face, not every tick
+      swing_back_cache_valid = true;
+      swing_back_cache_side = kick_side;
+      swing_back_cache_face = strike_face_normal;
+      swing_back_cache_ball = request.ball_m;
+      swing_back_cache_dir = d;
+    }
     if (!with_curve) return true;
     BezierCurve curve_f;
     // a strong, straight kick with the toe drives further through the ball (the foot lags its
@@ -367,6 +440,28 @@ struct KickEngine::Impl {
       points[static_cast<std::size_t>(i)] = to_f.inverse() * points[static_cast<std::size_t>(i)];
     }
     return curve.Set(points, curve_f.num_control_points()) && ok;
+  }
+
+  // the kicking foot (its outline, foot_size_m around foot_center_m) keeps `clearance_m` [m]
+  // from the ball (a circle of ball_radius_m) at kSwingBackSamples poses of the swing back,
+  // Lerp(lifted neutral, SoleAtStrike(strike), SmoothStep(s)) as UpdateFootTarget moves it.
+  bool SwingBackClearsBall(const Eigen::Vector2d& ball, const Eigen::Vector3d& strike,
+                           double clearance_m) const noexcept {
+    const Eigen::Isometry3d from = LiftedNeutral();
+    const Eigen::Isometry3d to = SoleAtStrike(strike);
+    const Eigen::Vector2d half = 0.5 * config.bezier.foot_size_m;
+    const Eigen::Vector2d center(config.bezier.foot_center_m.x(),
+                                 SideSign(kick_side) * config.bezier.foot_center_m.y());
+    const double clear = config.bezier.ball_radius_m + clearance_m;
+    for (int k = 1; k <= kSwingBackSamples; ++k) {
+      const Eigen::Isometry3d sole = Lerp(from, to, SmoothStep(static_cast<double>(k) / kSwingBackSamples));
+      const Eigen::Vector2d local =
+          (sole.linear().transpose() * (Eigen::Vector3d(ball.x(), ball.y(), sole.translation().z()) -
+                                        sole.translation())).head<2>() - center;
+      const Eigen::Vector2d outside = (local.cwiseAbs() - half).cwiseMax(0.0);
+      if (outside.norm() < clear) return false;
+    }
+    return true;
   }
 
   // the kicking foot in the air may roll with the leg: its target is tilted about x so that the
@@ -401,6 +496,7 @@ struct KickEngine::Impl {
   // Tries the strike faces best first and keeps the first whose kick is collision-free and
   // reachable.
   bool Reachable(const KickRequest& request) noexcept {
+    swing_back_cache_valid = false;  // a new kick: the feet may stand elsewhere
     const Side support = Other(kick_side);
     // a ball touching a standing foot cannot be kicked (and is not where a ball can lie).
     for (Side s : {Side::kLeft, Side::kRight}) {

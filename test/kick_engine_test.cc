@@ -168,6 +168,37 @@ TEST_F(KickEngineTest, LegAndStrengthFollowTheRequest) {
   EXPECT_LT(worst, 0.01) << "the commanded foot left the kick curve by " << worst << " m";
 }
 
+// Side-back kick (ball beside the left foot, target 150°): the swing back must not touch the
+// ball. The kicking sole of the commanded joints (FK, placed by the support sole on the ground)
+// keeps its outline at least a ball radius from the ball centre until the kick phase.
+TEST_F(KickEngineTest, SwingBackKeepsOffTheBall) {
+  const double bx = -0.05, by = 0.16, bearing = 150.0 * M_PI / 180.0;
+  const Run run = RunKick(Kick(bx, by, bx + 2.0 * std::cos(bearing), by + 2.0 * std::sin(bearing)));
+  ExpectSafe(run);
+  const RobotModel& model = engine_.model();
+  const FootOutline foot = model.foot_outline(Side::kLeft);
+  double closest = 1.0;
+  int swing_ticks = 0;
+  for (const JointCommand& c : run.commands) {
+    if (c.phase != Phase::kLift && c.phase != Phase::kSwingBack) continue;
+    swing_ticks += c.phase == Phase::kSwingBack;
+    RobotModel::LinkPoses poses;
+    model.ForwardKinematics(c.angles_rad, &poses);
+    const Eigen::Isometry3d left = poses[static_cast<std::size_t>(model.sole_link(Side::kLeft))];
+    const Eigen::Isometry3d right = poses[static_cast<std::size_t>(model.sole_link(Side::kRight))];
+    Eigen::Isometry3d support = Eigen::Isometry3d::Identity();
+    support.translation() = c.diag.support_foot_m;
+    const Eigen::Isometry3d sole = support * right.inverse() * left;
+    const Eigen::Vector3d ball(bx, by, sole.translation().z());
+    const Eigen::Vector2d local = (sole.inverse() * ball).head<2>() - foot.center_m;
+    const Eigen::Vector2d outside = (local.cwiseAbs() - 0.5 * foot.size_m).cwiseMax(0.0);
+    closest = std::min(closest, outside.norm());
+  }
+  EXPECT_GT(swing_ticks, 0);
+  EXPECT_GT(closest, config_.bezier.ball_radius_m) << "the swing back came within " << closest
+                                                   << " m of the ball centre";
+}
+
 TEST_F(KickEngineTest, BallOutOfReachIsRefused) {
   const Run run = RunKick(Kick(0.6, -0.05, 2.0, 0.0), 50);
   EXPECT_EQ(run.commands.back().status, KickStatus::kUnreachable);

@@ -33,7 +33,7 @@ naokick_experiment(lift_hold_push_15N CHECKS --status ok
 # 4. precise kicks over the full circle (ball in front of, beside or behind a foot).
 add_test(NAME experiment_directions_full_circle
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/direction_suite.py $<TARGET_FILE:kick_sim>
-                 --max-median 10 --max-each 30)
+                 --max-median 10 --max-each 10)
 set_tests_properties(experiment_directions_full_circle PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
 # 5. cross kick: ball in front of the left foot, target far to the left → the right foot.
 naokick_experiment(cross_kick CHECKS --status ok --leg right --max-error 15 --min-distance 0.5
