@@ -129,6 +129,7 @@ struct KickEngine::Impl {
   Eigen::Vector2d swing_back_cache_ball = Eigen::Vector2d::Zero();
   Eigen::Vector2d swing_back_cache_dir = Eigen::Vector2d::Zero();
   Eigen::Vector3d swing_back_cache_point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d swing_back_cache_p0_f = Eigen::Vector3d::Zero();  // the same in the frame F
   BezierCurve curve;
   // time scaling of the kick curve: kick_time[i] is the time [s] the kicking leg needs, at
   // kick_speed_fraction of its joints' velocity limits, to go from C(0) to C(i / kTimingSamples).
@@ -364,61 +365,61 @@ struct KickEngine::Impl {
     const Eigen::Isometry3d support_f = to_f * ground_sole[static_cast<std::size_t>(support)];
     strike_offset = planner.StrikeOffset(kick_side, back * d);
     const Eigen::Vector3d neutral_f = to_f * LiftedNeutral().translation() + strike_offset;
-    Eigen::Vector3d p0_f = planner.SwingBackPoint(kick_side, neutral_f, support_f, ball_f, target_f);
-    swing_back = to_f.inverse() * p0_f;
+    // the swing-back point depends only on the ball, the kick direction, the face and the
+    // side (the feet stand where the kick started): computed once, then reused every tick
     const bool cached = swing_back_cache_valid && swing_back_cache_side == kick_side &&
                         swing_back_cache_face == strike_face_normal &&
                         (swing_back_cache_ball - request.ball_m).norm() < 1e-4 &&
                         (swing_back_cache_dir - d).norm() < 1e-4;
+    Eigen::Vector3d p0_f = swing_back_cache_p0_f;
     if (cached) {
-      if (swing_back_cache_replanned) {
-        swing_back = swing_back_cache_point;
-        p0_f = to_f * swing_back;
-      }
-    } else if (!SwingBackClearsBall(request.ball_m, swing_back, kBallTouchM)) {
-      // The swing back would push the ball before the kick: the support-foot crop moves its
-      // point sideways, towards the ball, and the yaw about the sole origin sweeps the toe
-      // (yaw > 0) or heel (yaw < 0) outwards through it (kick_sim, side-back 120–150°: the ball
-      // is hit during the swing back, at 7–19° of foot yaw, and leaves along that face's normal).
-      // Instead: the candidate nearest (in angle, then radius) to the ideal swing back whose
-      // whole path keeps the yawed foot off the ball and the support foot, and that the leg
-      // reaches; none → the planned one.
-      const Eigen::Vector3d neutral = to_f.inverse() * neutral_f;
-      const double base = std::atan2(-d.y(), -d.x());
-      const double nominal = config.bezier.swing_back_radius_m;
-      const double need = config.bezier.support_margin_m + 0.001;
-      Eigen::Isometry3d torso_guess = stand_torso;  // as in Reachable()
-      torso_guess.translation().head<2>() += SoleCenter(support) - StanceCenter();
-      torso_guess.linear() = Eigen::AngleAxisd(0.5 * foot_yaw, Eigen::Vector3d::UnitZ()) * stand_torso.linear();
-      double best_cost = std::numeric_limits<double>::infinity();
-      for (int i = kSwingBackRadii; i >= 1; --i) {
-        const double radius = 2.0 * nominal * i / kSwingBackRadii;
-        for (int j = 0; j < kSwingBackAngles; ++j) {
-          const double delta = std::remainder(2.0 * M_PI * j / kSwingBackAngles, 2.0 * M_PI);
-          const double cost = std::abs(delta) + 0.2 * std::abs(radius - nominal) / nominal;
-          if (cost >= best_cost || std::abs(delta) > kSwingBackMaxTurnRad) continue;
-          const Eigen::Vector3d p =
-              neutral + radius * Eigen::Vector3d(std::cos(base + delta), std::sin(base + delta), 0.0);
-          const Eigen::Vector3d p_f = to_f * p;
-          if (planner.FootGap(kick_side, p_f, back * d, support_f) < need) continue;
-          if (!SwingBackClearsBall(request.ball_m, p, kBallClearanceM)) continue;
-          if (!KickLegReaches(torso_guess, SoleAtStrike(p))) continue;
-          best_cost = cost;
-          swing_back = p;
-          p0_f = p_f;
-        }
-      }
-      swing_back_cache_replanned = std::isfinite(best_cost);
-      swing_back_cache_point = swing_back;
+      swing_back = swing_back_cache_point;
     } else {
+      p0_f = planner.SwingBackPoint(kick_side, neutral_f, support_f, ball_f, target_f);
+      swing_back = to_f.inverse() * p0_f;
       swing_back_cache_replanned = false;
-    }
-    if (!cached) {  // the search runs once per ball, direction and face, not every tick
+      if (!SwingBackClearsBall(request.ball_m, swing_back, kBallTouchM)) {
+        // The swing back would push the ball before the kick: the support-foot crop moves its
+        // point sideways, towards the ball, and the yaw about the sole origin sweeps the toe
+        // (yaw > 0) or heel (yaw < 0) outwards through it (kick_sim, side-back 120–150°: the ball
+        // is hit during the swing back, at 7–19° of foot yaw, and leaves along that face's normal).
+        // Instead: the candidate nearest (in angle, then radius) to the ideal swing back whose
+        // whole path keeps the yawed foot off the ball and the support foot, and that the leg
+        // reaches; none → the planned one.
+        const Eigen::Vector3d neutral = to_f.inverse() * neutral_f;
+        const double base = std::atan2(-d.y(), -d.x());
+        const double nominal = config.bezier.swing_back_radius_m;
+        const double need = config.bezier.support_margin_m + 0.001;
+        Eigen::Isometry3d torso_guess = stand_torso;  // as in Reachable()
+        torso_guess.translation().head<2>() += SoleCenter(support) - StanceCenter();
+        torso_guess.linear() = Eigen::AngleAxisd(0.5 * foot_yaw, Eigen::Vector3d::UnitZ()) * stand_torso.linear();
+        double best_cost = std::numeric_limits<double>::infinity();
+        for (int i = kSwingBackRadii; i >= 1; --i) {
+          const double radius = 2.0 * nominal * i / kSwingBackRadii;
+          for (int j = 0; j < kSwingBackAngles; ++j) {
+            const double delta = std::remainder(2.0 * M_PI * j / kSwingBackAngles, 2.0 * M_PI);
+            const double cost = std::abs(delta) + 0.2 * std::abs(radius - nominal) / nominal;
+            if (cost >= best_cost || std::abs(delta) > kSwingBackMaxTurnRad) continue;
+            const Eigen::Vector3d p =
+                neutral + radius * Eigen::Vector3d(std::cos(base + delta), std::sin(base + delta), 0.0);
+            const Eigen::Vector3d p_f = to_f * p;
+            if (planner.FootGap(kick_side, p_f, back * d, support_f) < need) continue;
+            if (!SwingBackClearsBall(request.ball_m, p, kBallClearanceM)) continue;
+            if (!KickLegReaches(torso_guess, SoleAtStrike(p))) continue;
+            best_cost = cost;
+            swing_back = p;
+            p0_f = p_f;
+          }
+        }
+        swing_back_cache_replanned = std::isfinite(best_cost);
+      }
       swing_back_cache_valid = true;
       swing_back_cache_side = kick_side;
       swing_back_cache_face = strike_face_normal;
       swing_back_cache_ball = request.ball_m;
       swing_back_cache_dir = d;
+      swing_back_cache_point = swing_back;
+      swing_back_cache_p0_f = p0_f;
     }
     if (!with_curve) return true;
     BezierCurve curve_f;
