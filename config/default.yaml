@@ -14,6 +14,8 @@ balance:
   com_error_gain: 0.0
   com_rate_gain_s: 0.0
   fall_tilt_rad: 0.7
+  fall_capture_margin_m: 0.05
+  fall_capture_ticks: 4
   com_height_from_model: true
 preview: {q: 1.0, r: 1.0e-6, horizon_s: 1.6, integral: false}
 phases:

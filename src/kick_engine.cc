@@ -149,6 +149,8 @@ struct KickEngine::Impl {
   Eigen::Vector3d com_measured_prev = Eigen::Vector3d::Zero();
   bool have_com_prev = false;
   bool falling = false;
+  int capture_lost_ticks = 0;   // consecutive ticks with the capture point outside (CapturePointLost)
+  double capture_omega = 6.0;   // √(g / z_c) [1/s], set at construction
   AbortReason abort_reason = AbortReason::kNone;  // of the current/last kick
   KickDiagnostics diag;
 
@@ -242,6 +244,7 @@ struct KickEngine::Impl {
     const double c1 = (shifted * model.CenterOfMass(q)).x();
     com_shift_gain = 0.01 / std::max(0.1 * 0.01, c1 - c0);
     com_height = preview.config().com_height_m;
+    capture_omega = std::sqrt(preview.config().gravity_m_s2 / com_height);
   }
 
   // `keep_last_command`: the next command stays within the rate limits of the last one sent (a
@@ -262,6 +265,7 @@ struct KickEngine::Impl {
     }
     have_com_prev = false;
     falling = false;
+    capture_lost_ticks = 0;
     abort_reason = AbortReason::kNone;
     follow.Reset();
     request_done = false;
@@ -719,6 +723,31 @@ struct KickEngine::Impl {
     return status == IkStatus::kOk;
   }
 
+  // protective pose, low stiffness (the engine stays there until Reset()).
+  void FallingCommand(JointCommand* cmd) noexcept {
+    JointArray q;
+    ProtectivePose(&q);
+    Finalize(q, cmd);
+    cmd->stiffness.fill(0.2);
+    cmd->phase = machine.phase();
+    cmd->status = KickStatus::kFalling;
+    cmd->diag = diag;
+  }
+
+  // counts the ticks the capture point lies more than fall_capture_margin_m outside the
+  // support polygon (the feet planned on the ground); true after fall_capture_ticks of them.
+  bool CapturePointLost(const Eigen::Vector3d& com_velocity) noexcept {
+    const bool both = !machine.FootInAir();
+    const bool left_down = both || kick_side == Side::kRight;
+    const SupportPolygon polygon =
+        SupportPolygon::FromFeet(model.foot_outline(Side::kLeft), ground_sole[0], left_down,
+                                 model.foot_outline(Side::kRight), ground_sole[1], both || !left_down);
+    const Eigen::Vector2d capture = com_measured.head<2>() + com_velocity.head<2>() / capture_omega;
+    const bool outside = polygon.SignedDistance(capture) < -config.balance.fall_capture_margin_m;
+    capture_lost_ticks = outside ? capture_lost_ticks + 1 : 0;
+    return capture_lost_ticks >= config.balance.fall_capture_ticks;
+  }
+
   void ProtectivePose(JointArray* q) const noexcept {
     *q = stand_pose;
     for (Side s : {Side::kLeft, Side::kRight}) {
@@ -787,13 +816,7 @@ struct KickEngine::Impl {
     const double tilt = std::max(std::abs(state.imu_rpy_rad.x()), std::abs(state.imu_rpy_rad.y()));
     if (falling || tilt > config.balance.fall_tilt_rad) {
       falling = true;
-      JointArray q;
-      ProtectivePose(&q);
-      Finalize(q, &cmd);
-      cmd.stiffness.fill(0.2);
-      cmd.phase = machine.phase();
-      cmd.status = KickStatus::kFalling;
-      cmd.diag = diag;
+      FallingCommand(&cmd);
       return cmd;
     }
 
@@ -867,6 +890,14 @@ struct KickEngine::Impl {
                       : Eigen::Vector3d::Zero();
     com_measured_prev = com_measured;
     have_com_prev = true;
+    // fall detection from the support polygon: the capture point ξ = c + ċ/ω (ω = √(g/z_c))
+    // far outside the polygon of the feet on the ground for several ticks cannot be caught
+    // without a step.
+    if (CapturePointLost(com_velocity)) {
+      falling = true;
+      FallingCommand(&cmd);
+      return cmd;
+    }
 
     // CoM target of this tick.
     Eigen::Vector2d com_target;

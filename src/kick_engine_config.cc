@@ -51,6 +51,8 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "balance.com_feedback_gain", &c->balance.com_feedback_gain);
   AddDouble(&t, "balance.com_velocity_feedback_gain", &c->balance.com_velocity_feedback_gain);
   AddDouble(&t, "balance.fall_tilt_rad", &c->balance.fall_tilt_rad);
+  AddDouble(&t, "balance.fall_capture_margin_m", &c->balance.fall_capture_margin_m);
+  AddInt(&t, "balance.fall_capture_ticks", &c->balance.fall_capture_ticks);
   AddDouble(&t, "balance.com_error_gain", &c->balance.com_error_gain);
   AddDouble(&t, "balance.com_rate_gain_s", &c->balance.com_rate_gain_s);
   AddBool(&t, "balance.com_height_from_model", &c->balance.com_height_from_model);
@@ -154,6 +156,12 @@ void BalanceConfig::Validate() const {
   Require(In(com_velocity_feedback_gain, 0.0, 1.0), "balance.com_velocity_feedback_gain",
           com_velocity_feedback_gain, "[0, 1]");
   Require(In(fall_tilt_rad, 0.1, 1.5), "balance.fall_tilt_rad", fall_tilt_rad, "[0.1, 1.5] rad");
+  Require(In(fall_capture_margin_m, 0.01, 1.0), "balance.fall_capture_margin_m", fall_capture_margin_m,
+          "[0.01, 1] m");
+  if (fall_capture_ticks < 1 || fall_capture_ticks > 50) {
+    throw std::invalid_argument("balance.fall_capture_ticks = " + std::to_string(fall_capture_ticks) +
+                                " is out of range [1, 50]");
+  }
   Require(In(com_error_gain, 0.0, 5.0), "balance.com_error_gain", com_error_gain, "[0, 5]");
   Require(In(com_rate_gain_s, 0.0, 1.0), "balance.com_rate_gain_s", com_rate_gain_s, "[0, 1] s");
 }

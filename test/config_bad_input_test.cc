@@ -72,6 +72,8 @@ const Key kKeys[] = {
     {"bezier.strike_face_height_m", 'd'},
     {"phases.cross_kick_max_abs_y_m", 'd'},
     {"kick_speed_fraction", 'd'},
+    {"balance.fall_capture_margin_m", 'd'},
+    {"balance.fall_capture_ticks", 'i'},
     {"strong_toe_follow_through_m", 'd'},
     {"joint_follow.enabled", 'b'},
     {"joint_follow.leg_error_limit_rad", 'd'},

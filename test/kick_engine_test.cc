@@ -486,5 +486,39 @@ TEST(KickEngineJointFault, DisabledCheckDoesNotAbort) {
   EXPECT_TRUE(kicked);
 }
 
+
+// Fall detection from the support polygon: a robot tipping sideways (IMU roll growing by
+// 0.02 rad per tick, joints as commanded) moves its measured CoM at ~0.5 m/s, so its capture
+// point leaves the feet's polygon long before the 0.7 rad tilt rule. With the capture-point
+// rule off (margin 1 m) only the tilt rule reports the fall.
+TEST(KickEngineFall, CapturePointOutsideTheFeetIsAFall) {
+  const auto first_falling_roll = [](double margin_m) {
+    KickEngineConfig config;
+    config.balance.fall_capture_margin_m = margin_m;
+    KickEngine engine(config, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+    JointArray q = engine.StandPose();
+    for (int k = 0; k < 100; ++k) {
+      RobotState s;
+      s.tick = static_cast<std::uint64_t>(k);
+      s.time_s = 0.01 * k;
+      s.joint_angles_rad = q;
+      s.imu_rpy_rad.x() = k < 20 ? 0.0 : 0.02 * (k - 20);
+      const JointCommand c = engine.Tick(s, KickRequest{});
+      if (c.status == KickStatus::kFalling) {
+        for (double st : c.stiffness) EXPECT_LT(st, 0.5);
+        return s.imu_rpy_rad.x();
+      }
+      q = c.angles_rad;
+    }
+    return -1.0;
+  };
+  const double early = first_falling_roll(0.05);
+  const double tilt_only = first_falling_roll(1.0);
+  EXPECT_GT(early, 0.0);
+  EXPECT_LT(early, 0.4);
+  EXPECT_GT(tilt_only, 0.69);
+  EXPECT_LT(tilt_only, 0.75);
+}
+
 }  // namespace
 }  // namespace naokick

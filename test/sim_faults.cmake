@@ -167,8 +167,10 @@ exec /usr/bin/python3 "$dir/check_run.py" "$json" "$log" "$rc" "$@"
   kick_sim_fault(broken_lifted_knee_hold ARGS --scenario lift --support left --broken-joint RKneePitch:1 --duration 4
                  EXPECT --rc 1 --status aborted --engine-reacted aborted
                         --reason "joint RKneePitch stopped following")
+  # the kicking hip pitch goes limp in the swing back: the leg drops, the robot cannot be held;
+  # the engine reacts (capture point outside the support foot, or the joint check) before the fall
   kick_sim_fault(broken_kick_hip_pitch ARGS --broken-joint RHipPitch:0.8
-                 EXPECT --rc 1 --status aborted fell --engine-reacted aborted)
+                 EXPECT --rc 1 --status aborted fell --engine-reacted aborted falling)
   # a broken arm is reported too (the kick is not worth the risk)
   kick_sim_fault(broken_shoulder ARGS --broken-joint LShoulderPitch:0.6
                  EXPECT --rc 1 --status aborted --engine-reacted aborted --safe-stance

@@ -40,6 +40,13 @@ struct BalanceConfig {
   double com_rate_gain_s = 0.0;
   /// Torso tilt (from the IMU) above which the robot is falling, (0.1, 1.5] rad.
   double fall_tilt_rad = 0.7;
+  /// Fall from the support polygon: the capture point ξ = c + ċ/√(g/z_c) more than this far
+  /// outside the polygon of the feet on the ground [m], [0.01, 1] (1: off) ...
+  double fall_capture_margin_m = 0.05;
+  /// ... for this many consecutive ticks, [1, 50]. In kick_sim (kicks, pushes that the robot
+  /// survives, 30 ms delay with noise) the capture point never left the polygon by 3 cm for 3
+  /// ticks; in runs that fall this fires 0–0.27 s before the tilt rule.
+  int fall_capture_ticks = 4;
   /// The CoM height used by the preview controller comes from the model at the stance
   /// (true) or from preview.com_height_m (false).
   bool com_height_from_model = true;

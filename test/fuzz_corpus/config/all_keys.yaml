@@ -8,6 +8,8 @@ balance:
   com_feedback_gain: 0.0
   com_velocity_feedback_gain: 0.0
   fall_tilt_rad: 0.7
+  fall_capture_margin_m: 0.05
+  fall_capture_ticks: 4
   com_height_from_model: true
 preview: {com_height_m: 0.26, q: 1.0, r: 1.0e-6, horizon_s: 1.6, gravity_m_s2: 9.81, integral: false, max_iterations: 100000, tolerance: 1.0e-12}
 phases:
