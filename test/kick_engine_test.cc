@@ -370,6 +370,16 @@ TEST(KickEngineConfigTest, DefaultYamlMatchesTheCompiledDefaults) {
   EXPECT_EQ(file.bezier.follow_through_m, code.bezier.follow_through_m);
   EXPECT_EQ(file.bezier.swing_back_along_kick_line, code.bezier.swing_back_along_kick_line);
   EXPECT_EQ(file.bezier.swing_back_radius_m, code.bezier.swing_back_radius_m);
+  EXPECT_EQ(file.kick_speed_fraction, code.kick_speed_fraction);
+  EXPECT_EQ(file.strong_toe_follow_through_m, code.strong_toe_follow_through_m);
+  EXPECT_EQ(file.balance.fall_capture_margin_m, code.balance.fall_capture_margin_m);
+  EXPECT_EQ(file.balance.fall_capture_ticks, code.balance.fall_capture_ticks);
+  EXPECT_EQ(file.joint_follow.enabled, code.joint_follow.enabled);
+  EXPECT_EQ(file.joint_follow.leg_error_limit_rad, code.joint_follow.leg_error_limit_rad);
+  EXPECT_EQ(file.joint_follow.error_limit_rad, code.joint_follow.error_limit_rad);
+  EXPECT_EQ(file.joint_follow.ticks, code.joint_follow.ticks);
+  EXPECT_EQ(file.joint_follow.history_ticks, code.joint_follow.history_ticks);
+  EXPECT_EQ(file.joint_follow.min_speed_rad_s, code.joint_follow.min_speed_rad_s);
 }
 
 TEST_F(KickEngineTest, ResetMidKickNeverJumps) {
@@ -392,26 +402,42 @@ TEST_F(KickEngineTest, ResetMidKickNeverJumps) {
 }
 
 
-// A knee that stops following mid-kick (it stays where it was): the engine aborts with the
-// reason and the joint, brings the foot down, and starts no new kick until Reset().
-TEST(KickEngineJointFault, StuckKneeAbortsAndBlocksNewKicksUntilReset) {
-  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+// A default right kick whose right knee freezes from tick 60 (the lift phase) on: the joints
+// follow their commands except that one. Calls `each(tick, command)`; returns the last measured
+// joints.
+template <typename Each>
+JointArray KickWithStuckKnee(KickEngine* engine, int ticks, Each each) {
   KickRequest r;
   r.id = 1;
   r.action = KickAction::kKick;
   r.ball_m = Eigen::Vector2d(0.17, -0.05);
   r.target_m = Eigen::Vector2d(2.0, 0.0);
-  const int knee = static_cast<int>(JointId::kRKneePitch);
-  JointArray q = engine.StandPose();
+  const std::size_t knee = static_cast<std::size_t>(JointId::kRKneePitch);
+  JointArray q = engine->StandPose();
   double stuck = 0.0;
-  bool aborted = false, kicked = false;
-  JointCommand c;
-  for (int k = 0; k < 400; ++k) {
+  for (int k = 0; k < ticks; ++k) {
     RobotState s;
     s.tick = static_cast<std::uint64_t>(k);
     s.time_s = 0.01 * k;
     s.joint_angles_rad = q;
-    c = engine.Tick(s, r);
+    const JointCommand c = engine->Tick(s, r);
+    each(k, c);
+    if (k == 60) stuck = q[knee];
+    q = c.angles_rad;
+    if (k >= 60) q[knee] = stuck;
+  }
+  return q;
+}
+
+// The stuck knee: the engine aborts with the reason and the joint, brings the foot down, and
+// starts no new kick until Reset().
+TEST(KickEngineJointFault, StuckKneeAbortsAndBlocksNewKicksUntilReset) {
+  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  const int knee = static_cast<int>(JointId::kRKneePitch);
+  bool aborted = false, kicked = false;
+  JointCommand c;
+  JointArray q = KickWithStuckKnee(&engine, 400, [&](int k, const JointCommand& cmd) {
+    c = cmd;
     if (c.phase == Phase::kKick) kicked = true;
     if (c.status == KickStatus::kAborted && !aborted) {
       aborted = true;
@@ -421,17 +447,17 @@ TEST(KickEngineJointFault, StuckKneeAbortsAndBlocksNewKicksUntilReset) {
       EXPECT_LT(k, 75 + 20) << "reported late";
     }
     for (double v : c.angles_rad) ASSERT_TRUE(std::isfinite(v));
-    // the knee freezes from tick 60 (the lift phase) on
-    if (k == 60) stuck = q[static_cast<std::size_t>(knee)];
-    q = c.angles_rad;
-    if (k >= 60) q[static_cast<std::size_t>(knee)] = stuck;
-  }
+  });
   EXPECT_TRUE(aborted);
   EXPECT_FALSE(kicked);
   EXPECT_EQ(c.phase, Phase::kStand);
   EXPECT_EQ(c.fault_joint, knee);
   // a new kick request is refused while the fault is latched...
+  KickRequest r;
   r.id = 2;
+  r.action = KickAction::kKick;
+  r.ball_m = Eigen::Vector2d(0.17, -0.05);
+  r.target_m = Eigen::Vector2d(2.0, 0.0);
   RobotState s;
   s.joint_angles_rad = q;
   for (int k = 0; k < 20; ++k) {
@@ -462,30 +488,13 @@ TEST(KickEngineJointFault, DisabledCheckDoesNotAbort) {
   KickEngineConfig config;
   config.joint_follow.enabled = false;
   KickEngine engine(config, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
-  KickRequest r;
-  r.id = 1;
-  r.action = KickAction::kKick;
-  r.ball_m = Eigen::Vector2d(0.17, -0.05);
-  r.target_m = Eigen::Vector2d(2.0, 0.0);
-  const std::size_t knee = static_cast<std::size_t>(JointId::kRKneePitch);
-  JointArray q = engine.StandPose();
-  double stuck = 0.0;
   bool kicked = false;
-  for (int k = 0; k < 300; ++k) {
-    RobotState s;
-    s.tick = static_cast<std::uint64_t>(k);
-    s.time_s = 0.01 * k;
-    s.joint_angles_rad = q;
-    const JointCommand c = engine.Tick(s, r);
+  (void)KickWithStuckKnee(&engine, 300, [&](int, const JointCommand& c) {
     EXPECT_NE(c.status, KickStatus::kAborted);
     kicked = kicked || c.phase == Phase::kKick;
-    if (k == 60) stuck = q[knee];
-    q = c.angles_rad;
-    if (k >= 60) q[knee] = stuck;
-  }
+  });
   EXPECT_TRUE(kicked);
 }
-
 
 // Fall detection from the support polygon: a robot tipping sideways (IMU roll growing by
 // 0.02 rad per tick, joints as commanded) moves its measured CoM at ~0.5 m/s, so its capture

@@ -20,37 +20,15 @@
 #include <cstdlib>
 #include <new>
 
+#include "counting_new.h"
+
 namespace {
-[[maybe_unused]] std::atomic<long> g_news{0};
+using naokick_test::g_counting;
+using naokick_test::g_news;
 [[maybe_unused]] std::atomic<long> g_mallocs{0};
-[[maybe_unused]] std::atomic<bool> g_counting{false};
 }  // namespace
 
-#if !defined(__SANITIZE_ADDRESS__)
-#define NAOKICK_COUNT_ALLOCATIONS 1
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_news.fetch_add(1);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  if (g_counting.load(std::memory_order_relaxed)) g_news.fetch_add(1);
-  const std::size_t align = static_cast<std::size_t>(a);
-  void* p = std::aligned_alloc(align, (n + align - 1) & ~(align - 1));
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
+#if defined(NAOKICK_COUNT_ALLOCATIONS)
 #if defined(__GLIBC__)
 // glibc lets a program replace malloc; these forward to glibc's own allocator and count.
 #define NAOKICK_COUNT_MALLOC 1
