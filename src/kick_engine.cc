@@ -108,6 +108,8 @@ struct KickEngine::Impl {
   Eigen::Isometry3d stand_torso = Eigen::Isometry3d::Identity();
   std::array<Eigen::Isometry3d, 2> ground_sole{};   // sole poses on the ground (stand)
   double com_height = 0.26;
+  // support polygons of the stance: both feet, left only, right only
+  std::array<SupportPolygon, 3> stance_polygon{};
   double com_shift_gain = 1.0;  // torso shift per unit CoM error (1 / ∂c/∂torso)
 
   // per-kick plan
@@ -245,6 +247,11 @@ struct KickEngine::Impl {
     com_shift_gain = 0.01 / std::max(0.1 * 0.01, c1 - c0);
     com_height = preview.config().com_height_m;
     capture_omega = std::sqrt(preview.config().gravity_m_s2 / com_height);
+    const FootOutline& l = model.foot_outline(Side::kLeft);
+    const FootOutline& r = model.foot_outline(Side::kRight);
+    stance_polygon[0] = SupportPolygon::FromFeet(l, ground_sole[0], true, r, ground_sole[1], true);
+    stance_polygon[1] = SupportPolygon::FromFeet(l, ground_sole[0], true, r, ground_sole[1], false);
+    stance_polygon[2] = SupportPolygon::FromFeet(l, ground_sole[0], false, r, ground_sole[1], true);
   }
 
   // `keep_last_command`: the next command stays within the rate limits of the last one sent (a
@@ -737,11 +744,9 @@ struct KickEngine::Impl {
   // counts the ticks the capture point lies more than fall_capture_margin_m outside the
   // support polygon (the feet planned on the ground); true after fall_capture_ticks of them.
   bool CapturePointLost(const Eigen::Vector3d& com_velocity) noexcept {
-    const bool both = !machine.FootInAir();
-    const bool left_down = both || kick_side == Side::kRight;
-    const SupportPolygon polygon =
-        SupportPolygon::FromFeet(model.foot_outline(Side::kLeft), ground_sole[0], left_down,
-                                 model.foot_outline(Side::kRight), ground_sole[1], both || !left_down);
+    const SupportPolygon& polygon =
+        !machine.FootInAir() ? stance_polygon[0]
+                             : stance_polygon[kick_side == Side::kRight ? 1 : 2];
     const Eigen::Vector2d capture = com_measured.head<2>() + com_velocity.head<2>() / capture_omega;
     const bool outside = polygon.SignedDistance(capture) < -config.balance.fall_capture_margin_m;
     capture_lost_ticks = outside ? capture_lost_ticks + 1 : 0;
