@@ -125,7 +125,6 @@ struct KickEngine::Impl {
   Eigen::Vector3d swing_back = Eigen::Vector3d::Zero();          // strike point P0
   // the last swing-back re-planning (PlanKick), reused while ball, direction and face stay
   bool swing_back_cache_valid = false;
-  bool swing_back_cache_replanned = false;
   Side swing_back_cache_side = Side::kLeft;
   double swing_back_cache_face = 0.0;
   Eigen::Vector2d swing_back_cache_ball = Eigen::Vector2d::Zero();
@@ -388,7 +387,6 @@ struct KickEngine::Impl {
     } else {
       p0_f = planner.SwingBackPoint(kick_side, neutral_f, support_f, ball_f, target_f);
       swing_back = to_f.inverse() * p0_f;
-      swing_back_cache_replanned = false;
       if (!SwingBackClearsBall(request.ball_m, swing_back, kBallTouchM)) {
         // The swing back would push the ball before the kick: the support-foot crop moves its
         // point sideways, towards the ball, and the yaw about the sole origin sweeps the toe
@@ -422,7 +420,6 @@ struct KickEngine::Impl {
             p0_f = p_f;
           }
         }
-        swing_back_cache_replanned = std::isfinite(best_cost);
       }
       swing_back_cache_valid = true;
       swing_back_cache_side = kick_side;
