@@ -554,12 +554,7 @@ struct KickEngine::Impl {
     zmp.Constant(StanceCenter());
     zmp.Add(tick, lean_end, StanceCenter(), SoleCenter(support));
     if (request.action == KickAction::kKick) {
-      std::int64_t center_start = lean_end;
-      for (Phase p : {Phase::kLift, Phase::kSwingBack, Phase::kKick, Phase::kReturn, Phase::kPutDown}) {
-        center_start += machine.PhaseTicks(p);
-      }
-      zmp.Add(center_start, center_start + machine.PhaseTicks(Phase::kCenter), SoleCenter(support),
-              StanceCenter());
+      AddCenterRamp(lean_end + machine.PhaseTicks(Phase::kLift) + machine.PhaseTicks(Phase::kSwingBack));
     }
     RefillPreview();
     foot_from = ground_sole[static_cast<std::size_t>(kick_side)];
@@ -656,12 +651,18 @@ struct KickEngine::Impl {
   // the kick phase changed its length: the ZMP's way back to the middle
   // (planned at the start of the kick) moves with it.
   void RescheduleCenter() noexcept {
-    const Side support = Other(kick_side);
-    std::int64_t center_start = tick + 1 + machine.PhaseTicks(Phase::kKick);  // the kick starts next tick
-    for (Phase p : {Phase::kReturn, Phase::kPutDown}) center_start += machine.PhaseTicks(p);
-    zmp.Constant(SoleCenter(support));
-    zmp.Add(center_start, center_start + machine.PhaseTicks(Phase::kCenter), SoleCenter(support), StanceCenter());
+    zmp.Constant(SoleCenter(Other(kick_side)));
+    AddCenterRamp(tick + 1);  // the kick starts next tick
     RefillPreview();
+  }
+
+  // the ZMP's ramp from the support foot back to the middle over the center phase, for a kick
+  // phase starting at tick `kick_start` (kick, return and put down come before it).
+  void AddCenterRamp(std::int64_t kick_start) noexcept {
+    std::int64_t center_start = kick_start;
+    for (Phase p : {Phase::kKick, Phase::kReturn, Phase::kPutDown}) center_start += machine.PhaseTicks(p);
+    zmp.Add(center_start, center_start + machine.PhaseTicks(Phase::kCenter), SoleCenter(Other(kick_side)),
+            StanceCenter());
   }
 
   void UpdateFootTarget(const KickRequest& request) noexcept {
