@@ -69,3 +69,10 @@ body: {max_torso_yaw_rad: 0.6, max_torso_step_m: 0.05}  # whole-body IK: torso y
 faces: {outer_penalty_rad: 0.05, inner_penalty_rad: 0.1, heel_penalty_rad: 0.05, over_yaw_weight: 10.0}
 falling: {arm_pitch_rad: 0.3, arm_roll_rad: 0.1, stiffness: 0.2}  # the protective pose once falling
 request: {max_abs_m: 20.0, min_target_distance_m: 0.05}  # accepted ball/target coordinates [m]
+# the start gate of a kick (StartGate): it starts once |gyro| stayed below calm_gyro_rad_s for
+# calm_s [s] and the ball's speed (least-squares slope over ball_window_s [s]) is below
+# ball_still_m_s; after max_wait_s [s] of waiting the request is given up (status gave_up)
+gate: {enabled: true, calm_gyro_rad_s: 0.15, calm_s: 0.1, ball_window_s: 0.3, ball_still_m_s: 0.05, max_wait_s: 2.5}
+# motion_stable: standing, with the estimated CoM speed below com_speed_m_s [m/s] and |gyro| below
+# gyro_rad_s [rad/s] for settle_s [s]
+stable: {settle_s: 0.3, com_speed_m_s: 0.02, gyro_rad_s: 0.1}

@@ -53,7 +53,14 @@ inline void CheckCommand(const RobotModel& model, double dt_s, const JointComman
   }
   const int phase = static_cast<int>(c.phase), status = static_cast<int>(c.status);
   if (phase < 0 || phase >= kNumPhases) Fail("phase out of range", -1, phase, kNumPhases);
-  if (status < 0 || status > static_cast<int>(KickStatus::kFalling)) Fail("status out of range", -1, status, 6);
+  if (status < 0 || status > static_cast<int>(KickStatus::kGaveUp)) {
+    Fail("status out of range", -1, status, static_cast<int>(KickStatus::kGaveUp));
+  }
+  const int wait = static_cast<int>(c.wait_reason), outcome = static_cast<int>(c.outcome);
+  if (wait < 0 || wait > static_cast<int>(WaitReason::kSwayingAndRolling)) Fail("wait_reason out of range", -1, wait, 3);
+  if (outcome < 0 || outcome > static_cast<int>(KickOutcome::kGaveUp)) Fail("outcome out of range", -1, outcome, 6);
+  if (c.end_tick < -1) Fail("end_tick below -1", -1, static_cast<double>(c.end_tick), -1.0);
+  if (!std::isfinite(c.end_time_s)) Fail("end_time_s not finite", -1, c.end_time_s, 0.0);
   if (c.tick != expected_tick) Fail("tick not echoed", -1, static_cast<double>(c.tick), static_cast<double>(expected_tick));
   if (!std::isfinite(c.phase_progress)) Fail("phase_progress not finite", -1, c.phase_progress, 0.0);
   const KickDiagnostics& d = c.diag;

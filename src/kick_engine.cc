@@ -2,18 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "naokick/arm_p_controller.h"
 #include "naokick/balance_controller.h"
 #include "naokick/easing.h"
 #include "naokick/estimator.h"
 #include "naokick/joint_follow_monitor.h"
+#include "naokick/kick_outcome.h"
 #include "naokick/kick_planner.h"
 #include "naokick/kick_state_machine.h"
+#include "naokick/motion_stability.h"
 #include "naokick/nao_leg_ik.h"
 #include "naokick/output_limiter.h"
 #include "naokick/robot_model.h"
 #include "naokick/stance.h"
+#include "naokick/start_gate.h"
 #include "naokick/whole_body_ik.h"
 
 namespace naokick {
@@ -37,6 +41,8 @@ KickEngineConfig Prepared(KickEngineConfig c) {
   c.preview.dt_s = c.dt_s;
   c.phases.dt_s = c.dt_s;
   c.joint_follow.dt_s = c.dt_s;
+  c.gate.dt_s = c.dt_s;
+  c.stable.dt_s = c.dt_s;
   c.Validate();
   return c;
 }
@@ -52,8 +58,8 @@ PreviewControllerConfig PreviewConfig(const KickEngineConfig& c, const Stance& s
 }  // namespace
 
 // The facade: owns the components and runs one tick through them (README, "Components"):
-// Estimator → KickStateMachine (phase records) → KickPlanner → BalanceController → WholeBodyIK
-// → OutputLimiter.
+// Estimator → StartGate → KickStateMachine (phase records) → KickPlanner → BalanceController →
+// WholeBodyIK → OutputLimiter; KickOutcomeRecord and MotionStability report on the way.
 struct KickEngine::Impl {
   KickEngineConfig config;
   RobotModel model;
@@ -67,6 +73,9 @@ struct KickEngine::Impl {
   KickStateMachine machine;
   JointFollowMonitor follow;
   OutputLimiter limiter;
+  StartGate gate;
+  KickOutcomeRecord outcome;
+  MotionStability stability;
   KickRegionTable regions;  // placement regions' calibration (empty: none)
 
   // the current action
@@ -83,6 +92,8 @@ struct KickEngine::Impl {
   bool falling = false;  // the protective pose is commanded (until the estimator releases the fall)
   KickRequest last_good_request;
   KickDiagnostics diag;
+  std::int64_t state_tick = 0;  // RobotState::tick and time_s of this tick
+  double state_time_s = 0.0;
 
   Impl(const KickEngineConfig& c, const std::string& urdf)
       : config(Prepared(c)),
@@ -97,7 +108,9 @@ struct KickEngine::Impl {
                   balance.preview().config().com_height_m, balance.preview().config().gravity_m_s2),
         machine(config.phases),
         follow(config.joint_follow),
-        limiter(Limits(model), config.dt_s) {
+        limiter(Limits(model), config.dt_s),
+        gate(config.gate),
+        stability(config.stable) {
     ResetState();
   }
 
@@ -113,6 +126,9 @@ struct KickEngine::Impl {
     abort_reason = AbortReason::kNone;
     refusal = KickRefusal::kNone;
     follow.Reset();
+    gate.Reset();
+    outcome.Reset();
+    stability.Reset();
     request_done = false;
     final_status = KickStatus::kIdle;
     diag = KickDiagnostics{};
@@ -134,6 +150,7 @@ struct KickEngine::Impl {
     falling = false;
     StandStill();
     if (final_status == KickStatus::kDone) final_status = KickStatus::kAborted;
+    outcome.Standing(state_tick, state_time_s);
   }
 
   // the current phase's ready predicate on this tick's estimate
@@ -287,20 +304,47 @@ struct KickEngine::Impl {
       refusal = plan.refusal;
       if (!plan.accepted()) {
         final_status = KickStatus::kUnreachable;
+        outcome.Refused(request.id, state_tick, state_time_s);
         return KickStatus::kIdle;
       }
     }
     StartAction(request, choice);
     final_status = KickStatus::kDone;
+    outcome.Started(request.id);
     return KickStatus::kRunning;
+  }
+
+  // A fresh action request in kStand: a kick passes the start gate first (waits, or is given
+  // up), a balance action starts at once.
+  KickStatus Start(const KickRequest& request) noexcept {
+    if (request.action == KickAction::kKick) {
+      switch (gate.Check(request.id)) {
+        case StartGate::Verdict::kWait:
+          outcome.Waiting(request.id, gate.blocking());
+          return KickStatus::kWaiting;
+        case StartGate::Verdict::kGiveUp:
+          last_request_id = request.id;
+          request_done = true;
+          refusal = KickRefusal::kNone;
+          final_status = KickStatus::kGaveUp;
+          outcome.GaveUp(request.id, gate.blocking(), state_tick, state_time_s);
+          return KickStatus::kGaveUp;
+        case StartGate::Verdict::kPass: break;
+      }
+    }
+    return Accept(request);
   }
 
   // Requests and faults that change the action; returns the tick's status.
   KickStatus HandleRequest(const KickRequest& request, bool request_ok, bool joint_fault) noexcept {
     KickStatus status = machine.phase() == Phase::kStand ? KickStatus::kIdle : KickStatus::kRunning;
     if (joint_fault && (machine.phase() == Phase::kStand || machine.aborted())) {
-      // a joint stopped following: nothing new starts until Reset().
-      if (machine.phase() == Phase::kStand) status = KickStatus::kAborted;
+      // a joint stopped following: nothing new starts until Reset() (a request at the gate ends).
+      if (machine.phase() == Phase::kStand) {
+        status = KickStatus::kAborted;
+        outcome.Aborted();
+        outcome.Standing(state_tick, state_time_s);
+      }
     } else if (joint_fault) {
       // the CoM goes over the other, healthy leg (or the middle for an arm), so the failed leg
       // carries as little weight as possible.
@@ -312,10 +356,11 @@ struct KickEngine::Impl {
       abort_reason = AbortReason::kJointNotFollowing;
       final_status = KickStatus::kAborted;
       status = KickStatus::kAborted;
+      outcome.Aborted();
     } else if (machine.phase() == Phase::kStand) {
       const bool fresh = !request_done || request.id != last_request_id;
       if (request_ok && fresh && request.action != KickAction::kStand) {
-        status = Accept(request);
+        status = Start(request);
       } else if (!request_ok && request.action == KickAction::kKick && fresh) {
         status = KickStatus::kInvalidInput;
       } else if (request_done && request.id == last_request_id) {
@@ -333,6 +378,7 @@ struct KickEngine::Impl {
       PlanReturnTo(stance.Center());
       final_status = KickStatus::kAborted;
       status = KickStatus::kAborted;
+      outcome.Aborted();
     }
     return status;
   }
@@ -357,21 +403,31 @@ struct KickEngine::Impl {
     cmd.tick = state.tick;
     cmd.stiffness.fill(1.0);
     if (!ValidState(state)) {
-      // hold the last command; the machine does not advance.
+      // hold the last command; the machine does not advance; the body is not known to be still.
       Emit(limiter.last(), &cmd);
       cmd.phase = machine.phase();
       cmd.status = KickStatus::kInvalidInput;
       cmd.diag = diag;
+      outcome.Fill(&cmd);
+      cmd.motion_stable = stability.Update(false, 0.0, 0.0);
       return cmd;
     }
     ++tick;  // the plan's clock runs with the state machine: held (invalid) ticks do not count
+    state_tick = static_cast<std::int64_t>(state.tick);
+    state_time_s = state.time_s;
+    // the gate sees every tick's gyro and the ball of every request in range (any action)
+    const bool ball_seen = request.ball_m.allFinite() && request.ball_m.cwiseAbs().maxCoeff() <= config.request.max_abs_m;
+    gate.Observe(state.gyro_rad_s, ball_seen ? request.ball_m : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
     const Support support =
         falling ? Support::kBoth : machine.FootInAir() ? Stance::Only(Other(kick_side)) : Support::kBoth;
     const EstimatedState& est = estimator.Update(state, support, body.torso_yaw());
     diag.zmp_measured_m = est.cop;
     if (estimator.falling()) {
       falling = true;
+      outcome.Aborted();  // a running or waiting action ends when the robot is up again
       FallingCommand(&cmd);
+      outcome.Fill(&cmd);
+      cmd.motion_stable = stability.Update(false, 0.0, 0.0);
       return cmd;
     }
     if (falling) Recover();
@@ -406,11 +462,15 @@ struct KickEngine::Impl {
     if (machine.Next(Ready(est))) {
       if (machine.phase() == Phase::kStand) {
         status = final_status;
+        outcome.Standing(state_tick, state_time_s);
       } else {
         OnPhaseEntry(plan_request);
       }
     }
     cmd.status = status;
+    outcome.Fill(&cmd);
+    cmd.motion_stable = stability.Update(machine.phase() == Phase::kStand, est.com_velocity.head<2>().norm(),
+                                         state.gyro_rad_s.norm());
     return cmd;
   }
 };

@@ -116,6 +116,15 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "falling.stiffness", &c->falling.stiffness);
   AddDouble(&t, "request.max_abs_m", &c->request.max_abs_m);
   AddDouble(&t, "request.min_target_distance_m", &c->request.min_target_distance_m);
+  AddBool(&t, "gate.enabled", &c->gate.enabled);
+  AddDouble(&t, "gate.calm_gyro_rad_s", &c->gate.calm_gyro_rad_s);
+  AddDouble(&t, "gate.calm_s", &c->gate.calm_s);
+  AddDouble(&t, "gate.ball_window_s", &c->gate.ball_window_s);
+  AddDouble(&t, "gate.ball_still_m_s", &c->gate.ball_still_m_s);
+  AddDouble(&t, "gate.max_wait_s", &c->gate.max_wait_s);
+  AddDouble(&t, "stable.settle_s", &c->stable.settle_s);
+  AddDouble(&t, "stable.com_speed_m_s", &c->stable.com_speed_m_s);
+  AddDouble(&t, "stable.gyro_rad_s", &c->stable.gyro_rad_s);
   return t;
 }
 
@@ -263,6 +272,12 @@ void KickEngineConfig::Validate() const {
   faces.Validate();
   falling.Validate();
   request.Validate();
+  StartGateConfig g = gate;
+  g.dt_s = dt_s;
+  g.Validate();
+  MotionStabilityConfig st = stable;
+  st.dt_s = dt_s;
+  st.Validate();
 }
 
 KickEngineConfig ParseKickEngineConfig(const std::string& yaml_text, const std::string& source) {

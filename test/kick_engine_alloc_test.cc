@@ -33,7 +33,7 @@ TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
   request.action = KickAction::kKick;
   request.ball_m = {0.17, -0.05};
   request.target_m = {2.0, 0.0};
-  int kicks = 0;
+  int kicks = 0, waiting = 0, gave_up = 0;
   g_counting = true;
   for (int k = 0; k < 10000; ++k) {
     state.tick = static_cast<std::uint64_t>(k);
@@ -50,11 +50,20 @@ TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
     }
     if (k % 400 == 350) request.action = KickAction::kStand;
     if (k % 997 == 0) state.joint_angles_rad[3] = std::numeric_limits<double>::quiet_NaN();
+    // the start gate's paths: every 4000 ticks, a swaying robot holds a kick until it is given up
+    // (2.5 s), then a rolling ball holds one until it stops
+    const int gate_phase = k % 4000;
+    state.gyro_rad_s = gate_phase < 300 ? Eigen::Vector3d(0.0, 0.4, 0.0) : Eigen::Vector3d::Zero();
+    if (gate_phase >= 300 && gate_phase < 350) request.ball_m.x() = 0.40 - 0.004 * (gate_phase - 300);
     const JointCommand cmd = engine.Tick(state, request);
     state.joint_angles_rad = cmd.angles_rad;
+    if (cmd.status == KickStatus::kWaiting) ++waiting;
+    if (cmd.status == KickStatus::kGaveUp) ++gave_up;
   }
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0) << "heap allocations during " << kicks << " actions";
+  EXPECT_GT(waiting, 0) << "the start gate's wait was exercised";
+  EXPECT_GT(gave_up, 0) << "the start gate's give-up was exercised";
 }
 
 }  // namespace

@@ -105,6 +105,8 @@ TEST(KickEngineConfigTest, EveryFieldOfEveryConfigStructHasAKey) {
       {"faces.", CountFields<FaceChoiceConfig>(), 0},
       {"falling.", CountFields<FallingConfig>(), 0},
       {"request.", CountFields<RequestLimitsConfig>(), 0},
+      {"gate.", CountFields<StartGateConfig>(), 1},
+      {"stable.", CountFields<MotionStabilityConfig>(), 1},
   };
   std::set<std::string> checked;
   for (const Row& r : rows) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -281,6 +282,10 @@ TEST_F(KickEngineTest, BallOutOfReachIsRefusedWithItsReason) {
   const Run run = RunKick(Kick(0.6, -0.05, 2.0, 0.0), 50);
   EXPECT_EQ(run.commands.back().status, KickStatus::kUnreachable);
   EXPECT_EQ(run.commands.back().refusal, KickRefusal::kOutOfReach);
+  // the done signal: refused at the first tick
+  EXPECT_EQ(run.commands.back().outcome, KickOutcome::kRefused);
+  EXPECT_EQ(run.commands.back().kick_id, 1U);
+  EXPECT_EQ(run.commands.back().end_tick, 0);
   for (const auto& c : run.commands) EXPECT_EQ(c.phase, Phase::kStand);
   ExpectSafe(run);
   // a ball on (or touching) a foot: toe at x = 0.1025, so a ball at x = 0.14 overlaps it.
@@ -301,6 +306,126 @@ TEST_F(KickEngineTest, BallOutOfReachIsRefusedWithItsReason) {
   const Run ok = RunKick(Kick(0.17, -0.05, 2.0, 0.0));
   EXPECT_EQ(ok.commands.back().status, KickStatus::kDone);
   EXPECT_EQ(ok.commands.back().refusal, KickRefusal::kNone);
+}
+
+// The done signal (issue 13): the kick's id and outcome on every command, the tick it ended at
+// (back in the stand phase), and motion_stable false from the lean until the body has settled.
+TEST_F(KickEngineTest, DoneSignalAndMotionStableOfADefaultKick) {
+  const KickRequest request = Kick(0.17, -0.05, 2.0, 0.0);
+  JointArray q = engine_.StandPose();
+  std::int64_t stand_again = -1, stable_again = -1;
+  for (int k = 0; k < 600 && stable_again < 0; ++k) {
+    const JointCommand c = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), request);
+    q = c.angles_rad;
+    EXPECT_EQ(c.kick_id, 1U);
+    EXPECT_EQ(c.wait_reason, WaitReason::kNone);
+    EXPECT_NE(c.status, KickStatus::kWaiting) << "a calm robot and a resting ball pass the gate at once";
+    if (k == 0) {
+      EXPECT_EQ(c.phase, Phase::kLean) << "the kick starts on the first tick";
+    }
+    if (stand_again < 0) {
+      EXPECT_FALSE(c.motion_stable) << "tick " << k << " phase " << PhaseName(c.phase);
+      if (c.outcome == KickOutcome::kFinished) {
+        stand_again = k;
+        EXPECT_EQ(c.status, KickStatus::kDone);
+        EXPECT_EQ(c.end_tick, k);
+        EXPECT_DOUBLE_EQ(c.end_time_s, 0.01 * k);
+      } else {
+        EXPECT_EQ(c.outcome, KickOutcome::kRunning) << k;
+        EXPECT_EQ(c.end_tick, -1);
+      }
+    } else {
+      EXPECT_EQ(c.outcome, KickOutcome::kFinished);
+      EXPECT_EQ(c.end_tick, stand_again);
+      EXPECT_EQ(c.phase, Phase::kStand);
+      if (c.motion_stable) stable_again = k;
+    }
+  }
+  ASSERT_GT(stand_again, 0);
+  ASSERT_GT(stable_again, 0);
+  // at least the settling time after the stand; the kinematic robot settles within 1 s
+  EXPECT_GE(stable_again - stand_again, std::lround(config_.stable.settle_s / config_.dt_s));
+  EXPECT_LE(stable_again - stand_again, 100);
+  std::printf("kinematic default kick: back in stand at tick %lld, motion_stable from tick %lld\n",
+              static_cast<long long>(stand_again), static_cast<long long>(stable_again));
+}
+
+// The start gate in the engine: a swaying robot holds the kick (status waiting, reason swaying,
+// standing), and after gate.max_wait_s it is given up; a new request on a calm robot kicks.
+TEST_F(KickEngineTest, StartGateHoldsAKickWhileTheRobotSwaysThenGivesUp) {
+  const KickRequest request = Kick(0.17, -0.05, 2.0, 0.0);
+  JointArray q = engine_.StandPose();
+  const int max_wait = static_cast<int>(std::lround(config_.gate.max_wait_s / config_.dt_s));
+  Run run;
+  int k = 0;
+  for (; k <= max_wait + 10; ++k) {
+    RobotState s = StateFrom(q, static_cast<std::uint64_t>(k));
+    s.gyro_rad_s = Eigen::Vector3d(0.0, 0.3 * std::sin(0.3 * k), 0.3 * std::cos(0.3 * k));  // |gyro| 0.3 rad/s
+    const JointCommand c = engine_.Tick(s, request);
+    run.commands.push_back(c);
+    q = c.angles_rad;
+    EXPECT_EQ(c.phase, Phase::kStand);
+    EXPECT_EQ(c.kick_id, 1U);
+    EXPECT_EQ(c.wait_reason, WaitReason::kRobotSwaying);
+    EXPECT_FALSE(c.motion_stable);
+    if (k < max_wait) {
+      EXPECT_EQ(c.status, KickStatus::kWaiting) << k;
+      EXPECT_EQ(c.outcome, KickOutcome::kWaiting);
+      EXPECT_EQ(c.end_tick, -1);
+    } else {
+      EXPECT_EQ(c.status, KickStatus::kGaveUp) << k;
+      EXPECT_EQ(c.outcome, KickOutcome::kGaveUp);
+      EXPECT_EQ(c.end_tick, max_wait);
+    }
+  }
+  ExpectSafe(run);
+  // calm again, the same id stays given up; a new id kicks at once
+  for (; k < max_wait + 40; ++k) {
+    const JointCommand c = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), request);
+    q = c.angles_rad;
+    EXPECT_EQ(c.status, KickStatus::kGaveUp);
+  }
+  KickRequest again = request;
+  again.id = 2;
+  const JointCommand c = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), again);
+  EXPECT_EQ(c.status, KickStatus::kRunning);
+  EXPECT_EQ(c.outcome, KickOutcome::kRunning);
+  EXPECT_EQ(c.kick_id, 2U);
+  EXPECT_EQ(c.wait_reason, WaitReason::kNone);
+}
+
+// A ball still rolling when the kick is asked for (its positions in the requests): the kick
+// waits for it (reason ball_rolling) and starts once it has stopped, planned at where it lies.
+TEST_F(KickEngineTest, StartGateWaitsForARollingBallAndKicksItWhereItStopped) {
+  KickRequest request = Kick(0.40, -0.05, 2.0, 0.0);
+  request.action = KickAction::kStand;  // the behaviour watches the ball first
+  request.id = 0;
+  JointArray q = engine_.StandPose();
+  double v = 0.2;  // towards the robot, decelerating at 0.13 m/s^2: stops at x = 0.246
+  int first_wait = -1, start = -1;
+  for (int k = 0; k < 400 && start < 0; ++k) {
+    if (k == 10) {
+      request.action = KickAction::kKick;
+      request.id = 1;
+    }
+    const JointCommand c = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), request);
+    q = c.angles_rad;
+    if (c.status == KickStatus::kWaiting) {
+      if (first_wait < 0) first_wait = k;
+      EXPECT_EQ(c.wait_reason, WaitReason::kBallRolling) << k;
+    }
+    if (c.status == KickStatus::kRunning) start = k;
+    request.ball_m.x() -= std::max(v, 0.0) * config_.dt_s;
+    v -= 0.13 * config_.dt_s;
+  }
+  EXPECT_EQ(first_wait, 10);
+  ASSERT_GT(start, 0);
+  // the ball stopped at tick 164 (0.2 / 0.13 / 0.01): the kick starts within the window after
+  const int stopped = static_cast<int>(std::ceil(0.2 / 0.13 / config_.dt_s));
+  EXPECT_GE(start, stopped - 30);
+  EXPECT_LE(start, stopped + std::lround(config_.gate.ball_window_s / config_.dt_s));
+  std::printf("rolling ball: waiting from tick %d, the kick starts at tick %d (the ball stopped at %d)\n", first_wait,
+              start, stopped);
 }
 
 TEST_F(KickEngineTest, LiftHoldsTheFootUpUntilAStandRequest) {

@@ -44,6 +44,20 @@ struct JointCommand {
   AbortReason abort_reason = AbortReason::kNone;  ///< why the current/last kick was aborted
   KickRefusal refusal = KickRefusal::kNone;       ///< why the last kick request was refused (status kUnreachable)
   int fault_joint = -1;  ///< JointId of a joint that stopped following (latched until Reset), or −1
+  /// What holds a kick request at the start gate (status kWaiting), or what still held it when
+  /// it was given up (outcome kGaveUp); kNone otherwise.
+  WaitReason wait_reason = WaitReason::kNone;
+  // ---- the done signal (KickOutcomeRecord) ----
+  std::uint32_t kick_id = 0;  ///< request id of the current/last action (kick, lean, lift); 0 before the first
+  KickOutcome outcome = KickOutcome::kNone;  ///< how that action stands or ended
+  /// RobotState::tick at which it ended (back in the stand phase; for kRefused and kGaveUp the
+  /// tick of that verdict), −1 while it waits, runs or returns to the stand [1]
+  std::int64_t end_tick = -1;
+  double end_time_s = 0.0;  ///< RobotState::time_s of end_tick [s] (0 while end_tick is −1)
+  /// The body is still (MotionStability): stand phase, and the estimated CoM speed and the gyro
+  /// small for stable.settle_s. False while a kick or balance action swings the body and while
+  /// it settles after one, so perception knows when to trust the camera.
+  bool motion_stable = false;
   KickDiagnostics diag;
 };
 

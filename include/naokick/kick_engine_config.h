@@ -10,7 +10,9 @@
 #include "naokick/bezier_planner.h"
 #include "naokick/joint_follow_monitor.h"
 #include "naokick/kick_state_machine.h"
+#include "naokick/motion_stability.h"
 #include "naokick/preview_controller.h"
+#include "naokick/start_gate.h"
 
 namespace naokick {
 
@@ -154,6 +156,10 @@ struct KickEngineConfig {
   FaceChoiceConfig faces;
   FallingConfig falling;
   RequestLimitsConfig request;
+  /// When a kick request may start (StartGate): robot calm, ball still, bounded wait.
+  StartGateConfig gate;
+  /// When the body counts as still for the camera (JointCommand::motion_stable).
+  MotionStabilityConfig stable;
   /// Throws std::invalid_argument naming the first bad field and the accepted range.
   void Validate() const;
 };

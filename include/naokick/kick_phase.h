@@ -45,7 +45,55 @@ enum class KickStatus : int {
   kInvalidInput,   ///< the state or the request holds NaN/Inf or out-of-range values; holding
   kAborted,        ///< the kick was aborted into a safe stance
   kFalling,        ///< a fall was detected; protective pose, low stiffness
+  /// a kick request waits at the start gate (StartGate): the robot sways or the ball rolls
+  /// (JointCommand::wait_reason); standing
+  kWaiting,
+  kGaveUp,         ///< the kick request waited gate.max_wait_s and was given up; standing
 };
+
+/// What holds a kick request at the start gate (JointCommand::wait_reason), kNone otherwise. The
+/// values are bits: kRobotSwaying | kBallRolling = kSwayingAndRolling.
+enum class WaitReason : int {
+  kNone = 0,
+  kRobotSwaying = 1,        ///< the gyro magnitude was above gate.calm_gyro_rad_s within gate.calm_s
+  kBallRolling = 2,         ///< the ball's speed over gate.ball_window_s is above gate.ball_still_m_s
+  kSwayingAndRolling = 3,   ///< both
+};
+
+constexpr std::string_view WaitReasonName(WaitReason r) noexcept {
+  switch (r) {
+    case WaitReason::kNone: return "none";
+    case WaitReason::kRobotSwaying: return "robot_swaying";
+    case WaitReason::kBallRolling: return "ball_rolling";
+    case WaitReason::kSwayingAndRolling: return "robot_swaying_and_ball_rolling";
+  }
+  return "unknown";
+}
+
+/// How the current/last action (kick, lean or lift request) stands (JointCommand::outcome): the
+/// done signal a behaviour waits for.
+enum class KickOutcome : int {
+  kNone = 0,   ///< no action requested since construction or Reset()
+  kWaiting,    ///< the kick request waits at the start gate
+  kRunning,    ///< its phases run (a lean or lift also while it holds its pose)
+  kFinished,   ///< it ran to its end: standing again
+  kAborted,    ///< it was aborted (JointCommand::abort_reason), or a fall ended it
+  kRefused,    ///< the planner refused the kick (JointCommand::refusal)
+  kGaveUp,     ///< it waited gate.max_wait_s at the start gate and was given up
+};
+
+constexpr std::string_view KickOutcomeName(KickOutcome o) noexcept {
+  switch (o) {
+    case KickOutcome::kNone: return "none";
+    case KickOutcome::kWaiting: return "waiting";
+    case KickOutcome::kRunning: return "running";
+    case KickOutcome::kFinished: return "finished";
+    case KickOutcome::kAborted: return "aborted";
+    case KickOutcome::kRefused: return "refused";
+    case KickOutcome::kGaveUp: return "gave_up";
+  }
+  return "unknown";
+}
 
 /// Why a kick was aborted (JointCommand::abort_reason), kNone otherwise.
 enum class AbortReason : int {
@@ -94,6 +142,8 @@ constexpr std::string_view StatusName(KickStatus s) noexcept {
     case KickStatus::kInvalidInput: return "invalid_input";
     case KickStatus::kAborted: return "aborted";
     case KickStatus::kFalling: return "falling";
+    case KickStatus::kWaiting: return "waiting";
+    case KickStatus::kGaveUp: return "gave_up";
   }
   return "unknown";
 }
