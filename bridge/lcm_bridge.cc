@@ -199,6 +199,7 @@ void LcmBridge::PublishStatus(std::int16_t error) noexcept {
   status_msg_.error_code = error;
   status_msg_.error_text = error_texts_[static_cast<std::size_t>(error)];  // fits the reserved capacity
   status_msg_.dropped_messages = static_cast<std::int64_t>(counters_.undecodable);
+  SetDoneSignal(command_, &status_msg_);
   Publish(status_channel_, out_buffer_, EncodeInto(status_msg_, &out_buffer_));
 }
 

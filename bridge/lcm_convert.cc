@@ -109,6 +109,12 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   out->phase_progress = in.phase_progress;
   out->abort_reason = static_cast<std::int8_t>(in.abort_reason);
   out->fault_joint = static_cast<std::int8_t>(in.fault_joint);
+  out->wait_reason = static_cast<std::int8_t>(in.wait_reason);
+  out->kick_id = static_cast<std::int64_t>(in.kick_id);
+  out->outcome = static_cast<std::int8_t>(in.outcome);
+  out->end_tick = in.end_tick;
+  out->end_time_s = in.end_time_s;
+  out->motion_stable = in.motion_stable ? 1 : 0;
   const KickDiagnostics& d = in.diag;
   naokick_lcm::kick_diagnostics_t& o = out->diag;
   Put(d.zmp_ref_m, o.zmp_ref_m);
@@ -127,12 +133,25 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   o.joint_error_rad = d.joint_error_rad;
 }
 
+void SetDoneSignal(const JointCommand& in, naokick_lcm::kick_status_t* out) noexcept {
+  out->wait_reason = static_cast<std::int8_t>(in.wait_reason);
+  out->kick_id = static_cast<std::int64_t>(in.kick_id);
+  out->outcome = static_cast<std::int8_t>(in.outcome);
+  out->end_tick = in.end_tick;
+  out->end_time_s = in.end_time_s;
+  out->motion_stable = in.motion_stable ? 1 : 0;
+}
+
 bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept {
   using C = naokick_lcm::joint_command_t;
   if (in.phase < C::PHASE_STAND || in.phase > C::PHASE_HOLD) return false;
-  if (in.status < C::STATUS_IDLE || in.status > C::STATUS_FALLING) return false;
+  if (in.status < C::STATUS_IDLE || in.status > C::STATUS_GAVE_UP) return false;
   if (in.abort_reason < C::ABORT_NONE || in.abort_reason > C::ABORT_JOINT_NOT_FOLLOWING) return false;
   if (in.fault_joint < -1 || in.fault_joint >= kNumJoints) return false;
+  if (in.wait_reason < C::WAIT_NONE || in.wait_reason > C::WAIT_SWAYING_AND_ROLLING) return false;
+  if (in.outcome < C::OUTCOME_NONE || in.outcome > C::OUTCOME_GAVE_UP) return false;
+  if (in.kick_id < 0 || in.kick_id > static_cast<std::int64_t>(UINT32_MAX)) return false;
+  if (in.end_tick < -1) return false;
   out->tick = in.tick < 0 ? 0 : static_cast<std::uint64_t>(in.tick);
   for (int j = 0; j < kNumJoints; ++j) {
     out->angles_rad[static_cast<std::size_t>(j)] = in.angles_rad[j];
@@ -145,6 +164,12 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   out->phase_progress = in.phase_progress;
   out->abort_reason = static_cast<AbortReason>(in.abort_reason);
   out->fault_joint = in.fault_joint;
+  out->wait_reason = static_cast<WaitReason>(in.wait_reason);
+  out->kick_id = static_cast<std::uint32_t>(in.kick_id);
+  out->outcome = static_cast<KickOutcome>(in.outcome);
+  out->end_tick = in.end_tick;
+  out->end_time_s = in.end_time_s;
+  out->motion_stable = in.motion_stable != 0;
   const naokick_lcm::kick_diagnostics_t& d = in.diag;
   KickDiagnostics& o = out->diag;
   o.zmp_ref_m = Get(d.zmp_ref_m);

@@ -55,8 +55,13 @@ bool IsFinite(const naokick_lcm::kick_request_t& in) noexcept;
 /// JointCommand → joint_command_t (diagnostics included; time_s is the answered state's time).
 void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
            naokick_lcm::joint_command_t* out) noexcept;
-/// Returns false if phase or status is out of range; `out` is then left unchanged.
+/// Returns false if phase, status, abort reason, fault joint, wait reason, outcome, kick id or
+/// end tick is out of range; `out` is then left unchanged.
 bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept;
+
+/// The start gate and the done signal of `in` into a status message (wait_reason, kick_id,
+/// outcome, end_tick, end_time_s, motion_stable).
+void SetDoneSignal(const JointCommand& in, naokick_lcm::kick_status_t* out) noexcept;
 
 /// Encodes `msg` into `buffer`; returns the number of bytes, or -1 if it does not fit.
 template <typename Message>

@@ -10,7 +10,7 @@ namespace {
 using Rgb = std::array<float, 3>;
 
 // Chest colour per KickStatus (kick_phase.h order); white = not the engine's command.
-constexpr std::array<Rgb, 7> kStatusColors = {{
+constexpr std::array<Rgb, 9> kStatusColors = {{
     {0.0f, 1.0f, 0.0f},  // idle: green
     {0.0f, 0.0f, 1.0f},  // running: blue
     {0.0f, 1.0f, 1.0f},  // done: cyan
@@ -18,6 +18,8 @@ constexpr std::array<Rgb, 7> kStatusColors = {{
     {1.0f, 1.0f, 0.0f},  // invalid_input: yellow
     {1.0f, 0.5f, 0.0f},  // aborted: orange
     {1.0f, 0.0f, 0.0f},  // falling: red
+    {0.5f, 0.5f, 1.0f},  // waiting (start gate): light blue
+    {0.5f, 0.0f, 1.0f},  // gave_up (start gate): violet
 }};
 constexpr Rgb kWhite = {1.0f, 1.0f, 1.0f};
 constexpr Rgb kPreciseColor = {0.0f, 0.0f, 1.0f};

@@ -11,7 +11,8 @@
 ///   - LEar: the phase, as the number of lit LEDs (0 stand … 8 hold, kick_phase.h);
 ///   - REar: progress within the phase, lit LEDs = round(10 · progress);
 ///   - Chest: the status (idle green, running blue, done cyan, unreachable magenta,
-///     invalid_input yellow, aborted orange, falling red; white before the engine runs);
+///     invalid_input yellow, aborted orange, falling red, waiting at the start gate light blue,
+///     gave up at the start gate violet; white before the engine runs);
 ///   - LFoot or RFoot: the kicking leg of the current/last kick (blue precise, red strong).
 /// All functions are noexcept and allocation-free.
 

@@ -114,6 +114,7 @@ void LolaLcmLink::Publish(const JointCommand& command, double time_s, const char
   // within the capacity reserved at construction: no allocation
   s.error_text.assign(text, std::min(std::char_traits<char>::length(text), bridge::kMaxStatusTextBytes));
   s.dropped_messages = static_cast<std::int64_t>(m.counters.bad_requests);
+  bridge::SetDoneSignal(command, &s);
   m.pending_error = Status::ERROR_NONE;
   size = bridge::EncodeInto(s, &m.buffer);
   if (size <= 0 || m.lcm.publish(bridge::kStatusChannel, m.buffer.data(), static_cast<unsigned int>(size)) != 0) {

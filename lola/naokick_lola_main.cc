@@ -310,7 +310,7 @@ int Run(const Options& o) {
       const naokick::KickStatus s = session.command().status;
       if (o.kick && session.mode() == nl::LolaMode::kEngine &&
           (s == naokick::KickStatus::kDone || s == naokick::KickStatus::kAborted ||
-           s == naokick::KickStatus::kUnreachable)) {
+           s == naokick::KickStatus::kUnreachable || s == naokick::KickStatus::kGaveUp)) {
         request = stand;
       }
     }

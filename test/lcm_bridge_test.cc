@@ -135,12 +135,18 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
     for (double& q : in.angles_rad) q = Bits(rng);
     for (double& s : in.stiffness) s = 0.5 + 0.1 * Bits(rng);
     in.phase = static_cast<Phase>(trial % kNumPhases);
-    in.status = static_cast<KickStatus>(trial % 7);
+    in.status = static_cast<KickStatus>(trial % 9);
     in.kick_left = trial % 2 == 1;
     in.strong = trial % 3 == 1;
     in.phase_progress = std::abs(Bits(rng)) / 3.0;
     in.abort_reason = static_cast<AbortReason>(trial % 3);
     in.fault_joint = trial % (kNumJoints + 1) - 1;
+    in.wait_reason = static_cast<WaitReason>(trial % 4);
+    in.kick_id = static_cast<std::uint32_t>(trial) * 42949672U;
+    in.outcome = static_cast<KickOutcome>(trial % 7);
+    in.end_tick = trial % 5 == 0 ? -1 : static_cast<std::int64_t>(trial) * 1000003;
+    in.end_time_s = Bits(rng);
+    in.motion_stable = trial % 3 == 2;
     KickDiagnostics& d = in.diag;
     d.zmp_ref_m = Eigen::Vector2d(Bits(rng), Bits(rng));
     d.zmp_model_m = Eigen::Vector2d(Bits(rng), Bits(rng));
@@ -175,6 +181,12 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
     EXPECT_EQ(out.abort_reason, in.abort_reason);
     EXPECT_EQ(out.fault_joint, in.fault_joint);
     EXPECT_TRUE(SameBits(out.phase_progress, in.phase_progress));
+    EXPECT_EQ(out.wait_reason, in.wait_reason);
+    EXPECT_EQ(out.kick_id, in.kick_id);
+    EXPECT_EQ(out.outcome, in.outcome);
+    EXPECT_EQ(out.end_tick, in.end_tick);
+    EXPECT_TRUE(SameBits(out.end_time_s, in.end_time_s));
+    EXPECT_EQ(out.motion_stable, in.motion_stable);
     for (int j = 0; j < kNumJoints; ++j) {
       EXPECT_TRUE(SameBits(out.angles_rad[static_cast<std::size_t>(j)], in.angles_rad[static_cast<std::size_t>(j)]));
       EXPECT_TRUE(SameBits(out.stiffness[static_cast<std::size_t>(j)], in.stiffness[static_cast<std::size_t>(j)]));
@@ -201,8 +213,11 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
   msg.phase = 9;
   EXPECT_FALSE(FromLcm(msg, &out));
   msg.phase = 0;
-  msg.status = 7;
+  msg.status = 9;  // one past STATUS_GAVE_UP
   EXPECT_FALSE(FromLcm(msg, &out));
+  msg.status = naokick_lcm::joint_command_t::STATUS_GAVE_UP;
+  EXPECT_TRUE(FromLcm(msg, &out));
+  EXPECT_EQ(out.status, KickStatus::kGaveUp);
   msg.status = 0;
   msg.abort_reason = 3;
   EXPECT_FALSE(FromLcm(msg, &out));
@@ -213,6 +228,36 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
   EXPECT_FALSE(FromLcm(msg, &out));
   msg.fault_joint = -1;
   EXPECT_TRUE(FromLcm(msg, &out));
+  // the start gate and the done signal: the same ranges as the enums
+  msg.wait_reason = 4;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.wait_reason = -1;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.wait_reason = naokick_lcm::joint_command_t::WAIT_SWAYING_AND_ROLLING;
+  EXPECT_TRUE(FromLcm(msg, &out));
+  EXPECT_EQ(out.wait_reason, WaitReason::kSwayingAndRolling);
+  msg.outcome = 7;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.outcome = -1;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.outcome = naokick_lcm::joint_command_t::OUTCOME_GAVE_UP;
+  EXPECT_TRUE(FromLcm(msg, &out));
+  EXPECT_EQ(out.outcome, KickOutcome::kGaveUp);
+  msg.kick_id = -1;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.kick_id = static_cast<std::int64_t>(UINT32_MAX) + 1;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.kick_id = UINT32_MAX;
+  msg.end_tick = -2;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.end_tick = -1;
+  EXPECT_TRUE(FromLcm(msg, &out));
+  // the enums' last values and the LCM constants agree
+  EXPECT_EQ(static_cast<int>(KickStatus::kGaveUp), +naokick_lcm::joint_command_t::STATUS_GAVE_UP);
+  EXPECT_EQ(static_cast<int>(KickStatus::kWaiting), +naokick_lcm::joint_command_t::STATUS_WAITING);
+  EXPECT_EQ(static_cast<int>(WaitReason::kSwayingAndRolling), +naokick_lcm::joint_command_t::WAIT_SWAYING_AND_ROLLING);
+  EXPECT_EQ(static_cast<int>(KickOutcome::kGaveUp), +naokick_lcm::joint_command_t::OUTCOME_GAVE_UP);
+  EXPECT_EQ(static_cast<int>(KickOutcome::kFinished), +naokick_lcm::joint_command_t::OUTCOME_FINISHED);
 }
 
 TEST(LcmConvertTest, KickStatusRoundTripAndDecodeRejectsBadBytes) {
@@ -227,6 +272,12 @@ TEST(LcmConvertTest, KickStatusRoundTripAndDecodeRejectsBadBytes) {
   in.error_code = naokick_lcm::kick_status_t::ERROR_TICK_GAP;
   in.error_text = "ticks were skipped";
   in.dropped_messages = 3;
+  in.wait_reason = naokick_lcm::joint_command_t::WAIT_BALL_ROLLING;
+  in.kick_id = 4000000000LL;
+  in.outcome = naokick_lcm::joint_command_t::OUTCOME_FINISHED;
+  in.end_tick = 987654321;
+  in.end_time_s = 12.34;
+  in.motion_stable = 1;
   std::vector<std::uint8_t> bytes = Encode(in);
   naokick_lcm::kick_status_t out;
   ASSERT_TRUE(DecodeExact(bytes.data(), static_cast<std::uint32_t>(bytes.size()), &out));
@@ -239,6 +290,12 @@ TEST(LcmConvertTest, KickStatusRoundTripAndDecodeRejectsBadBytes) {
   EXPECT_EQ(out.error_code, in.error_code);
   EXPECT_EQ(out.error_text, in.error_text);
   EXPECT_EQ(out.dropped_messages, in.dropped_messages);
+  EXPECT_EQ(out.wait_reason, in.wait_reason);
+  EXPECT_EQ(out.kick_id, in.kick_id);
+  EXPECT_EQ(out.outcome, in.outcome);
+  EXPECT_EQ(out.end_tick, in.end_tick);
+  EXPECT_EQ(out.end_time_s, in.end_time_s);
+  EXPECT_EQ(out.motion_stable, in.motion_stable);
   MessageBuffer fixed;
   EXPECT_EQ(EncodeInto(in, &fixed), static_cast<int>(bytes.size()));
   EXPECT_EQ(std::memcmp(fixed.data(), bytes.data(), bytes.size()), 0);
@@ -353,6 +410,55 @@ TEST_F(LcmBridgeTest, EachStateGivesOneCommandEqualToTheEngineTickedDirectly) {
   EXPECT_EQ(out_.statuses.back().phase, out_.commands.back().phase);
   EXPECT_EQ(bridge_.latencies_us().size(), 150U);
   EXPECT_GT(bridge_.last_command_bytes(), 0);
+}
+
+// The done signal and the start gate reach NAOKICK_STATUS and NAOKICK_COMMAND as the engine gives
+// them: a request held by a swaying robot is waiting (wait reason in the status), then the kick
+// runs and finishes, with its id, end tick and end time, and motion_stable once it has settled.
+TEST_F(LcmBridgeTest, StatusCarriesTheStartGateAndTheDoneSignal) {
+  SendRequest(request_);
+  JointArray q = engine_.StandPose();
+  bool saw_waiting = false, saw_running = false;
+  std::uint64_t k = 0;
+  for (; k < 800; ++k) {
+    RobotState s = Standing(k);
+    s.joint_angles_rad = q;
+    if (k < 20) s.gyro_rad_s = Eigen::Vector3d(0.0, 0.5, 0.0);  // swaying for the first 0.2 s
+    SendState(s, 1000000 + static_cast<std::int64_t>(k) * 10000);
+    const JointCommand want = reference_.Tick(s, request_);
+    const naokick_lcm::kick_status_t& st = out_.statuses.back();
+    JointCommand got;
+    ASSERT_TRUE(FromLcm(out_.commands.back(), &got));
+    EXPECT_EQ(got.wait_reason, want.wait_reason);
+    EXPECT_EQ(got.kick_id, want.kick_id);
+    EXPECT_EQ(got.outcome, want.outcome);
+    EXPECT_EQ(got.end_tick, want.end_tick);
+    EXPECT_EQ(got.motion_stable, want.motion_stable);
+    EXPECT_EQ(st.status, static_cast<int>(want.status));
+    EXPECT_EQ(st.wait_reason, static_cast<int>(want.wait_reason));
+    EXPECT_EQ(st.kick_id, static_cast<std::int64_t>(want.kick_id));
+    EXPECT_EQ(st.outcome, static_cast<int>(want.outcome));
+    EXPECT_EQ(st.end_tick, want.end_tick);
+    EXPECT_EQ(st.end_time_s, want.end_time_s);
+    EXPECT_EQ(st.motion_stable != 0, want.motion_stable);
+    if (st.status == +naokick_lcm::joint_command_t::STATUS_WAITING) {
+      saw_waiting = true;
+      EXPECT_EQ(st.wait_reason, +naokick_lcm::joint_command_t::WAIT_ROBOT_SWAYING);
+      EXPECT_EQ(st.outcome, +naokick_lcm::joint_command_t::OUTCOME_WAITING);
+    }
+    if (st.outcome == +naokick_lcm::joint_command_t::OUTCOME_RUNNING) saw_running = true;
+    q = want.angles_rad;
+    if (st.outcome == +naokick_lcm::joint_command_t::OUTCOME_FINISHED && st.motion_stable) break;
+  }
+  EXPECT_TRUE(saw_waiting);
+  EXPECT_TRUE(saw_running);
+  const naokick_lcm::kick_status_t& last = out_.statuses.back();
+  EXPECT_EQ(last.kick_id, 3);
+  EXPECT_EQ(last.outcome, +naokick_lcm::joint_command_t::OUTCOME_FINISHED);
+  EXPECT_GT(last.end_tick, 20);
+  EXPECT_LT(last.end_tick, static_cast<std::int64_t>(k));
+  EXPECT_DOUBLE_EQ(last.end_time_s, 0.01 * static_cast<double>(last.end_tick));
+  EXPECT_EQ(last.motion_stable, 1);
 }
 
 TEST_F(LcmBridgeTest, RetransmittedStateRepeatsTheCommandWithoutTicking) {
