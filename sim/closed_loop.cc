@@ -1,8 +1,10 @@
 #include "closed_loop.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string_view>
 
@@ -10,6 +12,15 @@ namespace naokick::sim {
 namespace {
 
 constexpr double kGravity = 9.81;
+
+// the perceived ball's own noise stream, derived from the run's seed (the plant's sensor noise
+// streams stay as they were)
+std::mt19937::result_type BallNoiseSeed(std::uint32_t seed) {
+  std::seed_seq seq{seed, 0x62616c6cu};  // "ball"
+  std::array<std::mt19937::result_type, 1> out{};
+  seq.generate(out.begin(), out.end());
+  return out[0];
+}
 
 std::string Fmt(double v) {
   char buf[64];
@@ -135,6 +146,10 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   summary.actuator_kp_scale = plant->config().actuator_kp_scale;
   summary.gyro_noise_rad_s = plant->config().gyro_noise_rad_s;
   summary.gyro_bias_rad_s = plant->config().gyro_bias_rad_s;
+  summary.request_at_s = config.request_at_s;
+  summary.ball_latency_ticks = config.ball_latency_ticks;
+  summary.ball_noise_m = config.ball_noise_m;
+  summary.ball_velocity_mps = plant->config().ball_velocity_m_s;
   for (const Push& p : config.pushes) {
     PushEcho echo;
     echo.push = p;
@@ -143,6 +158,17 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   }
 
   KickRequest request = config.request;
+  KickRequest before = config.request;  // before request_at_s: stand, id 0
+  before.action = KickAction::kStand;
+  before.id = 0;
+  // the perceived ball: the true ball of ball_latency_ticks ago plus noise
+  std::vector<Eigen::Vector2d> true_ball;
+  true_ball.reserve(static_cast<std::size_t>(max_ticks) + 1);
+  std::mt19937 ball_rng(BallNoiseSeed(config.ball_noise_seed));
+  std::normal_distribution<double> ball_normal(0.0, 1.0);
+  bool gave_up = false;
+  std::int64_t last_end_tick = -1;
+  double end_seen_s = -1.0;  // grid time of the tick the last action ended (−1: not ended)
   std::vector<double> tick_us;
   tick_us.reserve(static_cast<std::size_t>(max_ticks) + 1);
   bool kick_started = false, kick_ended = false, aborted = false, fell = false, blew_up = false;
@@ -161,7 +187,15 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
     const double t = static_cast<double>(k) * tick_s;
     const RobotState state = plant->ReadState();
     const PlantTruth truth = plant->Truth();
-    request.ball_m = truth.ball_m.head<2>();
+    const bool requested = !config.request_at_s || t + 0.5 * tick_s >= *config.request_at_s;
+    request = requested ? config.request : before;
+    true_ball.push_back(truth.ball_m.head<2>());
+    const long seen = std::max(0L, k - static_cast<long>(config.ball_latency_ticks));
+    request.ball_m = true_ball[static_cast<std::size_t>(seen)];
+    if (config.ball_noise_m > 0.0) {
+      const double nx = ball_normal(ball_rng), ny = ball_normal(ball_rng);
+      request.ball_m += config.ball_noise_m * Eigen::Vector2d(nx, ny);
+    }
     if (config.ball_vanish_s && t + 0.5 * tick_s >= *config.ball_vanish_s) request.ball_m.setConstant(std::nan(""));
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -189,6 +223,25 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
     metrics.OnTick(t, cmd, truth);
     if (log != nullptr) log->Row(t, cmd, truth);
     if (observer) observer(*plant, cmd, t);
+    // the start gate and the done signal (issue 13)
+    if (cmd.status == KickStatus::kWaiting) {
+      summary.gate.waited_s += tick_s;
+      const int why = static_cast<int>(cmd.wait_reason);
+      if (why & static_cast<int>(WaitReason::kRobotSwaying)) summary.gate.robot_swaying = true;
+      if (why & static_cast<int>(WaitReason::kBallRolling)) summary.gate.ball_rolling = true;
+    }
+    if (cmd.end_tick != last_end_tick) {
+      last_end_tick = cmd.end_tick;
+      end_seen_s = cmd.end_tick >= 0 ? t : -1.0;
+      summary.motion_stable_after_end_s.reset();
+    }
+    if (end_seen_s >= 0.0 && cmd.motion_stable && !summary.motion_stable_after_end_s) {
+      summary.motion_stable_after_end_s = t - end_seen_s;
+    }
+    summary.done.kick_id = cmd.kick_id;
+    summary.done.outcome = std::string(KickOutcomeName(cmd.outcome));
+    summary.done.end_time_s = cmd.end_tick >= 0 ? std::optional<double>(cmd.end_time_s) : std::nullopt;
+    summary.motion_stable_at_end = cmd.motion_stable;
     if (cmd.status == KickStatus::kAborted && !aborted) {
       aborted = true;
       abort_reason = cmd.abort_reason;
@@ -202,6 +255,12 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
         result.exit_code = 2;
         result.ticks = ticks;
         return result;
+      }
+      if (!kick_started && cmd.status == KickStatus::kGaveUp && !gave_up) {
+        // the engine gave the kick up at the start gate: the run ends as after a kick
+        gave_up = true;
+        summary.gate.gave_up = true;
+        if (!config.duration_s) end_tick = std::min(max_ticks, k + 1 + std::lround(kAfterKickS / tick_s));
       }
       if (cmd.phase != Phase::kStand && cmd.phase != Phase::kHold) {
         if (!kick_started) {
@@ -286,6 +345,11 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
     // the engine gave up (a balance scenario counts only when the engine says why)
     summary.status = "aborted";
     summary.reason = AbortText(abort_reason, fault_joint);
+    exit_code = 1;
+  } else if (kick && gave_up) {
+    summary.status = "gave_up";
+    summary.reason = "the engine gave the kick up at the start gate after " + Fmt(summary.gate.waited_s) + " s (" +
+                     std::string(WaitReasonName(cmd.wait_reason)) + ")";
     exit_code = 1;
   } else if (kick) {
     if (!kick_started) {

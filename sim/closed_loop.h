@@ -97,6 +97,17 @@ struct ClosedLoopConfig {
   bool feedback_enabled = true;
   bool arms_enabled = true;
   double tick_s = kTickS;                ///< the engine's period = the plant's tick (kick_sim: config dt_s) [s]
+  /// The request's action from this time on [s]; before it a stand request (same ball and
+  /// target, id 0), so the engine sees the ball and the robot before it is asked (kick_sim
+  /// --request-at). Empty: from the first tick.
+  std::optional<double> request_at_s;
+  /// The perceived ball (kick_sim --ball-latency, --ball-noise): the request carries the true
+  /// ball of this many ticks ago [ticks], [0, 100] (before the first tick: the start position) …
+  int ball_latency_ticks = 0;
+  /// … plus Gaussian noise of this σ on each coordinate [m], [0, 0.1], from its own generator
+  /// seeded by ball_noise_seed (kick_sim: --noise-seed), so the plant's sensor noise is unchanged.
+  double ball_noise_m = 0.0;
+  std::uint32_t ball_noise_seed = 0;
 
   /// Duration cap of the run [s] (duration_s, or 20 s for a kick, 5 s otherwise).
   double DurationCap() const noexcept;

@@ -245,6 +245,11 @@ struct Options {
   int broken_joint = -1;
   double broken_joint_t_s = 0.0;
   std::optional<double> ball_vanish_s;
+  // issue 13: a rolling start, a later request, the perceived ball
+  Eigen::Vector2d ball_velocity_m_s = Eigen::Vector2d::Zero();
+  std::optional<double> request_at_s;
+  int ball_latency_ticks = 0;
+  double ball_noise_m = 0.0;
 };
 
 // --broken-joint NAME:T — a joint with its own actuator (every one but RHipYawPitch)
@@ -268,7 +273,8 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   CLI::App app{"kick_sim: the naokick kick engine in closed loop with the MuJoCo NAO (see the README)", "kick_sim"};
   std::string ball = "0.17,-0.05", target = "2,0", kick = "auto", leg = "auto", scenario = "kick",
               support = "left", duration, delay = "1", seed = "0", joint_noise = "0", imu_noise = "0",
-              fsr_noise = "0", gyro_noise = "0", gyro_bias = "0,0,0", kp_scale = "1", mass_error = "0", com_shift = "0,0", broken_joint, ball_vanish;
+              fsr_noise = "0", gyro_noise = "0", gyro_bias = "0,0,0", kp_scale = "1", mass_error = "0", com_shift = "0,0", broken_joint, ball_vanish,
+              ball_velocity = "0,0", request_at, ball_latency = "0", ball_noise = "0";
   std::vector<std::string> pushes, moves;
   Options o;
   app.add_option("--ball", ball, "ball centre X,Y on the ground, robot frame [m] (default 0.17,-0.05)");
@@ -312,6 +318,13 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   app.add_option("--com-shift", com_shift, "plant fault: torso CoM shifted by X,Y [m] in the torso frame, |X|,|Y| <= 0.1");
   app.add_option("--broken-joint", broken_joint, "plant fault NAME:T: from time T [s] the joint's actuator stops following (kp 0)");
   app.add_option("--ball-vanish", ball_vanish, "fault T: from time T [s] the ball position in the request is NaN");
+  app.add_option("--ball-velocity", ball_velocity, "VX,VY: the ball rolls from --ball with this velocity at t = 0 "
+                                                   "[m/s], |VX|, |VY| <= 3 (default 0,0)");
+  app.add_option("--request-at", request_at, "T: the scenario's request from time T [s] on, a stand request "
+                                             "(same ball) before it, T in [0, 600] (default 0)");
+  app.add_option("--ball-latency", ball_latency, "TICKS: the engine sees the ball of TICKS ticks ago, 0..100 (default 0)");
+  app.add_option("--ball-noise", ball_noise, "SIGMA: Gaussian noise on each coordinate of the ball the engine sees "
+                                             "[m], [0, 0.1], seeded by --noise-seed (default 0)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -367,6 +380,19 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   if (!broken_joint.empty()) std::tie(o.broken_joint, o.broken_joint_t_s) = ParseBrokenJoint(broken_joint);
   if (!ball_vanish.empty()) o.ball_vanish_s = NonNegativeTime("--ball-vanish", ball_vanish, "T >= 0 s");
   o.lcm_timeout_s = Bounded("--lcm-timeout", lcm_timeout, 0.001, 600.0, "s");
+  {
+    const std::string accepted = "VX,VY finite with |VX|, |VY| <= 3 m/s";
+    const std::vector<std::string> v = Split(ball_velocity, ',');
+    if (v.size() != 2) throw UsageError("--ball-velocity", Quote(ball_velocity) + " is not VX,VY", accepted);
+    o.ball_velocity_m_s = Eigen::Vector2d(Number("--ball-velocity", v[0], "VX", accepted),
+                                          Number("--ball-velocity", v[1], "VY", accepted));
+    if (o.ball_velocity_m_s.cwiseAbs().maxCoeff() > 3.0) {
+      throw UsageError("--ball-velocity", Quote(ball_velocity) + " is out of range", accepted);
+    }
+  }
+  if (!request_at.empty()) o.request_at_s = Bounded("--request-at", request_at, 0.0, kMaxDurationS, "s");
+  o.ball_latency_ticks = static_cast<int>(Integer("--ball-latency", ball_latency, 0, 100));
+  o.ball_noise_m = Bounded("--ball-noise", ball_noise, 0.0, 0.1, "m");
 #ifndef NAOKICK_HAVE_LCM
   if (!o.lcm_url.empty()) {
     throw UsageError("--lcm", "this kick_sim was built without LCM", "a build with NAOKICK_BUILD_LCM=ON");
@@ -551,6 +577,7 @@ int Run(const Options& o) {
   pc.actuator_kp_scale = o.actuator_kp_scale;
   pc.pushes = o.pushes;
   pc.ball_moves = o.ball_moves;
+  pc.ball_velocity_m_s = o.ball_velocity_m_s;
   pc.max_duration_s = duration_cap + 1.0;
   pc.mass_error = o.mass_error;
   pc.com_shift_m = o.com_shift_m;
@@ -606,6 +633,10 @@ int Run(const Options& o) {
   lc.feedback_enabled = config.balance.feedback_enabled;
   lc.arms_enabled = config.balance.arms_enabled;
   lc.tick_s = config.dt_s;
+  lc.request_at_s = o.request_at_s;
+  lc.ball_latency_ticks = o.ball_latency_ticks;
+  lc.ball_noise_m = o.ball_noise_m;
+  lc.ball_noise_seed = o.noise_seed;
 
   // the controller: the engine in this process, or (--lcm) naokick_bridge in another one
   EngineController local(&*engine);

@@ -181,6 +181,8 @@ void PlantConfig::Validate() const {
           "broken_joint", broken_joint, "-1 (none) or a JointId index 0..25 except 14 (RHipYawPitch has no actuator)");
   Require(std::isfinite(broken_joint_t_s) && broken_joint_t_s >= 0.0, "broken_joint_t_s", broken_joint_t_s,
           "[0, inf) s");
+  Require(ball_velocity_m_s.allFinite() && ball_velocity_m_s.cwiseAbs().maxCoeff() <= 5.0, "ball_velocity_m_s",
+          ball_velocity_m_s.cwiseAbs().maxCoeff(), "[-5, 5] m/s per axis");
   for (std::size_t i = 0; i < ball_moves.size(); ++i) {
     const BallMove& b = ball_moves[i];
     const std::string name = "ball_moves[" + std::to_string(i) + "]";
@@ -361,6 +363,11 @@ NaoPlant::NaoPlant(const PlantConfig& config, const JointArray& joints, const Ei
   d->mocap_pos[3 * target_mocap_ + 0] = config_.target_m.x();
   d->mocap_pos[3 * target_mocap_ + 1] = config_.target_m.y();
   ball_start_ = config_.ball_m;
+  // rolling without slipping: the contact point at rest, v = ω × (r ẑ)
+  d->qvel[ball_qvel_ + 0] = config_.ball_velocity_m_s.x();
+  d->qvel[ball_qvel_ + 1] = config_.ball_velocity_m_s.y();
+  d->qvel[ball_qvel_ + 3] = -config_.ball_velocity_m_s.y() / ball_radius_m_;
+  d->qvel[ball_qvel_ + 4] = config_.ball_velocity_m_s.x() / ball_radius_m_;
 
   last_target_.angles_rad = q;
   last_target_.stiffness.fill(1.0);
@@ -596,6 +603,9 @@ PlantStatus NaoPlant::Step() noexcept {
         ball_touched_ = true;
         first_touch_s_ = t;
       }
+    }
+    if (!ball_touched_ && !config_.ball_velocity_m_s.isZero()) {
+      ball_start_ = Eigen::Vector2d(d->qpos[ball_qpos_ + 0], d->qpos[ball_qpos_ + 1]);
     }
     if (ball_touched_) {
       ball_peak_speed_ = std::max(ball_peak_speed_, std::hypot(d->qvel[ball_qvel_], d->qvel[ball_qvel_ + 1]));

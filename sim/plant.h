@@ -71,6 +71,10 @@ struct PlantConfig {
   double actuator_kp_scale = 1.0;
   std::vector<Push> pushes;
   std::vector<BallMove> ball_moves;
+  /// The ball's velocity at t = 0 [m/s], |.| ≤ 5 m/s per axis: it starts rolling (without
+  /// slipping) from ball_m. With a non-zero velocity, ball_start_m() follows the ball until the
+  /// first touch (a kick is measured from where the rolling ball was met).
+  Eigen::Vector2d ball_velocity_m_s = Eigen::Vector2d::Zero();
   /// Longest run the step-time buffer is sized for [s], (0, 600]; later steps are not timed.
   double max_duration_s = 30.0;
 
@@ -202,7 +206,8 @@ class NaoPlant {
 
   /// Ball state: touched by any robot geom since the start, time of the first touch, peak
   /// horizontal speed after the first touch [m/s], and where it lay (initial position, or the
-  /// last teleport before the first touch).
+  /// last teleport before the first touch; with PlantConfig::ball_velocity_m_s, where the
+  /// rolling ball was at the first touch).
   bool ball_touched() const noexcept { return ball_touched_; }
   double first_touch_s() const noexcept { return first_touch_s_; }
   double ball_peak_speed_mps() const noexcept { return ball_peak_speed_; }

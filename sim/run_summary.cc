@@ -211,6 +211,17 @@ std::string SummaryToJson(const RunSummary& s) {
   j["actuator_kp_scale"] = s.actuator_kp_scale;
   j["gyro_noise_rad_s"] = s.gyro_noise_rad_s;
   j["gyro_bias_rad_s"] = Json::array({s.gyro_bias_rad_s.x(), s.gyro_bias_rad_s.y(), s.gyro_bias_rad_s.z()});
+  Json reasons = Json::array();
+  if (s.gate.robot_swaying) reasons.push_back("robot_swaying");
+  if (s.gate.ball_rolling) reasons.push_back("ball_rolling");
+  j["gate"] = Json{{"waited_s", s.gate.waited_s}, {"reasons", reasons}, {"gave_up", s.gate.gave_up}};
+  j["done"] = Json{{"kick_id", s.done.kick_id}, {"outcome", s.done.outcome}, {"end_time_s", Optional(s.done.end_time_s)}};
+  j["motion_stable_at_end"] = s.motion_stable_at_end;
+  j["motion_stable_after_end_s"] = Optional(s.motion_stable_after_end_s);
+  j["request_at_s"] = Optional(s.request_at_s);
+  j["ball_latency_ticks"] = s.ball_latency_ticks;
+  j["ball_noise_m"] = s.ball_noise_m;
+  j["ball_velocity_mps"] = Xy(s.ball_velocity_mps);
   return j.dump(2) + "\n";
 }
 

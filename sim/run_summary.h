@@ -83,6 +83,21 @@ struct BallSummary {
   bool touched = false;
 };
 
+/// The start gate as the run saw it (JointCommand::status kWaiting / kGaveUp, wait_reason).
+struct GateSummary {
+  double waited_s = 0.0;       ///< ticks with status waiting × tick [s]
+  bool robot_swaying = false;  ///< a waiting tick named the robot's sway
+  bool ball_rolling = false;   ///< a waiting tick named the rolling ball
+  bool gave_up = false;        ///< the engine gave the kick up at the gate
+};
+
+/// The done signal of the last command (JointCommand::kick_id, outcome, end_time_s).
+struct DoneSummary {
+  std::int64_t kick_id = 0;
+  std::string outcome = "none";        ///< KickOutcomeName
+  std::optional<double> end_time_s;    ///< none while it had not ended
+};
+
 /// Everything kick_sim reports about a run.
 struct RunSummary {
   std::string status = "ok";  ///< "ok", "fell", "aborted", "error"
@@ -138,6 +153,17 @@ struct RunSummary {
   double actuator_kp_scale = 1.0;
   double gyro_noise_rad_s = 0.0;
   Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();
+  // issue 13: the start gate, the done signal, motion_stable, the perceived ball
+  GateSummary gate;
+  DoneSummary done;
+  bool motion_stable_at_end = false;  ///< JointCommand::motion_stable of the last tick
+  /// From the end of the last action (done.end_time_s) to the first tick with motion_stable [s];
+  /// none if it had not ended or did not become stable within the run.
+  std::optional<double> motion_stable_after_end_s;
+  std::optional<double> request_at_s;  ///< echo of --request-at
+  int ball_latency_ticks = 0;          ///< echo of --ball-latency
+  double ball_noise_m = 0.0;           ///< echo of --ball-noise
+  Eigen::Vector2d ball_velocity_mps = Eigen::Vector2d::Zero();  ///< echo of --ball-velocity
 };
 
 /// Where the CoM deviation is measured from.

@@ -57,6 +57,18 @@ case "$err" in "kick_sim: "*"; accepted: "*) ;; *) echo "CHECK FAILED: not 'kick
   kick_sim_bad_case(no_arms_with_lcm "--no-arms: configures the engine.*arms_enabled" --no-arms --lcm memq://)
 
   # ---- positions, choices, pushes, numbers ----
+  # issue 13: a rolling start, a later request, the perceived ball
+  kick_sim_bad_case(ball_velocity_one "--ball-velocity: '0.1' is not VX,VY; accepted: .*3 m/s" --ball-velocity 0.1)
+  kick_sim_bad_case(ball_velocity_high "--ball-velocity: '0,4' is out of range; accepted: .*<= 3 m/s" --ball-velocity 0,4)
+  kick_sim_bad_case(ball_velocity_nan "--ball-velocity: 'nan' is not a finite number" --ball-velocity nan,0)
+  kick_sim_bad_case(request_at_negative "--request-at: '-1' is out of range; accepted: a number in \\[0, 600\\] s" --request-at=-1)
+  kick_sim_bad_case(request_at_word "--request-at: 'soon' is not a finite number" --request-at soon)
+  kick_sim_bad_case(ball_latency_high "--ball-latency: '101' is out of range; accepted: an integer in \\[0, 100\\]" --ball-latency 101)
+  kick_sim_bad_case(ball_latency_negative "--ball-latency: '-1' is out of range" --ball-latency=-1)
+  kick_sim_bad_case(ball_latency_fraction "--ball-latency: '1.5' is not an integer" --ball-latency 1.5)
+  kick_sim_bad_case(ball_noise_high "--ball-noise: '0.2' is out of range; accepted: a number in \\[0, 0.1\\] m" --ball-noise 0.2)
+  kick_sim_bad_case(ball_noise_negative "--ball-noise: '-0.01' is out of range" --ball-noise=-0.01)
+  kick_sim_bad_case(ball_noise_inf "--ball-noise: 'inf' is not a finite number" --ball-noise inf)
   kick_sim_bad_case(ball_malformed "--ball: 'abc'" --ball abc)
   kick_sim_bad_case(ball_nan "--ball: 'nan'" --ball 0.2,nan)
   kick_sim_bad_case(ball_inf "--ball: 'inf'" --ball inf,0)

@@ -6,7 +6,9 @@
 Checks: --status S, --leg L, --max-error DEG, --min-distance M, --max-duration S,
 --max-com-deviation M (the true CoM from where it was when the push or kick began),
 --max-com-tracking-error M (from the engine's own CoM reference), --min-launch-speed MPS,
---phases-of CONFIG_YAML (the kick's phases last what CONFIG_YAML's phases.durations say, follow
+--outcome O and --kick-id N (the done signal), --min-wait S, --max-wait S and --wait-reason R
+(the start gate: seconds waited, a reason named while waiting), --motion-stable-at-end (and
+stable again after the action ended), --phases-of CONFIG_YAML (the kick's phases last what CONFIG_YAML's phases.durations say, follow
 each other without gap, and kick_duration_s is their sum; the kick phase, which the engine may
 stretch for the joints' velocity limits, lasts at least its configured kick_precise_s / kick_strong_s). Prints the measured figures; exits 1 on a failed check, 2 if kick_sim did
 not produce a summary.
@@ -79,6 +81,12 @@ def main():
     ap.add_argument("--max-com-tracking-error", type=float)
     ap.add_argument("--min-launch-speed", type=float)
     ap.add_argument("--phases-of", metavar="CONFIG_YAML")
+    ap.add_argument("--outcome")
+    ap.add_argument("--kick-id", type=int)
+    ap.add_argument("--min-wait", type=float)
+    ap.add_argument("--max-wait", type=float)
+    ap.add_argument("--wait-reason", choices=["robot_swaying", "ball_rolling"])
+    ap.add_argument("--motion-stable-at-end", action="store_true")
     a = ap.parse_args(argv[:split])
     run = subprocess.run([a.kick_sim, *argv[split + 1:], "--json", "-"], capture_output=True, text=True)
     try:
@@ -92,6 +100,9 @@ def main():
           f"error {b['direction_error_deg']} launch {b['launch_speed_mps']:.3f} m/s "
           f"kick {s['kick_duration_s']} s com_dev {s['com_max_deviation_m']:.4f} m "
           f"com_track {s['com_max_tracking_error_m']:.4f} m")
+    g, done = s["gate"], s["done"]
+    print(f"gate waited {g['waited_s']:.2f} s reasons {g['reasons']} gave_up {g['gave_up']}; done {done}; "
+          f"motion_stable_at_end {s['motion_stable_at_end']} after {s['motion_stable_after_end_s']} s")
     failed = []
 
     def check(ok, what):
@@ -121,6 +132,21 @@ def main():
               f"launch speed {b['launch_speed_mps']} < {a.min_launch_speed}")
     if a.phases_of:
         check_phases(s, a.phases_of, check)
+    if a.outcome:
+        check(done["outcome"] == a.outcome, f"outcome {done['outcome']} != {a.outcome}")
+        check((done["end_time_s"] is None) == (a.outcome in ("running", "waiting", "none")),
+              f"end_time_s {done['end_time_s']} for outcome {done['outcome']}")
+    if a.kick_id is not None:
+        check(done["kick_id"] == a.kick_id, f"kick_id {done['kick_id']} != {a.kick_id}")
+    if a.min_wait is not None:
+        check(g["waited_s"] >= a.min_wait - 1e-9, f"waited {g['waited_s']} s < {a.min_wait} s")
+    if a.max_wait is not None:
+        check(g["waited_s"] <= a.max_wait + 1e-9, f"waited {g['waited_s']} s > {a.max_wait} s")
+    if a.wait_reason:
+        check(a.wait_reason in g["reasons"], f"wait reasons {g['reasons']} lack {a.wait_reason}")
+    if a.motion_stable_at_end:
+        check(s["motion_stable_at_end"], "motion_stable is false at the end")
+        check(s["motion_stable_after_end_s"] is not None, "motion_stable never came after the end")
     for f in failed:
         print("FAILED:", f)
     return 1 if failed else 0
