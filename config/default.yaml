@@ -76,3 +76,8 @@ gate: {enabled: true, calm_gyro_rad_s: 0.15, calm_s: 0.1, ball_window_s: 0.3, ba
 # motion_stable: standing, with the estimated CoM speed below com_speed_m_s [m/s] and |gyro| below
 # gyro_rad_s [rad/s] for settle_s [s]
 stable: {settle_s: 0.3, com_speed_m_s: 0.02, gyro_rad_s: 0.1}
+# the ball the kick is planned for (BallFilter): from a line fitted to the last window_s [s] of
+# positions (its mean for a still ball); it moves when that moved more than replan_sigmas standard
+# errors (or 0.1 mm); a position move_sigmas sigma away (confirmed by the next one when noisy) is
+# a moved ball; frozen from freeze_swing_back (a fraction of the swing back) until the kick ended
+ball_filter: {enabled: true, window_s: 0.2, replan_sigmas: 3.0, move_sigmas: 5.0, freeze_swing_back: 0.5}

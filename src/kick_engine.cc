@@ -6,6 +6,7 @@
 
 #include "naokick/arm_p_controller.h"
 #include "naokick/balance_controller.h"
+#include "naokick/ball_filter.h"
 #include "naokick/easing.h"
 #include "naokick/estimator.h"
 #include "naokick/joint_follow_monitor.h"
@@ -43,6 +44,7 @@ KickEngineConfig Prepared(KickEngineConfig c) {
   c.joint_follow.dt_s = c.dt_s;
   c.gate.dt_s = c.dt_s;
   c.stable.dt_s = c.dt_s;
+  c.ball_filter.dt_s = c.dt_s;
   c.Validate();
   return c;
 }
@@ -76,6 +78,7 @@ struct KickEngine::Impl {
   StartGate gate;
   KickOutcomeRecord outcome;
   MotionStability stability;
+  BallFilter ball_filter;
   KickRegionTable regions;  // placement regions' calibration (empty: none)
 
   // the current action
@@ -110,7 +113,8 @@ struct KickEngine::Impl {
         follow(config.joint_follow),
         limiter(Limits(model), config.dt_s),
         gate(config.gate),
-        stability(config.stable) {
+        stability(config.stable),
+        ball_filter(config.ball_filter) {
     ResetState();
   }
 
@@ -129,6 +133,7 @@ struct KickEngine::Impl {
     gate.Reset();
     outcome.Reset();
     stability.Reset();
+    ball_filter.Reset();
     request_done = false;
     final_status = KickStatus::kIdle;
     diag = KickDiagnostics{};
@@ -151,6 +156,14 @@ struct KickEngine::Impl {
     StandStill();
     if (final_status == KickStatus::kDone) final_status = KickStatus::kAborted;
     outcome.Standing(state_tick, state_time_s);
+  }
+
+  // the ball and target the kick is planned for stay as they are from ball_filter.freeze_swing_back
+  // of the swing back until the kick has ended (the foot is about to meet the ball, or on its curve)
+  bool PlanFrozen() const noexcept {
+    const Phase p = machine.phase();
+    if (p == Phase::kSwingBack) return machine.progress() >= config.ball_filter.freeze_swing_back;
+    return p == Phase::kKick;
   }
 
   // the current phase's ready predicate on this tick's estimate
@@ -417,7 +430,12 @@ struct KickEngine::Impl {
     state_time_s = state.time_s;
     // the gate sees every tick's gyro and the ball of every request in range (any action)
     const bool ball_seen = request.ball_m.allFinite() && request.ball_m.cwiseAbs().maxCoeff() <= config.request.max_abs_m;
-    gate.Observe(state.gyro_rad_s, ball_seen ? request.ball_m : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    const Eigen::Vector2d seen = ball_seen ? request.ball_m : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    gate.Observe(state.gyro_rad_s, seen);
+    ball_filter.Observe(seen);
+    // the request with the ball to plan for (BallFilter: moved only when the ball moved)
+    KickRequest perceived = request;
+    if (ball_seen) perceived.ball_m = ball_filter.ball();
     const Support support =
         falling ? Support::kBoth : machine.FootInAir() ? Stance::Only(Other(kick_side)) : Support::kBoth;
     const EstimatedState& est = estimator.Update(state, support, body.torso_yaw());
@@ -433,11 +451,11 @@ struct KickEngine::Impl {
     if (falling) Recover();
     const bool joint_fault = follow.Check(state.joint_angles_rad) >= 0;
     diag.joint_error_rad = follow.max_error_rad();
-    const bool request_ok = ValidRequest(request);
-    KickStatus status = HandleRequest(request, request_ok, joint_fault);
-    if (request_ok && request.ball_m.allFinite() && request.target_m.allFinite() &&
-        (request.target_m - request.ball_m).norm() > config.request.min_target_distance_m) {
-      last_good_request = request;  // the last request whose ball and target are usable
+    const bool request_ok = ValidRequest(perceived);
+    KickStatus status = HandleRequest(perceived, request_ok, joint_fault);
+    if (request_ok && perceived.ball_m.allFinite() && perceived.target_m.allFinite() &&
+        (perceived.target_m - perceived.ball_m).norm() > config.request.min_target_distance_m && !PlanFrozen()) {
+      last_good_request = perceived;  // the last request whose ball and target are usable
     }
     const KickRequest& plan_request = last_good_request;
 

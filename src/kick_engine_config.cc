@@ -122,6 +122,11 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "gate.ball_window_s", &c->gate.ball_window_s);
   AddDouble(&t, "gate.ball_still_m_s", &c->gate.ball_still_m_s);
   AddDouble(&t, "gate.max_wait_s", &c->gate.max_wait_s);
+  AddBool(&t, "ball_filter.enabled", &c->ball_filter.enabled);
+  AddDouble(&t, "ball_filter.window_s", &c->ball_filter.window_s);
+  AddDouble(&t, "ball_filter.replan_sigmas", &c->ball_filter.replan_sigmas);
+  AddDouble(&t, "ball_filter.move_sigmas", &c->ball_filter.move_sigmas);
+  AddDouble(&t, "ball_filter.freeze_swing_back", &c->ball_filter.freeze_swing_back);
   AddDouble(&t, "stable.settle_s", &c->stable.settle_s);
   AddDouble(&t, "stable.com_speed_m_s", &c->stable.com_speed_m_s);
   AddDouble(&t, "stable.gyro_rad_s", &c->stable.gyro_rad_s);
@@ -278,6 +283,9 @@ void KickEngineConfig::Validate() const {
   MotionStabilityConfig st = stable;
   st.dt_s = dt_s;
   st.Validate();
+  BallFilterConfig bf = ball_filter;
+  bf.dt_s = dt_s;
+  bf.Validate();
 }
 
 KickEngineConfig ParseKickEngineConfig(const std::string& yaml_text, const std::string& source) {

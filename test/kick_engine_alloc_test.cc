@@ -1,6 +1,8 @@
 // Tick() never allocates: global operator new/delete are replaced to count heap allocations, and
 // 10,000 ticks of repeated full kicks (plus balance actions and bad input) must count zero.
 // Skipped under AddressSanitizer, which owns the allocator.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "counting_new.h"
@@ -55,7 +57,14 @@ TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
     const int gate_phase = k % 4000;
     state.gyro_rad_s = gate_phase < 300 ? Eigen::Vector3d(0.0, 0.4, 0.0) : Eigen::Vector3d::Zero();
     if (gate_phase >= 300 && gate_phase < 350) request.ball_m.x() = 0.40 - 0.004 * (gate_phase - 300);
-    const JointCommand cmd = engine.Tick(state, request);
+    // and the ball filter's paths: a noisy ball (±1 cm, with an outlier every 97 ticks) for a while
+    KickRequest seen = request;
+    if (gate_phase >= 400 && gate_phase < 1600) {
+      const double u = std::sin(12.9898 * k) * 43758.5453, w = std::sin(78.233 * k) * 12345.6789;
+      seen.ball_m += 0.01 * Eigen::Vector2d(u - std::floor(u) - 0.5, w - std::floor(w) - 0.5);
+      if (k % 97 == 0) seen.ball_m.x() += 0.2;
+    }
+    const JointCommand cmd = engine.Tick(state, seen);
     state.joint_angles_rad = cmd.angles_rad;
     if (cmd.status == KickStatus::kWaiting) ++waiting;
     if (cmd.status == KickStatus::kGaveUp) ++gave_up;

@@ -107,6 +107,7 @@ TEST(KickEngineConfigTest, EveryFieldOfEveryConfigStructHasAKey) {
       {"request.", CountFields<RequestLimitsConfig>(), 0},
       {"gate.", CountFields<StartGateConfig>(), 1},
       {"stable.", CountFields<MotionStabilityConfig>(), 1},
+      {"ball_filter.", CountFields<BallFilterConfig>(), 1},
   };
   std::set<std::string> checked;
   for (const Row& r : rows) {

@@ -428,6 +428,49 @@ TEST_F(KickEngineTest, StartGateWaitsForARollingBallAndKicksItWhereItStopped) {
               start, stopped);
 }
 
+// The perceived ball (issue 13): with 1 cm of noise on every tick's ball the swing-back point the
+// foot moves to stays put (the BallFilter moves the planned ball only when the ball moved more
+// than the noise explains), and from half the swing back on the plan is frozen: a ball that
+// jumps 3 cm then changes neither the swing back nor the kick curve.
+TEST_F(KickEngineTest, NoisyBallKeepsTheSwingBackSteadyAndTheLatePlanFrozen) {
+  const auto swing_back_changes = [this](bool filter, bool jump_late, Eigen::Vector3d* contact) {
+    KickEngineConfig c;
+    c.ball_filter.enabled = filter;
+    KickEngine engine(c, kUrdf);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0.0, 0.01);
+    KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
+    JointArray q = engine.StandPose();
+    int changes = 0;
+    Eigen::Vector3d last = Eigen::Vector3d::Constant(std::nan(""));
+    for (int k = 0; k < 300; ++k) {
+      KickRequest seen = r;
+      seen.ball_m += Eigen::Vector2d(noise(rng), noise(rng));
+      const JointCommand cmd = engine.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), seen);
+      q = cmd.angles_rad;
+      if (cmd.phase == Phase::kSwingBack) {
+        if (last.allFinite() && cmd.diag.swing_back_m != last) ++changes;
+        last = cmd.diag.swing_back_m;
+        if (jump_late && cmd.phase_progress >= 0.6) r.ball_m = Eigen::Vector2d(0.17, -0.02);  // 3 cm to the left
+      }
+      if (cmd.phase == Phase::kKick) *contact = cmd.diag.contact_m;
+    }
+    return changes;
+  };
+  Eigen::Vector3d contact_filtered, contact_raw, contact_jump;
+  const int filtered = swing_back_changes(true, false, &contact_filtered);
+  const int raw = swing_back_changes(false, false, &contact_raw);
+  const int jumped = swing_back_changes(true, true, &contact_jump);
+  std::printf("swing-back point changes over the swing back with 1 cm noise: %d filtered, %d unfiltered\n", filtered,
+              raw);
+  EXPECT_LE(filtered, 2);
+  EXPECT_GE(raw, 10);
+  EXPECT_EQ(jumped, filtered) << "frozen from half the swing back";
+  EXPECT_EQ(contact_jump, contact_filtered) << "the kick curve is built from the frozen ball";
+  // the contact lies at the ball within the filter's error (unfiltered: one noisy position)
+  EXPECT_LT((contact_filtered.head<2>() - Eigen::Vector2d(0.17, -0.05)).norm(), config_.bezier.ball_radius_m + 0.01);
+}
+
 TEST_F(KickEngineTest, LiftHoldsTheFootUpUntilAStandRequest) {
   KickRequest lift;
   lift.action = KickAction::kLift;

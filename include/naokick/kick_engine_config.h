@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "naokick/arm_p_controller.h"
+#include "naokick/ball_filter.h"
 #include "naokick/bezier_planner.h"
 #include "naokick/joint_follow_monitor.h"
 #include "naokick/kick_state_machine.h"
@@ -160,6 +161,8 @@ struct KickEngineConfig {
   StartGateConfig gate;
   /// When the body counts as still for the camera (JointCommand::motion_stable).
   MotionStabilityConfig stable;
+  /// The ball the kick is planned for, from late and noisy positions (BallFilter).
+  BallFilterConfig ball_filter;
   /// Throws std::invalid_argument naming the first bad field and the accepted range.
   void Validate() const;
 };

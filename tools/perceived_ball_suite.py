@@ -1,0 +1,106 @@
+#!/usr/bin/python3
+"""Kicks with the ball as perception gives it (issue 13): late by --latency ticks and with
+Gaussian noise of --noise m per coordinate, over --seeds seeds, against the clean ball, for the
+default kick and the hand placements of tools/direction_suite.py (one precise kick per 30 deg
+bearing, target 2 m from the ball).
+
+    tools/perceived_ball_suite.py KICK_SIM [--latency 2] [--noise 0.01] [--seeds 5]
+                                  [--bearings 0,-90,90,...] [--config YAML] [--jobs N]
+
+Prints one line per bearing (clean: error, distance; perceived: median and worst error, median
+distance, falls, runs not ok, kicks the engine refused for the ball it saw) and the totals. Exits 1
+if a run gives no summary for another reason.
+"""
+import argparse
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from direction_suite import PLACEMENT  # noqa: E402
+
+
+def run(kick_sim, bearing, extra):
+    if bearing == "default":
+        args = []
+    else:
+        bx, by = PLACEMENT[bearing]
+        tx = bx + 2.0 * math.cos(math.radians(bearing))
+        ty = by + 2.0 * math.sin(math.radians(bearing))
+        args = ["--ball", f"{bx},{by}", "--target", f"{tx:.4f},{ty:.4f}", "--kick", "precise"]
+    p = subprocess.run([kick_sim, *args, *extra, "--json", "-"], capture_output=True, text=True)
+    try:
+        return json.loads(p.stdout)
+    except json.JSONDecodeError:
+        if p.returncode == 2 and "unreachable" in p.stderr:
+            return "refused"  # the engine refused the kick for the ball it saw
+        sys.stderr.write(f"{bearing}: no summary (exit {p.returncode}): {p.stderr.strip()}\n")
+        return None
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("kick_sim")
+    ap.add_argument("--latency", type=int, default=2)
+    ap.add_argument("--noise", type=float, default=0.01)
+    ap.add_argument("--seeds", type=int, default=5)
+    ap.add_argument("--bearings", default="default," + ",".join(str(b) for b in sorted(PLACEMENT)))
+    ap.add_argument("--config", help="engine configuration for every run (e.g. ball_filter: {enabled: false})")
+    ap.add_argument("--request-at", type=float, default=0.0,
+                    help="the kick request from this time on [s] (kick_sim --request-at), clean runs too")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    a = ap.parse_args()
+    bearings = [b if b == "default" else int(b) for b in a.bearings.split(",")]
+    common = (["--config", a.config] if a.config else []) + (["--request-at", str(a.request_at)] if a.request_at else [])
+    jobs = []
+    for b in bearings:
+        jobs.append((b, None, common))
+        for seed in range(1, a.seeds + 1):
+            jobs.append((b, seed, common + ["--ball-latency", str(a.latency), "--ball-noise", str(a.noise),
+                                            "--noise-seed", str(seed)]))
+    with ThreadPoolExecutor(a.jobs) as ex:
+        results = list(ex.map(lambda j: (j[0], j[1], run(a.kick_sim, j[0], j[2])), jobs))
+    missing = 0
+    all_clean, all_noisy, all_falls, all_failed, all_refused, all_runs = [], [], 0, 0, 0, 0
+    print(f"perceived ball: latency {a.latency} ticks, noise {a.noise} m, seeds 1..{a.seeds}"
+          + (f", request at {a.request_at} s" if a.request_at else "") + (f", config {a.config}" if a.config else ""))
+    for b in bearings:
+        clean = [s for (bb, seed, s) in results if bb == b and seed is None][0]
+        runs = [s for (bb, seed, s) in results if bb == b and seed is not None]
+        if clean is None or clean == "refused" or any(s is None for s in runs):
+            missing += 1
+            print(f"{str(b):>7}: clean {clean if clean == 'refused' else 'no summary'}")
+            continue
+        noisy = [s for s in runs if s != "refused"]
+        refused = len(runs) - len(noisy)
+        e_clean = clean["ball"]["direction_error_deg"]
+        errors = [s["ball"]["direction_error_deg"] for s in noisy if s["ball"]["direction_error_deg"] is not None]
+        dists = [s["ball"]["distance_m"] for s in noisy]
+        falls = sum(1 for s in noisy if s["fell"])
+        failed = sum(1 for s in noisy if s["status"] != "ok")
+        all_clean.append(e_clean if e_clean is not None else float("nan"))
+        all_noisy += errors
+        all_falls += falls
+        all_failed += failed
+        all_refused += refused
+        all_runs += len(runs)
+        med = statistics.median(errors) if errors else float("nan")
+        worst = max(errors) if errors else float("nan")
+        dist = statistics.median(dists) if dists else float("nan")
+        print(f"{str(b):>7}: clean {clean['status']} error {e_clean if e_clean is None else round(e_clean, 1)} deg "
+              f"{clean['ball']['distance_m']:.2f} m | perceived error median {med:.1f} worst {worst:.1f} deg, "
+              f"distance median {dist:.2f} m, falls {falls}, not ok {failed}, refused {refused} of {len(runs)}")
+    if all_noisy:
+        print(f"all: clean error median {statistics.median(all_clean):.1f} deg; perceived error median "
+              f"{statistics.median(all_noisy):.1f} deg, worst {max(all_noisy):.1f} deg, "
+              f"{sum(1 for e in all_noisy if e > 10)} of {len(all_noisy)} over 10 deg, falls {all_falls}, "
+              f"not ok {all_failed}, refused {all_refused} of {all_runs} runs")
+    return 1 if missing else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
