@@ -45,6 +45,18 @@ struct Checker {
   void OnStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     naokick_lcm::kick_status_t msg;
     if (!nb::DecodeExact(rbuf->data, rbuf->data_size, &msg)) naokick::fuzz::Fail("status does not decode", -1, 0, 0);
+    // the status's enums stay in the ranges FromLcm accepts for a command (issue 13's fields too)
+    using C = naokick_lcm::joint_command_t;
+    if (msg.status < C::STATUS_IDLE || msg.status > C::STATUS_GAVE_UP) {
+      naokick::fuzz::Fail("status.status out of range", -1, msg.status, C::STATUS_GAVE_UP);
+    }
+    if (msg.wait_reason < C::WAIT_NONE || msg.wait_reason > C::WAIT_SWAYING_AND_ROLLING) {
+      naokick::fuzz::Fail("status.wait_reason out of range", -1, msg.wait_reason, C::WAIT_SWAYING_AND_ROLLING);
+    }
+    if (msg.outcome < C::OUTCOME_NONE || msg.outcome > C::OUTCOME_GAVE_UP) {
+      naokick::fuzz::Fail("status.outcome out of range", -1, msg.outcome, C::OUTCOME_GAVE_UP);
+    }
+    if (msg.end_tick < -1) naokick::fuzz::Fail("status.end_tick below -1", -1, static_cast<double>(msg.end_tick), -1);
   }
 };
 
