@@ -30,7 +30,10 @@ naokick_gate_case(gate_push_sway_waits_then_kicks
 naokick_gate_case(gate_push_sway_gives_up
   CHECKS --status gave_up --outcome gave_up --min-wait 0.1 --max-wait 0.1 --wait-reason robot_swaying
   ARGS --push 1:0,60 --request-at 1.05 --config ${PROJECT_SOURCE_DIR}/test/config/gate_short_wait.yaml)
-# the perceived ball: 2 ticks old and 1 cm of noise per coordinate; the default kick stays within 10°
-naokick_gate_case(perceived_ball_latency2_noise1cm
-  CHECKS --status ok --max-error 10 --min-distance 1.5
-  ARGS --ball-latency 2 --ball-noise 0.01 --noise-seed 1)
+# the perceived ball: 2 ticks old and 1 cm of noise per coordinate; the default kick stays within
+# 10° on each of 5 seeds (measured: 0.5-0.9°, 2.9-3.9 m; clean 0.7°, 3.35 m)
+foreach(_seed 1 2 3 4 5)
+  naokick_gate_case(perceived_ball_latency2_noise1cm_seed${_seed}
+    CHECKS --status ok --max-error 10 --min-distance 1.5
+    ARGS --ball-latency 2 --ball-noise 0.01 --noise-seed ${_seed})
+endforeach()

@@ -3,11 +3,14 @@
 /// The facade a robot framework calls every 10 ms: Tick(state, request) → JointCommand.
 ///
 /// A tick runs through one component per job:
-///   Estimator (CoM, CoM velocity, CoP, capture point, fall) → KickStateMachine (phases as
-///   records: foot motion, ZMP goal, balance policy, abort successor) → KickPlanner (the kick's
-///   geometry and timing as a KickPlan) → BalanceController (ZMP preview control, feedback,
-///   stabiliser, arms) → WholeBodyIK (torso for the CoM target, legs by NaoLegIK with the
-///   coupled hip yaw-pitch) → OutputLimiter (position and rate limits) → JointCommand.
+///   Estimator (CoM, CoM velocity, CoP, capture point, fall) → StartGate (a kick starts on a calm
+///   robot with a still ball, or is given up) and BallFilter (the ball the kick is planned for)
+///   → KickStateMachine (phases as records: foot motion, ZMP goal, balance policy, abort
+///   successor) → KickPlanner (the kick's geometry and timing as a KickPlan) →
+///   BalanceController (ZMP preview control, feedback, stabiliser, arms) → WholeBodyIK (torso
+///   for the CoM target, legs by NaoLegIK with the coupled hip yaw-pitch) → OutputLimiter
+///   (position and rate limits) → JointCommand, with the done signal (KickOutcomeRecord) and
+///   motion_stable (MotionStability).
 /// Construction loads the model, solves the stance and the Riccati equation and may throw;
 /// Tick() is noexcept, allocation-free and deterministic.
 #include <memory>
