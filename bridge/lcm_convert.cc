@@ -109,6 +109,8 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   out->phase_progress = in.phase_progress;
   out->abort_reason = static_cast<std::int8_t>(in.abort_reason);
   out->fault_joint = static_cast<std::int8_t>(in.fault_joint);
+  out->expected_distance_m = in.expected_distance_m;
+  out->distance_limit = static_cast<std::int8_t>(in.distance_limit);
   const KickDiagnostics& d = in.diag;
   naokick_lcm::kick_diagnostics_t& o = out->diag;
   Put(d.zmp_ref_m, o.zmp_ref_m);
@@ -125,6 +127,9 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   o.ik_clamped = d.ik_clamped ? 1 : 0;
   o.replans = d.replans;
   o.joint_error_rad = d.joint_error_rad;
+  o.contact_speed_mps = d.contact_speed_mps;
+  o.kick_ticks = d.kick_ticks;
+  o.face_normal_rad = d.face_normal_rad;
 }
 
 bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept {
@@ -133,6 +138,7 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   if (in.status < C::STATUS_IDLE || in.status > C::STATUS_FALLING) return false;
   if (in.abort_reason < C::ABORT_NONE || in.abort_reason > C::ABORT_JOINT_NOT_FOLLOWING) return false;
   if (in.fault_joint < -1 || in.fault_joint >= kNumJoints) return false;
+  if (in.distance_limit < C::DISTANCE_NONE || in.distance_limit > C::DISTANCE_UNCONTROLLED) return false;
   out->tick = in.tick < 0 ? 0 : static_cast<std::uint64_t>(in.tick);
   for (int j = 0; j < kNumJoints; ++j) {
     out->angles_rad[static_cast<std::size_t>(j)] = in.angles_rad[j];
@@ -145,6 +151,8 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   out->phase_progress = in.phase_progress;
   out->abort_reason = static_cast<AbortReason>(in.abort_reason);
   out->fault_joint = in.fault_joint;
+  out->expected_distance_m = in.expected_distance_m;
+  out->distance_limit = static_cast<DistanceLimit>(in.distance_limit);
   const naokick_lcm::kick_diagnostics_t& d = in.diag;
   KickDiagnostics& o = out->diag;
   o.zmp_ref_m = Get(d.zmp_ref_m);
@@ -161,6 +169,9 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   o.ik_clamped = d.ik_clamped != 0;
   o.replans = d.replans;
   o.joint_error_rad = d.joint_error_rad;
+  o.contact_speed_mps = d.contact_speed_mps;
+  o.kick_ticks = d.kick_ticks;
+  o.face_normal_rad = d.face_normal_rad;
   return true;
 }
 

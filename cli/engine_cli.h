@@ -24,6 +24,15 @@ inline KickEngineConfig LoadConfigOption(const std::string& path) {
   }
 }
 
+/// KickDistanceModel::Load(path), or UsageError("--distance-model", why, ...).
+inline KickDistanceModel LoadDistanceOption(const std::string& path) {
+  try {
+    return KickDistanceModel::Load(path);
+  } catch (const std::exception& e) {
+    throw UsageError("--distance-model", OneLine(e.what()), "a distance calibration like models/kick_distance.yaml, or 'none'");
+  }
+}
+
 /// Constructs the engine into `engine`; a config it refuses is UsageError("--config"), a model it
 /// cannot load UsageError("--urdf").
 inline void MakeEngine(const KickEngineConfig& config, const std::string& urdf_path, std::optional<KickEngine>* engine) {

@@ -69,3 +69,6 @@ body: {max_torso_yaw_rad: 0.6, max_torso_step_m: 0.05}  # whole-body IK: torso y
 faces: {outer_penalty_rad: 0.05, inner_penalty_rad: 0.1, heel_penalty_rad: 0.05, over_yaw_weight: 10.0}
 falling: {arm_pitch_rad: 0.3, arm_roll_rad: 0.1, stiffness: 0.2}  # the protective pose once falling
 request: {max_abs_m: 20.0, min_target_distance_m: 0.05}  # accepted ball/target coordinates [m]
+# distance control (models/kick_distance.yaml holds the calibration): foot_speed_mps 0 = the
+# speed the model gives for the requested distance; > 0 fixes it (calibration sweeps)
+distance: {foot_speed_mps: 0.0, foot_lag_s: 0.035, cruise_before_contact_m: 0.01}

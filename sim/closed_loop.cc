@@ -148,7 +148,7 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   bool kick_started = false, kick_ended = false, aborted = false, fell = false, blew_up = false;
   AbortReason abort_reason = AbortReason::kNone;
   int fault_joint = -1;
-  bool have_choice = false, kick_left = false, strong = false;
+  bool have_choice = false, kick_left = false, strong = false, ball_at_rest = true;
   long end_tick = max_ticks;
   long ticks = 0;
   std::string error;
@@ -196,6 +196,13 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
     }
 
     if (kick) {
+      if (cmd.phase == Phase::kKick) {
+        summary.ball.planned_foot_speed_mps = cmd.diag.contact_speed_mps;
+        summary.ball.kick_ticks = cmd.diag.kick_ticks;
+        summary.ball.face = StrikeFaceName(StrikeFaceFor(cmd.diag.face_normal_rad, cmd.kick_left));
+        summary.ball.expected_distance_m = cmd.expected_distance_m;
+        summary.ball.distance_limit = DistanceLimitName(cmd.distance_limit);
+      }
       if (!kick_started && cmd.status == KickStatus::kUnreachable) {
         result.end = LoopEnd::kUnreachable;
         result.refusal = cmd.refusal;
@@ -217,6 +224,8 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
         kick_ended = true;
         if (!config.duration_s) end_tick = std::min(max_ticks, k + 1 + std::lround(kAfterKickS / tick_s));
       }
+      // whether the ball still rolls when the run ends (its distance is then not a rest distance)
+      ball_at_rest = truth.ball_vel_m_s.head<2>().norm() < kBallRestSpeedMps;
     }
 
     plant->Apply(cmd);
@@ -249,6 +258,8 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   b.distance_m = (b.final_m - b.start_m).norm();
   b.touched = plant->ball_touched();
   b.launch_speed_mps = plant->ball_peak_speed_mps();
+  b.at_rest = ball_at_rest;
+  b.requested_distance_m = (config.request.target_m - b.start_m).norm();
   b.target_direction_deg = BearingDeg(config.request.target_m - b.start_m);
   if (b.distance_m > 1e-3) {
     b.direction_deg = BearingDeg(b.final_m - b.start_m);

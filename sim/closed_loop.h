@@ -27,6 +27,7 @@ namespace naokick::sim {
 inline constexpr double kTickS = 0.01;            ///< default engine period [s] (ClosedLoopConfig::tick_s)
 inline constexpr double kKickCapS = 20.0;         ///< default kick run: at most this long [s] …
 inline constexpr double kAfterKickS = 2.0;        ///< … and until this long after the kick ended [s]
+inline constexpr double kBallRestSpeedMps = 0.005;  ///< a ball slower than this is at rest (summary) [m/s]
 inline constexpr double kBalanceDefaultS = 5.0;   ///< stand / lean / lift default duration [s]
 inline constexpr double kMinBallMoveM = 0.1;      ///< a kick must move the ball farther than this [m]
 

@@ -28,6 +28,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli_util.h"
+#include "engine_cli.h"
 #include <mujoco/mujoco.h>
 
 #include "naokick/kick_engine.h"
@@ -231,6 +232,7 @@ struct Options {
   std::string lola_path;       // --lola: the plant serves LoLA on this Unix socket to naokick_lola
   std::string model_path = ModelPath("kick_scene.xml");
   std::string urdf_path = ModelPath("nao.urdf");
+  std::string distance_path = "none";  // --distance-model ("none": no distance control)
   int delay_ticks = 1;
   std::uint32_t noise_seed = 0;
   double joint_noise_rad = 0.0;
@@ -300,6 +302,8 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
                                         "config's dt_s; run naokick_lola --socket PATH (waits 10 s for it)");
   app.add_option("--model", o.model_path, "MuJoCo scene (default models/kick_scene.xml)");
   app.add_option("--urdf", o.urdf_path, "robot model for the engine (default models/nao.urdf)");
+  app.add_option("--distance-model", o.distance_path,
+                 "distance control from this calibration (tools/calibrate_distance.py; default 'none': fixed kick speeds)");
   app.add_option("--delay-ticks", delay, "command of tick k acts during tick k+N, 0..10 (default 1)");
   app.add_option("--noise-seed", seed, "seed of the sensor noise (default 0)");
   app.add_option("--joint-noise", joint_noise, "encoder noise sigma [rad] (default 0)");
@@ -391,6 +395,10 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
         throw UsageError(flag, std::string("configures the engine, which runs in ") + remote,
                          std::string(key) + ": false in the file given to " + engine_flag);
       }
+    }
+    if (o.distance_path != "none") {
+      throw UsageError("--distance-model", std::string("configures the engine, which runs in ") + remote,
+                       "'none' with --lcm/--lola (the remote engines do not load a distance model yet)");
     }
   }
   if (!o.config_path.empty()) RequireFile("--config", o.config_path, "a readable YAML engine-parameters file");
@@ -528,6 +536,9 @@ int Run(const Options& o) {
   try {
     const SilencedStderr quiet;
     engine.emplace(config, o.urdf_path);
+    if (o.distance_path != "none") engine->SetDistanceModel(naokick::cli::LoadDistanceOption(o.distance_path));
+  } catch (const UsageError&) {
+    throw;
   } catch (const std::invalid_argument& e) {
     throw UsageError("--config", OneLine(e.what()), "KickEngineConfig fields in their ranges");
   } catch (const std::exception& e) {

@@ -634,6 +634,7 @@ PlantTruth NaoPlant::Truth() const noexcept {
   t.torso_z_m = d->xpos[3 * torso_body_ + 2];
   t.torso_tilt_rad = std::acos(std::clamp(d->xmat[9 * torso_body_ + 8], -1.0, 1.0));
   t.ball_m = Eigen::Vector3d(d->xpos + 3 * ball_body_);
+  t.ball_vel_m_s = Eigen::Vector3d(d->qvel + ball_qvel_);
   for (int s = 0; s < 2; ++s) {
     const std::size_t i = static_cast<std::size_t>(s);
     t.sole_m[i] = Eigen::Vector3d(d->site_xpos + 3 * sole_site_[i]);

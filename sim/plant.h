@@ -147,6 +147,7 @@ struct PlantTruth {
   std::array<Eigen::Vector3d, 2> sole_m{{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}};
   std::array<double, 2> sole_yaw_rad{{0.0, 0.0}};  ///< yaw of each sole frame's x axis [rad]
   Eigen::Vector3d ball_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ball_vel_m_s = Eigen::Vector3d::Zero();  ///< linear velocity of the ball centre [m/s]
   double torso_z_m = 0.0;
   double torso_tilt_rad = 0.0;  ///< angle between the torso z axis and the world z axis
 };

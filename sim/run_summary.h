@@ -77,6 +77,13 @@ struct BallSummary {
   Eigen::Vector2d final_m = Eigen::Vector2d::Zero();
   double distance_m = 0.0;
   double launch_speed_mps = 0.0;             ///< peak horizontal speed after the first touch
+  double planned_foot_speed_mps = 0.0;       ///< the engine's planned strike-point speed at the ball
+  int kick_ticks = 0;                        ///< the engine's kick-phase length [ticks]
+  std::string face = "none";                 ///< striking face (toe, inside, outside, heel)
+  double requested_distance_m = 0.0;         ///< |target − ball start|
+  double expected_distance_m = 0.0;          ///< the engine's distance model for the planned kick (0: none)
+  std::string distance_limit = "uncontrolled";  ///< none | longest | shortest | uncontrolled
+  bool at_rest = true;                       ///< the ball rolled slower than 5 mm/s when the run ended
   std::optional<double> direction_deg;       ///< bearing of final − start (none if it did not move)
   double target_direction_deg = 0.0;         ///< bearing of target − start
   std::optional<double> direction_error_deg; ///< |wrap(direction − target_direction)|

@@ -68,6 +68,7 @@ struct KickEngine::Impl {
   JointFollowMonitor follow;
   OutputLimiter limiter;
   KickRegionTable regions;  // placement regions' calibration (empty: none)
+  KickDistanceModel distance;  // distance control's calibration (empty: none)
 
   // the current action
   Side kick_side = Side::kRight;
@@ -222,7 +223,10 @@ struct KickEngine::Impl {
         foot_target = LerpPose(foot_from, KickPlanner::SoleAtStrike(plan, plan.swing_back), SmoothStep(s));
         break;
       case FootMotion::kAlongCurve: {
-        const double f = static_cast<double>(machine.ticks_in_phase() + 1) / machine.PhaseTicks(Phase::kKick);
+        // the curve is traversed in kick_time_s; the phase's last tick reaches its end
+        const double elapsed = static_cast<double>(machine.ticks_in_phase() + 1) * config.dt_s;
+        const double f = plan.kick_time_s > 0.0 ? std::min(1.0, elapsed / plan.kick_time_s)
+                                                : static_cast<double>(machine.ticks_in_phase() + 1) / machine.PhaseTicks(Phase::kKick);
         foot_target = KickPlanner::SoleAtStrike(plan, plan.curve.Evaluate(KickPlanner::CurveParameter(plan, f)));
         break;
       }
@@ -278,7 +282,11 @@ struct KickEngine::Impl {
   KickStatus Accept(const KickRequest& request) noexcept {
     last_request_id = request.id;
     request_done = true;
-    KickChoice choice = machine.Choose(request);
+    // kAuto: strong only beyond the longest precise kick the distance model knows
+    const double precise_longest = distance.LongestDistance(false);
+    KickChoice choice = precise_longest > 0.0 && distance.LongestDistance(true) > 0.0
+                            ? machine.Choose(request, precise_longest)
+                            : machine.Choose(request);
     // balance scenarios: the support foot is given, the other one is the "kicking" leg.
     if (request.action != KickAction::kKick) choice.kick_side = request.support_left ? Side::kRight : Side::kLeft;
     kick_side = choice.kick_side;
@@ -350,6 +358,9 @@ struct KickEngine::Impl {
     diag.contact_m = plan.curve.num_control_points() > 0 ? plan.curve.control_point(plan.curve.num_control_points() - 1)
                                                          : Eigen::Vector3d::Zero();
     diag.replans = plan.replans;
+    diag.contact_speed_mps = plan.contact_speed_mps;
+    diag.kick_ticks = plan.choice.num_points;
+    diag.face_normal_rad = plan.face_normal_rad;
   }
 
   JointCommand Tick(const RobotState& state, const KickRequest& request) noexcept {
@@ -402,6 +413,8 @@ struct KickEngine::Impl {
     cmd.phase_progress = machine.progress();
     cmd.kick_left = kick_side == Side::kLeft;
     cmd.strong = machine.choice().strong;
+    cmd.expected_distance_m = plan.expected_distance_m;
+    cmd.distance_limit = plan.distance_limit;
     cmd.diag = diag;
     if (machine.Next(Ready(est))) {
       if (machine.phase() == Phase::kStand) {
@@ -423,6 +436,13 @@ KickEngine::KickEngine(const KickEngineConfig& config, const std::string& urdf_p
     : impl_(std::make_unique<Impl>(config, urdf_path)) {
   impl_->regions = LoadKickRegionTable(region_table_path);
 }
+
+void KickEngine::SetDistanceModel(const KickDistanceModel& model) noexcept {
+  impl_->distance = model;
+  impl_->planner.SetDistanceModel(impl_->distance.empty() ? nullptr : &impl_->distance);
+}
+
+const KickDistanceModel& KickEngine::distance_model() const noexcept { return impl_->distance; }
 
 KickPlacement KickEngine::Placement(double bearing_rad, KickMode mode, KickLeg leg) const noexcept {
   return impl_->planner.Placement(bearing_rad, mode, leg, impl_->regions);

@@ -42,6 +42,9 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "kick_speed_fraction", &c->kick_speed_fraction);
   AddDouble(&t, "strong_toe_follow_through_m", &c->strong_toe_follow_through_m);
   AddInt(&t, "max_kick_ticks", &c->max_kick_ticks);
+  AddDouble(&t, "distance.foot_speed_mps", &c->distance.foot_speed_mps);
+  AddDouble(&t, "distance.foot_lag_s", &c->distance.foot_lag_s);
+  AddDouble(&t, "distance.cruise_before_contact_m", &c->distance.cruise_before_contact_m);
   AddDouble(&t, "stance.torso_height_m", &c->stance.torso_height_m);
   AddDouble(&t, "stance.foot_y_m", &c->stance.foot_y_m);
   AddDouble(&t, "stance.torso_pitch_rad", &c->stance.torso_pitch_rad);
@@ -263,6 +266,7 @@ void KickEngineConfig::Validate() const {
   faces.Validate();
   falling.Validate();
   request.Validate();
+  distance.Validate();
 }
 
 KickEngineConfig ParseKickEngineConfig(const std::string& yaml_text, const std::string& source) {

@@ -306,6 +306,58 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     }
     previous = q;
   }
+  const double v_c = TargetContactSpeed(plan);
+  plan->target_contact_speed_mps = v_c;
+  plan->expected_distance_m = 0.0;
+  if (v_c > 0.0) {
+    // the speed profile along the arc length (see the header), never faster than the joints
+    const BezierCurve& curve = plan->curve;
+    const double length = curve.ArcLengthAt(1.0);
+    const double t_c = ContactParameter(*plan);
+    const double s_c = curve.ArcLengthAt(t_c);
+    // v_c is the speed along the kick direction: along the path, v_c / cos(tangent, d)
+    const Eigen::Vector2d d2 = (plan->planned_target - plan->planned_ball).normalized();
+    const Eigen::Vector3d tangent = curve.Derivative(t_c).normalized();
+    const double along = std::max(0.3, tangent.x() * d2.x() + tangent.y() * d2.y());
+    const double v_path = v_c / (std::isfinite(along) ? along : 1.0);
+    const double s_a = std::max(0.005, s_c - config_.distance.cruise_before_contact_m);
+    const double s_d = std::min(length, s_c + v_path * config_.distance.foot_lag_s + 0.005);
+    double s_prev = 0.0, joint_prev = 0.0;
+    for (int i = 1; i <= kSamples; ++i) {
+      const double s_i = curve.ArcLengthAt(static_cast<double>(i) / kSamples);
+      const double mid = 0.5 * (s_i + s_prev);
+      double v = v_path;
+      if (mid < s_a) v = v_path * std::sqrt(std::max(mid, 1e-6) / s_a);
+      if (mid > s_d && length > s_d) v = v_path * std::max(0.3, std::sqrt(std::max(0.0, length - mid) / (length - s_d)));
+      const double joint_dt = plan->time_s[static_cast<std::size_t>(i)] - joint_prev;
+      joint_prev = plan->time_s[static_cast<std::size_t>(i)];
+      plan->time_s[static_cast<std::size_t>(i)] =
+          plan->time_s[static_cast<std::size_t>(i - 1)] + std::max((s_i - s_prev) / v, joint_dt);
+      s_prev = s_i;
+    }
+    // at most max_kick_ticks: a slower profile is compressed uniformly (the foot meets the
+    // ball faster than asked: the shortest kick there is)
+    const double cap = config_.max_kick_ticks * config_.dt_s;
+    const bool compressed = plan->time_s[kSamples] > cap;
+    if (compressed) {
+      const double k = cap / plan->time_s[kSamples];
+      for (double& x : plan->time_s) x *= k;
+    }
+    plan->time_scaled = true;
+    plan->kick_time_s = plan->time_s[kSamples];
+    plan->choice.num_points = TicksFor(plan->kick_time_s);
+    SetContact(plan);
+    const StrikeFace face = StrikeFaceFor(plan->face_normal_rad, plan->choice.kick_side == Side::kLeft);
+    if (distance_ != nullptr && distance_->has(plan->choice.strong, face)) {
+      plan->expected_distance_m = distance_->Distance(plan->contact_speed_mps, plan->choice.strong, face);
+      // the joints could not drive the foot as fast as asked: this is the longest kick
+      if (plan->distance_limit == DistanceLimit::kNone && plan->contact_speed_mps < 0.97 * v_c) {
+        plan->distance_limit = DistanceLimit::kLongest;
+      }
+      if (plan->distance_limit == DistanceLimit::kNone && compressed) plan->distance_limit = DistanceLimit::kShortest;
+    }
+    return;
+  }
   const double total = plan->time_s[kSamples];
   const int needed = static_cast<int>(std::ceil(total / config_.dt_s - 1e-9));
   // only a strong kick is re-timed. A precise one keeps its points and the uniform t = k /
@@ -313,11 +365,78 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
   // instead of 22°, and with its phase merely stretched the cross kick 15.8° instead of 8.4°.
   if (!plan->choice.strong) {
     plan->time_scaled = false;
+    plan->kick_time_s = config_.phases.durations.kick_precise_s;
+    plan->choice.num_points = TicksFor(plan->kick_time_s);
+    SetContact(plan);
     return;
   }
   const int points = static_cast<int>(std::max(1L, std::lround(config_.phases.durations.kick_strong_s / config_.dt_s)));
   plan->time_scaled = needed > points;
   plan->choice.num_points = std::min(std::max(points, needed), config_.max_kick_ticks);
+  plan->kick_time_s = plan->choice.num_points * config_.dt_s;
+  SetContact(plan);
+}
+
+int KickPlanner::TicksFor(double kick_time_s) const noexcept {
+  const int n = static_cast<int>(std::ceil(kick_time_s / config_.dt_s - 1e-6));
+  return std::clamp(n, 1, config_.max_kick_ticks);
+}
+
+double KickPlanner::PhaseFraction(const KickPlan& plan, double t) noexcept {
+  constexpr int kSamples = KickPlan::kTimingSamples;
+  const double total = plan.time_s[kSamples];
+  const double u = std::clamp(t, 0.0, 1.0);
+  if (!plan.time_scaled || !(total > 0.0)) return u;
+  const double x = u * kSamples;
+  const int i = std::min(kSamples - 1, static_cast<int>(x));
+  const double a = plan.time_s[static_cast<std::size_t>(i)], b = plan.time_s[static_cast<std::size_t>(i + 1)];
+  return (a + (x - i) * (b - a)) / total;
+}
+
+double KickPlanner::ContactParameter(const KickPlan& plan) const noexcept {
+  const Eigen::Vector2d d2 = plan.planned_target - plan.planned_ball;
+  if (!(d2.norm() > 0.0) || plan.curve.num_control_points() < 2) return 1.0;
+  const Eigen::Vector3d d(d2.x() / d2.norm(), d2.y() / d2.norm(), 0.0);
+  const Eigen::Vector3d c(plan.planned_ball.x() - config_.bezier.ball_radius_m * d.x(),
+                          plan.planned_ball.y() - config_.bezier.ball_radius_m * d.y(), 0.0);
+  constexpr int kSteps = 200;
+  double best_t = 1.0, best = -1e9;
+  for (int i = 0; i <= kSteps; ++i) {
+    const double t = static_cast<double>(i) / kSteps;
+    const double along = (plan.curve.Evaluate(t) - c).dot(d);
+    if (along >= 0.0) return t;
+    if (along > best) {
+      best = along;
+      best_t = t;
+    }
+  }
+  return best_t;
+}
+
+double KickPlanner::TargetContactSpeed(KickPlan* plan) const noexcept {
+  plan->requested_distance_m = (plan->planned_target - plan->planned_ball).norm();
+  plan->distance_limit = DistanceLimit::kUncontrolled;
+  if (config_.distance.foot_speed_mps > 0.0) return config_.distance.foot_speed_mps;
+  const StrikeFace face = StrikeFaceFor(plan->face_normal_rad, plan->choice.kick_side == Side::kLeft);
+  if (distance_ == nullptr || !distance_->has(plan->choice.strong, face)) return 0.0;
+  return distance_->FootSpeedFor(plan->requested_distance_m, plan->choice.strong, face, &plan->distance_limit);
+}
+
+void KickPlanner::SetContact(KickPlan* plan) const noexcept {
+  const Eigen::Vector2d d2 = plan->planned_target - plan->planned_ball;
+  if (!(d2.norm() > 0.0) || plan->curve.num_control_points() < 2) {
+    plan->contact_parameter = 1.0;
+    plan->contact_speed_mps = 0.0;
+    return;
+  }
+  const Eigen::Vector3d d(d2.x() / d2.norm(), d2.y() / d2.norm(), 0.0);
+  const double best_t = ContactParameter(*plan);
+  plan->contact_parameter = best_t;
+  constexpr double h = 0.02;
+  const double t0 = std::max(0.0, best_t - h), t1 = std::min(1.0, best_t + h);
+  const double phase_s = plan->kick_time_s > 0.0 ? plan->kick_time_s : std::max(1, plan->choice.num_points) * config_.dt_s;
+  const double dtime = phase_s * (PhaseFraction(*plan, t1) - PhaseFraction(*plan, t0));
+  plan->contact_speed_mps = dtime > 0.0 ? (plan->curve.Evaluate(t1) - plan->curve.Evaluate(t0)).dot(d) / dtime : 0.0;
 }
 
 double KickPlanner::CurveParameter(const KickPlan& plan, double f) noexcept {

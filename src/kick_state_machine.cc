@@ -59,7 +59,7 @@ KickStateMachine::KickStateMachine(const KickStateMachineConfig& config) : confi
   config_.Validate();
 }
 
-KickChoice KickStateMachine::Choose(const KickRequest& request) const noexcept {
+KickChoice KickStateMachine::Choose(const KickRequest& request, double strong_distance_m) const noexcept {
   KickChoice c;
   const Eigen::Vector2d d = request.target_m - request.ball_m;
   const double bearing = std::atan2(d.y(), d.x());
@@ -79,7 +79,7 @@ KickChoice KickStateMachine::Choose(const KickRequest& request) const noexcept {
   if (request.leg == KickLeg::kRight) c.kick_side = Side::kRight;
 
   c.strong = request.mode == KickMode::kStrong ||
-             (request.mode == KickMode::kAuto && d.norm() > config_.strong_distance_m);
+             (request.mode == KickMode::kAuto && d.norm() > strong_distance_m);
   c.num_points = Ticks(c.strong ? config_.durations.kick_strong_s : config_.durations.kick_precise_s, config_.dt_s);
   c.num_control_points = c.strong ? config_.strong_control_points : config_.precise_control_points;
   return c;

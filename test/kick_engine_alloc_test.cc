@@ -14,18 +14,8 @@ auto& g_allocations = naokick_test::g_news;
 namespace naokick {
 namespace {
 
-TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
-#endif
-  // the counter itself must see allocations, or the test proves nothing.
-  g_counting = true;
-  auto* probe = new int(3);
-  g_counting = false;
-  delete probe;
-  ASSERT_EQ(g_allocations.exchange(0), 1);
-
-  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+// 10000 ticks of kicks, a lift, stands and NaN input; returns the allocations counted.
+long TicksAllocations(KickEngine& engine, int* kicks) {
   RobotState state;
   state.joint_angles_rad = engine.StandPose();
   state.fsr_n.fill(13.0);
@@ -33,7 +23,7 @@ TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
   request.action = KickAction::kKick;
   request.ball_m = {0.17, -0.05};
   request.target_m = {2.0, 0.0};
-  int kicks = 0;
+  g_allocations = 0;
   g_counting = true;
   for (int k = 0; k < 10000; ++k) {
     state.tick = static_cast<std::uint64_t>(k);
@@ -46,7 +36,7 @@ TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
       request.ball_m = variant == 1 ? Eigen::Vector2d(0.17, 0.05) : Eigen::Vector2d(0.17, -0.05);
       request.target_m = variant == 2 ? Eigen::Vector2d(0.5, -2.0) : Eigen::Vector2d(2.0, 0.0);
       request.mode = variant == 4 ? KickMode::kStrong : KickMode::kAuto;
-      ++kicks;
+      ++*kicks;
     }
     if (k % 400 == 350) request.action = KickAction::kStand;
     if (k % 997 == 0) state.joint_angles_rad[3] = std::numeric_limits<double>::quiet_NaN();
@@ -54,7 +44,39 @@ TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
     state.joint_angles_rad = cmd.angles_rad;
   }
   g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations during " << kicks << " actions";
+  return static_cast<long>(g_allocations.load());
+}
+
+TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
+#endif
+  // the counter itself must see allocations, or the test proves nothing.
+  g_counting = true;
+  auto* probe = new int(3);
+  g_counting = false;
+  delete probe;
+  ASSERT_EQ(g_allocations.exchange(0), 1);
+
+  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  int kicks = 0;
+  EXPECT_EQ(TicksAllocations(engine, &kicks), 0) << "heap allocations during " << kicks << " actions";
+}
+
+// the same with distance control: the time law along the arc length and the model's inverse
+TEST(KickEngineAllocation, WithDistanceControlTicksAllocateNothing) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
+#endif
+  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  engine.SetDistanceModel(KickDistanceModel::Parse(
+      "ball: {rolling_deceleration_m_s2: 0.13}\n"
+      "precise: {toe: {foot_speed_mps: [0.2, 0.8], launch_speed_mps: [0.25, 1.0], roll_fraction: 1.0},\n"
+      "          outside: {foot_speed_mps: [0.2, 0.8], launch_speed_mps: [0.3, 0.9], roll_fraction: 0.9}}\n"
+      "strong: {toe: {foot_speed_mps: [0.3, 0.9], launch_speed_mps: [0.4, 1.3], roll_fraction: 1.0}}\n",
+      "test"));
+  int kicks = 0;
+  EXPECT_EQ(TicksAllocations(engine, &kicks), 0) << "heap allocations during " << kicks << " actions";
 }
 
 }  // namespace

@@ -105,6 +105,7 @@ TEST(KickEngineConfigTest, EveryFieldOfEveryConfigStructHasAKey) {
       {"faces.", CountFields<FaceChoiceConfig>(), 0},
       {"falling.", CountFields<FallingConfig>(), 0},
       {"request.", CountFields<RequestLimitsConfig>(), 0},
+      {"distance.", CountFields<KickDistanceConfig>(), 0},
   };
   std::set<std::string> checked;
   for (const Row& r : rows) {

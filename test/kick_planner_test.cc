@@ -201,5 +201,49 @@ TEST_F(KickPlannerTest, TheLegReachesEveryPointOfTheCurve) {
   EXPECT_EQ(worst_count, 0);
 }
 
+// Distance control's time law (distance.foot_speed_mps fixed): the strike point meets the ball at
+// the asked speed along the kick direction (or slower where the joints cannot), measured
+// independently of the plan's own figure by sampling the engine's time law tick by tick; the
+// kick phase covers the whole curve; the time law is monotone.
+TEST_F(KickPlannerTest, TheTimeLawMeetsTheBallAtTheAskedSpeed) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> speed(0.2, 0.8);
+  int checked = 0, joint_limited = 0;
+  ForAcceptedPlans(29u, 300, [&](const KickRequest& r, const KickPlan& accepted) {
+    KickPlan plan = accepted;
+    const double v = speed(rng);
+    config_.distance.foot_speed_mps = v;
+    Eigen::Isometry3d torso = stance_.torso();
+    torso.translation().head<2>() += stance_.SoleCenter(Other(plan.choice.kick_side)) - stance_.Center();
+    planner_.Time(torso, stance_.pose()[static_cast<std::size_t>(Index(JointId::kLHipYawPitch))], &plan);
+    config_.distance.foot_speed_mps = 0.0;
+    ASSERT_TRUE(plan.time_scaled);
+    EXPECT_DOUBLE_EQ(plan.target_contact_speed_mps, v);
+    EXPECT_GE(plan.choice.num_points * config_.dt_s, plan.kick_time_s - 1e-9);
+    EXPECT_LT((plan.choice.num_points - 1) * config_.dt_s, plan.kick_time_s);
+    for (int i = 1; i <= KickPlan::kTimingSamples; ++i) {
+      ASSERT_GT(plan.time_s[static_cast<std::size_t>(i)], plan.time_s[static_cast<std::size_t>(i - 1)]);
+    }
+    // the oracle: positions along the engine's time law, 1 ms apart, around the contact time
+    const Eigen::Vector2d d = (r.target_m - r.ball_m).normalized();
+    const double tc = KickPlanner::PhaseFraction(plan, plan.contact_parameter) * plan.kick_time_s;
+    auto along = [&](double tau) {
+      const Eigen::Vector3d p = plan.curve.Evaluate(KickPlanner::CurveParameter(plan, tau / plan.kick_time_s));
+      return p.x() * d.x() + p.y() * d.y();
+    };
+    const double measured = (along(tc + 0.002) - along(tc - 0.002)) / 0.004;
+    EXPECT_NEAR(measured, plan.contact_speed_mps, 0.05 * v) << "ball " << r.ball_m.transpose();
+    // faster only where the kick phase hit max_kick_ticks and the law was compressed
+    if (plan.kick_time_s < config_.max_kick_ticks * config_.dt_s - 1e-9) {
+      EXPECT_LE(plan.contact_speed_mps, 1.03 * v);
+    }
+    if (plan.contact_speed_mps < 0.97 * v) ++joint_limited;
+    ++checked;
+  });
+  std::printf("%d plans, %d of them slower than asked (joint limits)\n", checked, joint_limited);
+  EXPECT_GT(checked, 50);
+  EXPECT_LT(joint_limited, checked / 4);
+}
+
 }  // namespace
 }  // namespace naokick

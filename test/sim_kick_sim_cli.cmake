@@ -55,6 +55,12 @@ case "$err" in "kick_sim: "*"; accepted: "*) ;; *) echo "CHECK FAILED: not 'kick
                     --no-feedback --lcm memq://)
   kick_sim_bad_case(no_preview_with_lcm "--no-preview: configures the engine.*preview_enabled" --no-preview --lcm memq://)
   kick_sim_bad_case(no_arms_with_lcm "--no-arms: configures the engine.*arms_enabled" --no-arms --lcm memq://)
+  kick_sim_bad_case(distance_model_with_lcm "--distance-model: configures the engine.*naokick_bridge"
+                    --distance-model ${PROJECT_SOURCE_DIR}/config/default.yaml --lcm memq://)
+  kick_sim_bad_case(distance_model_missing "--distance-model: distance model '/nonexistent/d.yaml'"
+                    --distance-model /nonexistent/d.yaml)
+  kick_sim_bad_case(distance_model_not_a_model "--distance-model: .*dt_s is not a known key"
+                    --distance-model ${PROJECT_SOURCE_DIR}/config/default.yaml)
 
   # ---- positions, choices, pushes, numbers ----
   kick_sim_bad_case(ball_malformed "--ball: 'abc'" --ball abc)

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "naokick/joints.h"
+#include "naokick/kick_distance.h"
 #include "naokick/kick_phase.h"
 
 namespace naokick {
@@ -27,6 +28,9 @@ struct KickDiagnostics {
                                          Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   bool ik_clamped = false;  ///< a leg target was unreachable this tick and was clamped
   int replans = 0;          ///< times the kick curve was (re)built in this kick
+  double contact_speed_mps = 0.0;  ///< planned strike-point speed along the kick direction at the ball [m/s]
+  int kick_ticks = 0;              ///< planned length of the kick phase [ticks]
+  double face_normal_rad = 0.0;    ///< striking face's outward normal in the sole frame (0 toe, π heel)
   double joint_error_rad = 0.0;  ///< largest joint tracking error this tick (JointFollowMonitor)
 };
 
@@ -43,6 +47,11 @@ struct JointCommand {
   double phase_progress = 0.0;  ///< 0..1 within the current phase
   AbortReason abort_reason = AbortReason::kNone;  ///< why the current/last kick was aborted
   KickRefusal refusal = KickRefusal::kNone;       ///< why the last kick request was refused (status kUnreachable)
+  /// Distance control of the current/last kick: the rest distance the model expects for the
+  /// planned foot speed [m] (0 without a model) and whether the requested distance was out of
+  /// the kick's range (then the longest or shortest kick is made).
+  double expected_distance_m = 0.0;
+  DistanceLimit distance_limit = DistanceLimit::kUncontrolled;
   int fault_joint = -1;  ///< JointId of a joint that stopped following (latched until Reset), or −1
   KickDiagnostics diag;
 };

@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "naokick/joint_command.h"
+#include "naokick/kick_distance.h"
 #include "naokick/kick_engine_config.h"
 #include "naokick/kick_placement.h"
 #include "naokick/kick_request.h"
@@ -58,6 +59,12 @@ class KickEngine {
   /// bearing rather than call it many times per frame.
   KickPlacement Placement(double bearing_rad, KickMode mode = KickMode::kPrecise,
                           KickLeg leg = KickLeg::kAuto) const noexcept;
+  /// Distance control from `model` (models/kick_distance.yaml, KickDistanceModel::Load): each
+  /// kick's foot speed at contact is chosen for |target − ball| (an empty model: the fixed
+  /// speeds of the configuration). Copies the model; not real-time: call between kicks.
+  void SetDistanceModel(const KickDistanceModel& model) noexcept;
+  const KickDistanceModel& distance_model() const noexcept;
+
   /// The joint angles of the stand pose (what a host should start the robot in).
   const JointArray& StandPose() const noexcept;
   /// Torso pose in the ground frame in the stand pose.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "naokick/kick_distance.h"
 #include "naokick/arm_p_controller.h"
 #include "naokick/bezier_planner.h"
 #include "naokick/joint_follow_monitor.h"
@@ -154,6 +155,7 @@ struct KickEngineConfig {
   FaceChoiceConfig faces;
   FallingConfig falling;
   RequestLimitsConfig request;
+  KickDistanceConfig distance;
   /// Throws std::invalid_argument naming the first bad field and the accepted range.
   void Validate() const;
 };

@@ -14,6 +14,7 @@
 #include "naokick/bezier_curve.h"
 #include "naokick/bezier_planner.h"
 #include "naokick/joints.h"
+#include "naokick/kick_distance.h"
 #include "naokick/kick_request.h"
 #include "naokick/kick_placement.h"
 #include "naokick/kick_state_machine.h"
@@ -40,6 +41,23 @@ struct KickPlan {
   /// from C(0) to C(i / kTimingSamples); followed when `time_scaled`.
   std::array<double, kTimingSamples + 1> time_s{};
   bool time_scaled = false;
+  /// Curve parameter t* where the strike point reaches the ball: the first t whose strike
+  /// point lies on or past the plane through the contact point c = ball − r·d normal to the
+  /// kick direction d (the t closest to it if the curve stops short); set by Time().
+  double contact_parameter = 1.0;
+  /// How long the strike point takes along the whole curve [s]: the kick phase lasts
+  /// ⌈kick_time_s / Δt⌉ ticks (choice.num_points) and reaches the curve's end at kick_time_s.
+  double kick_time_s = 0.0;
+  /// Distance control (set by Time()): the ball→target distance asked for [m], the foot speed
+  /// at contact chosen for it [m/s] (0: not controlled), the rest distance the model expects
+  /// for the planned contact speed [m] (0 without a model), and the limit the request ran into.
+  double requested_distance_m = 0.0;
+  double target_contact_speed_mps = 0.0;
+  double expected_distance_m = 0.0;
+  DistanceLimit distance_limit = DistanceLimit::kUncontrolled;
+  /// Planned speed of the strike point along d at t* [m/s]: (C(t*+h) − C(t*−h))·d over the
+  /// time the kick phase takes between the two, for its length and time law; set by Time().
+  double contact_speed_mps = 0.0;
   /// times the plan was made again for a ball or target that had moved (more than 0.1 mm) since
   /// the plan before: swing-back points and the kick curve follow the latest ball
   int replans = 0;
@@ -76,15 +94,35 @@ class KickPlanner {
   /// at `foot_sole` is now (for the latest ball's strike offset); counts a replan.
   bool StartCurve(const KickRequest& request, const Eigen::Isometry3d& foot_sole, KickPlan* plan) const noexcept;
 
+  /// The distance model Time() controls the kick's speed with (nullptr: none; not owned).
+  void SetDistanceModel(const KickDistanceModel* model) noexcept { distance_ = model; }
+
   /// The curve's time law for the kicking leg from `torso` with the shared hip yaw-pitch at
   /// `hip_yaw_pitch_rad`: Δτ_i = max_j |q_j(t_{i+1}) − q_j(t_i)| / (η v_j) over the curve
   /// sampled at t_i = i/K through the leg IK, η = kick_speed_fraction. A strong kick lasts
   /// max(kick_strong_s/Δt, ⌈Στ/Δt⌉) ticks (at most KickEngineConfig::max_kick_ticks) and follows τ; a precise one keeps
   /// its points and t = k / points.
+  /// With distance control (a model for the strength, or distance.foot_speed_mps > 0) both
+  /// strengths follow a speed profile along the curve's arc length s instead: the strike point
+  /// accelerates uniformly to the contact speed v_c (v = v_c·√(s/s_a), s_a = s_c − cruise
+  /// before contact), keeps v_c until s_c + v_c·foot_lag + 5 mm, then slows (v = v_c·
+  /// max(0.3, √((L − s)/(L − s_d)))); each step lasts max(Δs/v, the joints' Δτ_i). v_c comes
+  /// from the model for |target − ball| (KickDistanceModel::FootSpeedFor).
   void Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad, KickPlan* plan) const noexcept;
 
   /// Curve parameter t at the fraction `f` of the kick phase (the inverse of the time law).
   static double CurveParameter(const KickPlan& plan, double f) noexcept;
+
+  /// Fraction of the kick phase at curve parameter `t` (the time law: t for a precise kick,
+  /// time_s(t) / time_s(1) when time-scaled, linear between the samples).
+  static double PhaseFraction(const KickPlan& plan, double t) noexcept;
+
+  /// Ticks of a kick phase that lasts `kick_time_s`: ⌈kick_time_s / Δt⌉ in [1, max_kick_ticks].
+  int TicksFor(double kick_time_s) const noexcept;
+
+  /// Sets the plan's contact_parameter and contact_speed_mps for its curve, time law and
+  /// kick-phase length (choice.num_points ticks of `dt_s`).
+  void SetContact(KickPlan* plan) const noexcept;
 
   /// The kicking sole whose strike point is at `strike`, turned by the plan's foot yaw.
   static Eigen::Isometry3d SoleAtStrike(const KickPlan& plan, const Eigen::Vector3d& strike) noexcept;
@@ -126,6 +164,13 @@ class KickPlanner {
                            double clearance_m) const noexcept;
   Eigen::Isometry3d TorsoOverSupport(Side support, double foot_yaw) const noexcept;
 
+  /// The curve parameter where the strike point reaches the ball (KickPlan::contact_parameter).
+  double ContactParameter(const KickPlan& plan) const noexcept;
+  /// The contact speed the time law aims for [m/s] (0: uncontrolled), and the plan's requested
+  /// distance and limit.
+  double TargetContactSpeed(KickPlan* plan) const noexcept;
+
+  const KickDistanceModel* distance_ = nullptr;
   const KickEngineConfig& config_;
   const Stance& stance_;
   const WholeBodyIK& body_;

@@ -108,7 +108,10 @@ class KickStateMachine {
   /// ball is kicked by the leg opposite the target side ("target right → left leg"); a ball
   /// clearly on one side kicked steeply towards that side uses the other leg (cross kick).
   /// Strength: ball→target distance > strong_distance_m → strong. Both overridable by `request`.
-  KickChoice Choose(const KickRequest& request) const noexcept;
+  KickChoice Choose(const KickRequest& request) const noexcept { return Choose(request, config_.strong_distance_m); }
+  /// The same with kAuto kicking strong above `strong_distance_m` (the distance model's longest
+  /// precise kick) instead of the configuration's.
+  KickChoice Choose(const KickRequest& request, double strong_distance_m) const noexcept;
 
   /// Starts an action from kStand. For kKick, `choice` sets the kick phase length.
   void Start(KickAction action, const KickChoice& choice) noexcept;

@@ -1,0 +1,207 @@
+#include "naokick/kick_distance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace naokick {
+namespace {
+
+[[noreturn]] void Bad(const std::string& source, const std::string& key, const std::string& what) {
+  throw std::runtime_error("distance model '" + source + "': " + key + " " + what);
+}
+
+double Number(const YAML::Node& n, const std::string& source, const std::string& key, double lo, double hi) {
+  if (!n || !n.IsScalar()) Bad(source, key, "is missing or not a number");
+  double v = 0.0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    Bad(source, key, "is not a number");
+  }
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream m;
+    m << "= " << v << " is out of range; accepted: [" << lo << ", " << hi << "]";
+    Bad(source, key, m.str());
+  }
+  return v;
+}
+
+std::vector<double> Numbers(const YAML::Node& n, const std::string& source, const std::string& key) {
+  if (!n || !n.IsSequence()) Bad(source, key, "is missing or not a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.push_back(Number(n[i], source, key + "[" + std::to_string(i) + "]", 0.0, 10.0));
+  }
+  return out;
+}
+
+void ReadTable(const YAML::Node& n, const std::string& source, const std::string& name, KickDistanceTable* t) {
+  if (!n) return;  // a strength without calibration
+  if (!n.IsMap()) Bad(source, name, "is not a map");
+  const std::vector<double> foot = Numbers(n["foot_speed_mps"], source, name + ".foot_speed_mps");
+  const std::vector<double> launch = Numbers(n["launch_speed_mps"], source, name + ".launch_speed_mps");
+  if (foot.size() != launch.size()) Bad(source, name, "foot_speed_mps and launch_speed_mps differ in length");
+  if (foot.size() < 2 || foot.size() > static_cast<std::size_t>(KickDistanceTable::kMaxPoints)) {
+    Bad(source, name + ".foot_speed_mps", "needs 2.." + std::to_string(KickDistanceTable::kMaxPoints) + " points");
+  }
+  for (std::size_t i = 1; i < foot.size(); ++i) {
+    if (!(foot[i] > foot[i - 1])) Bad(source, name + ".foot_speed_mps", "must increase");
+    if (launch[i] < launch[i - 1]) Bad(source, name + ".launch_speed_mps", "must not decrease");
+  }
+  t->count = static_cast<int>(foot.size());
+  std::copy(foot.begin(), foot.end(), t->foot_speed_mps.begin());
+  std::copy(launch.begin(), launch.end(), t->launch_speed_mps.begin());
+  t->roll_fraction = Number(n["roll_fraction"], source, name + ".roll_fraction", 0.05, 1.5);
+  t->direction_spread_deg = n["direction_spread_deg"] ? Number(n["direction_spread_deg"], source, name + ".direction_spread_deg", 0.0, 180.0) : 0.0;
+  t->distance_spread = n["distance_spread"] ? Number(n["distance_spread"], source, name + ".distance_spread", 0.0, 10.0) : 0.0;
+}
+
+}  // namespace
+
+void KickDistanceConfig::Validate() const {
+  auto require = [](bool ok, const char* field, double v, const char* range) {
+    if (!ok) {
+      std::ostringstream m;
+      m << field << " = " << v << " is out of range; accepted: " << range;
+      throw std::invalid_argument(m.str());
+    }
+  };
+  require(std::isfinite(foot_speed_mps) && (foot_speed_mps == 0.0 || (foot_speed_mps >= 0.05 && foot_speed_mps <= 3.0)),
+          "distance.foot_speed_mps", foot_speed_mps, "0 (by the model) or [0.05, 3] m/s");
+  require(std::isfinite(foot_lag_s) && foot_lag_s >= 0.0 && foot_lag_s <= 0.2, "distance.foot_lag_s", foot_lag_s, "[0, 0.2] s");
+  require(std::isfinite(cruise_before_contact_m) && cruise_before_contact_m >= 0.0 && cruise_before_contact_m <= 0.1,
+          "distance.cruise_before_contact_m", cruise_before_contact_m, "[0, 0.1] m");
+}
+
+KickDistanceModel KickDistanceModel::Load(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("distance model '" + path + "': " + e.what());
+  }
+  return Parse(YAML::Dump(root), path);
+}
+
+KickDistanceModel KickDistanceModel::Parse(const std::string& yaml_text, const std::string& source_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("distance model '" + source_name + "': " + e.what());
+  }
+  if (!root.IsMap()) throw std::runtime_error("distance model '" + source_name + "' is not a YAML map");
+  for (const auto& kv : root) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "provenance" && k != "ball" && k != "precise" && k != "strong") Bad(source_name, k, "is not a known key (provenance, ball, precise, strong)");
+  }
+  KickDistanceModel m;
+  const YAML::Node ball = root["ball"];
+  if (!ball || !ball.IsMap()) Bad(source_name, "ball", "is missing or not a map");
+  m.rolling_deceleration_ = Number(ball["rolling_deceleration_m_s2"], source_name, "ball.rolling_deceleration_m_s2", 0.01, 5.0);
+  for (int strong = 0; strong < 2; ++strong) {
+    const char* mode = strong ? "strong" : "precise";
+    const YAML::Node n = root[mode];
+    if (!n) continue;
+    if (!n.IsMap()) Bad(source_name, mode, "is not a map");
+    for (const auto& kv : n) {
+      const std::string face = kv.first.as<std::string>();
+      int f = 0;
+      while (f < kNumStrikeFaces && face != StrikeFaceName(static_cast<StrikeFace>(f))) ++f;
+      if (f == kNumStrikeFaces) Bad(source_name, std::string(mode) + "." + face, "is not a face (toe, inside, outside, heel)");
+      ReadTable(kv.second, source_name, std::string(mode) + "." + face,
+                &m.tables_[static_cast<std::size_t>(strong)][static_cast<std::size_t>(f)]);
+    }
+  }
+  return m;
+}
+
+double KickDistanceModel::RestDistance(double launch_speed_mps, bool strong, StrikeFace face) const noexcept {
+  const double v = table(strong, face).roll_fraction * std::max(0.0, launch_speed_mps);
+  return v * v / (2.0 * rolling_deceleration_);
+}
+
+double KickDistanceModel::LaunchSpeed(double foot_speed_mps, bool strong, StrikeFace face) const noexcept {
+  const KickDistanceTable& t = table(strong, face);
+  if (t.count < 2 || !std::isfinite(foot_speed_mps)) return 0.0;
+  const auto n = static_cast<std::size_t>(t.count);
+  if (foot_speed_mps <= t.foot_speed_mps[0]) return t.launch_speed_mps[0];
+  if (foot_speed_mps >= t.foot_speed_mps[n - 1]) return t.launch_speed_mps[n - 1];
+  std::size_t i = 1;
+  while (t.foot_speed_mps[i] < foot_speed_mps) ++i;
+  const double w = (foot_speed_mps - t.foot_speed_mps[i - 1]) / (t.foot_speed_mps[i] - t.foot_speed_mps[i - 1]);
+  return t.launch_speed_mps[i - 1] + w * (t.launch_speed_mps[i] - t.launch_speed_mps[i - 1]);
+}
+
+double KickDistanceModel::Distance(double foot_speed_mps, bool strong, StrikeFace face) const noexcept {
+  return RestDistance(LaunchSpeed(foot_speed_mps, strong, face), strong, face);
+}
+
+double KickDistanceModel::MinDistance(bool strong, StrikeFace face) const noexcept {
+  const KickDistanceTable& t = table(strong, face);
+  return t.count < 2 ? 0.0 : Distance(t.foot_speed_mps[0], strong, face);
+}
+
+double KickDistanceModel::MaxDistance(bool strong, StrikeFace face) const noexcept {
+  const KickDistanceTable& t = table(strong, face);
+  return t.count < 2 ? 0.0 : Distance(t.foot_speed_mps[static_cast<std::size_t>(t.count - 1)], strong, face);
+}
+
+double KickDistanceModel::LongestDistance(bool strong) const noexcept {
+  double d = 0.0;
+  for (int f = 0; f < kNumStrikeFaces; ++f) d = std::max(d, MaxDistance(strong, static_cast<StrikeFace>(f)));
+  return d;
+}
+
+bool KickDistanceModel::empty() const noexcept {
+  for (const auto& mode : tables_) {
+    for (const KickDistanceTable& t : mode) {
+      if (t.count > 0) return false;
+    }
+  }
+  return true;
+}
+
+StrikeFace StrikeFaceFor(double face_normal_rad, bool kick_left) noexcept {
+  const double a = std::remainder(face_normal_rad, 2.0 * M_PI);
+  if (std::abs(a) <= M_PI / 4.0) return StrikeFace::kToe;
+  if (std::abs(a) >= 3.0 * M_PI / 4.0) return StrikeFace::kHeel;
+  const bool left_side = a > 0.0;
+  return left_side == kick_left ? StrikeFace::kOutside : StrikeFace::kInside;
+}
+
+double KickDistanceModel::FootSpeedFor(double distance_m, bool strong, StrikeFace face, DistanceLimit* limit) const noexcept {
+  const KickDistanceTable& t = table(strong, face);
+  DistanceLimit l = DistanceLimit::kNone;
+  double v = 0.0;
+  if (t.count < 2 || !std::isfinite(distance_m)) {
+    l = DistanceLimit::kUncontrolled;
+  } else {
+    // the launch speed whose rolling distance is D, then the table inverted (launch speeds
+    // may repeat: the slowest foot speed that gives it)
+    const double vb = std::sqrt(2.0 * rolling_deceleration_ * std::max(0.0, distance_m)) / t.roll_fraction;
+    const auto n = static_cast<std::size_t>(t.count);
+    if (vb <= t.launch_speed_mps[0]) {
+      v = t.foot_speed_mps[0];
+      if (vb < t.launch_speed_mps[0] * (1.0 - 1e-9)) l = DistanceLimit::kShortest;
+    } else if (vb >= t.launch_speed_mps[n - 1]) {
+      v = t.foot_speed_mps[n - 1];
+      if (vb > t.launch_speed_mps[n - 1] * (1.0 + 1e-9)) l = DistanceLimit::kLongest;
+    } else {
+      std::size_t i = 1;
+      while (t.launch_speed_mps[i] < vb) ++i;
+      const double span = t.launch_speed_mps[i] - t.launch_speed_mps[i - 1];
+      const double w = span > 0.0 ? (vb - t.launch_speed_mps[i - 1]) / span : 0.0;
+      v = t.foot_speed_mps[i - 1] + w * (t.foot_speed_mps[i] - t.foot_speed_mps[i - 1]);
+    }
+  }
+  if (limit != nullptr) *limit = l;
+  return v;
+}
+
+}  // namespace naokick

@@ -1,0 +1,189 @@
+#!/usr/bin/python3
+"""Calibrates the kick distance model (include/naokick/kick_distance.h) in kick_sim and writes
+models/kick_distance.yaml.
+
+For each strength and each bearing (the ball at tools/direction_suite.py's placement) kick_sim kicks
+with the foot speed at contact fixed (config distance.foot_speed_mps) at every speed of the
+grid. The runs are grouped by the striking face (toe, inside, outside, heel). Per face and
+speed, the runs that stayed up and went within --max-error of the target direction give the
+median planned foot speed and the median launch speed (one table point); a speed where fewer than half of
+the face's runs are good (they aim badly) gives no point. The rolling fraction kappa is the median of sqrt(2 a D) / v_launch over the good
+runs, with a the carpet's rolling deceleration (models/nao_facts.yaml, checked against the
+scene by test/sim_ball_roll_test.cc).
+
+Usage: tools/calibrate_distance.py BUILD_DIR [--out models/kick_distance.yaml] [--jobs N]
+"""
+import argparse
+import datetime
+import hashlib
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from direction_suite import PLACEMENT  # noqa: E402  placements with a clean contact per 30° bearing
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FACES = ("toe", "inside", "outside", "heel")
+
+
+def rolling_deceleration():
+    """spl_ball.rolling_deceleration_bhuman_m_s2 of models/nao_facts.yaml."""
+    import yaml  # python3-yaml (tools/setup.sh)
+    with open(os.path.join(ROOT, "models", "nao_facts.yaml")) as f:
+        facts = yaml.safe_load(f)
+    return float(facts["spl_ball"]["rolling_deceleration_bhuman_m_s2"])
+
+
+def placement(region_bin, bearing, mode):
+    """The ball of tools/direction_suite.py's PLACEMENT (where the face meets the ball cleanly), else
+    where naokick_region puts it."""
+    if bearing in PLACEMENT:
+        return PLACEMENT[bearing]
+    p = subprocess.run([region_bin, "--bearing", str(bearing), "--mode", mode, "--json", "-"],
+                       capture_output=True, text=True)
+    if p.returncode != 0:
+        return None
+    return json.loads(p.stdout)["placement"]
+
+
+def run(kick_sim, tmp, mode, bearing, ball, speed):
+    cfg = os.path.join(tmp, f"v{speed:.3f}.yaml")
+    if not os.path.exists(cfg):
+        with open(cfg, "w") as f:
+            f.write(f"distance: {{foot_speed_mps: {speed}}}\n")
+    d = (math.cos(math.radians(bearing)), math.sin(math.radians(bearing)))
+    target = (ball[0] + 2.0 * d[0], ball[1] + 2.0 * d[1])
+    p = subprocess.run([kick_sim, "--config", cfg, "--distance-model", "none", "--kick", mode,
+                        "--ball", f"{ball[0]:.4f},{ball[1]:.4f}", "--target", f"{target[0]:.4f},{target[1]:.4f}",
+                        "--json", "-"], capture_output=True, text=True)
+    try:
+        s = json.loads(p.stdout)
+    except json.JSONDecodeError:
+        return None
+    return {"mode": mode, "bearing": bearing, "speed": speed, "status": s["status"],
+            "face": s["ball"]["face"], "vf": s["ball"]["planned_foot_speed_mps"],
+            "launch": s["ball"]["launch_speed_mps"], "distance": s["ball"]["distance_m"],
+            "error": s["ball"]["direction_error_deg"], "at_rest": s["ball"]["at_rest"]}
+
+
+def good(r, max_error):
+    return (r is not None and r["status"] == "ok" and r["at_rest"] and r["error"] is not None
+            and r["error"] <= max_error)
+
+
+def table(runs, speeds, a, max_error):
+    """One face's table from its runs, or None when it has fewer than 2 points."""
+    points = []
+    for v in speeds:
+        at = [r for r in runs if abs(r["speed"] - v) < 1e-9]
+        ok = [r for r in at if good(r, max_error)]
+        if not at:
+            continue
+        if 2 * len(ok) < len(at):
+            continue  # kicks of this face at this speed aim badly: not a table point
+        vf = statistics.median(r["vf"] for r in ok)
+        launch = statistics.median(r["launch"] for r in ok)
+        if points and vf <= points[-1][0] + 1e-3:
+            continue  # the joints capped the foot speed: no faster kick of this face
+        points.append((vf, max(launch, points[-1][1] if points else 0.0), ok))
+    if len(points) < 2:
+        return None
+    used = [r for p in points for r in p[2]]
+    kappa = statistics.median(math.sqrt(2.0 * a * r["distance"]) / r["launch"] for r in used if r["launch"] > 0)
+
+    def model(vf):
+        if vf <= points[0][0]:
+            vb = points[0][1]
+        elif vf >= points[-1][0]:
+            vb = points[-1][1]
+        else:
+            i = next(k for k in range(1, len(points)) if points[k][0] >= vf)
+            w = (vf - points[i - 1][0]) / (points[i][0] - points[i - 1][0])
+            vb = points[i - 1][1] + w * (points[i][1] - points[i - 1][1])
+        return (kappa * vb) ** 2 / (2.0 * a)
+
+    return {
+        "foot_speed_mps": [round(p[0], 4) for p in points],
+        "launch_speed_mps": [round(p[1], 4) for p in points],
+        "roll_fraction": round(kappa, 4),
+        "direction_spread_deg": round(statistics.median(r["error"] for r in used), 2),
+        "distance_spread": round(statistics.median(abs(r["distance"] / model(r["vf"]) - 1.0) for r in used), 3),
+        "runs": len(used),
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("build_dir")
+    ap.add_argument("--out", default=os.path.join(ROOT, "models", "kick_distance.yaml"))
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--bearings", default="0,30,60,90,120,150,180,-150,-120,-90,-60,-30")
+    ap.add_argument("--speeds", default="0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.2")
+    ap.add_argument("--max-error", type=float, default=10.0, help="largest direction error of a good run [deg]")
+    a = ap.parse_args()
+    kick_sim = os.path.join(a.build_dir, "sim", "kick_sim")
+    region = os.path.join(a.build_dir, "src", "naokick_region")
+    bearings = [int(b) for b in a.bearings.split(",")]
+    speeds = [float(v) for v in a.speeds.split(",")]
+    decel = rolling_deceleration()
+    jobs = []
+    for mode in ("precise", "strong"):
+        for b in bearings:
+            ball = placement(region, b, mode)
+            if ball is None:
+                print(f"{mode} {b} deg: no placement", file=sys.stderr)
+                continue
+            jobs += [(mode, b, ball, v) for v in speeds]
+    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as ex:
+        runs = list(ex.map(lambda j: run(kick_sim, tmp, *j), jobs))
+    runs = [r for r in runs if r is not None]
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    with open(os.path.join(ROOT, "models", "kick_scene.xml"), "rb") as f:
+        scene_sha = hashlib.sha256(f.read()).hexdigest()[:16]
+    lines = [
+        "# Kick distance model of naokick (include/naokick/kick_distance.h), measured in kick_sim.",
+        "# Generated by tools/calibrate_distance.py; do not edit by hand: re-run it after a change",
+        "# to the kick, the plant or the scene. Per strength and striking face: the planned foot",
+        "# speed at contact [m/s] -> the ball's measured launch speed [m/s] (medians of the runs",
+        f"# within {a.max_error:g} deg of the target direction), the rolling fraction kappa, and the",
+        "# measured spreads (median |direction error| [deg], median |D / D_model - 1|).",
+        "provenance:",
+        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g}",
+        f"  date: {datetime.date.today().isoformat()}",
+        f"  commit: {commit}",
+        f"  scene_sha256_16: {scene_sha}",
+        f"  runs: {len(runs)}",
+        "ball:",
+        f"  rolling_deceleration_m_s2: {decel}  # models/nao_facts.yaml spl_ball; the scene's carpet (sim_ball_roll_test)",
+    ]
+    for mode in ("precise", "strong"):
+        faces = {}
+        for face in FACES:
+            t = table([r for r in runs if r["mode"] == mode and r["face"] == face], speeds, decel, a.max_error)
+            if t is not None:
+                faces[face] = t
+        if not faces:
+            continue
+        lines.append(f"{mode}:")
+        for face, t in faces.items():
+            lines.append(f"  {face}:  # {t['runs']} runs")
+            for k in ("foot_speed_mps", "launch_speed_mps"):
+                lines.append(f"    {k}: [{', '.join(f'{x:g}' for x in t[k])}]")
+            for k in ("roll_fraction", "direction_spread_deg", "distance_spread"):
+                lines.append(f"    {k}: {t[k]:g}")
+    with open(a.out, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"wrote {a.out} from {len(runs)} runs")
+    for r in sorted(runs, key=lambda r: (r["mode"], r["face"], r["bearing"], r["speed"])):
+        print(f"{r['mode']:7} {r['face']:7} {r['bearing']:5d} v={r['speed']:.2f} vf={r['vf']:.3f} "
+              f"launch={r['launch']:.3f} D={r['distance']:.2f} err={r['error'] if r['error'] is None else round(r['error'], 1)} {r['status']}")
+
+
+if __name__ == "__main__":
+    main()

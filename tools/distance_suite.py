@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""Kicks as far as asked? Requested vs reached rest distance in kick_sim, with the distance model.
+
+For each bearing (the ball where naokick_region places it) and each requested distance, kick_sim
+kicks towards a target that far from the ball (--kick auto: the engine picks the strength) and
+the ball's rest distance is compared with the request: within --tolerance (relative; at least
+--min-tolerance-m) for bearing 0, --side-tolerance for the others, and the direction within
+--max-error. Prints one line per kick and a summary; --json writes all rows, --plot a figure.
+Exit 1 when fewer than --min-share of the kicks meet both.
+
+Usage: tools/distance_suite.py BUILD_DIR [--bearings 0,45,-45,90,-90] [--distances ...]
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+MODEL = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "models", "kick_distance.yaml")
+from direction_suite import PLACEMENT  # noqa: E402  placements with a clean contact per 30° bearing
+
+
+def placement(region_bin, bearing):
+    """tools/direction_suite.py's PLACEMENT for its bearings, else where naokick_region puts it."""
+    if bearing in PLACEMENT:
+        return PLACEMENT[bearing]
+    p = subprocess.run([region_bin, "--bearing", str(bearing), "--json", "-"], capture_output=True, text=True)
+    return json.loads(p.stdout)["placement"] if p.returncode == 0 else None
+
+
+def kick(kick_sim, ball, bearing, distance, extra):
+    d = (math.cos(math.radians(bearing)), math.sin(math.radians(bearing)))
+    target = (ball[0] + distance * d[0], ball[1] + distance * d[1])
+    p = subprocess.run([kick_sim, "--kick", "auto", "--ball", f"{ball[0]:.4f},{ball[1]:.4f}",
+                        "--target", f"{target[0]:.4f},{target[1]:.4f}", "--json", "-"] + extra,
+                       capture_output=True, text=True)
+    try:
+        s = json.loads(p.stdout)
+    except json.JSONDecodeError:
+        return {"bearing": bearing, "requested_m": distance, "status": "no summary", "error": p.stderr.strip()}
+    b = s["ball"]
+    return {"bearing": bearing, "requested_m": distance, "status": s["status"], "mode": s["kick_mode"],
+            "face": b["face"], "reached_m": b["distance_m"], "expected_m": b["expected_distance_m"],
+            "limit": b["distance_limit"], "direction_error_deg": b["direction_error_deg"], "at_rest": b["at_rest"]}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("build_dir")
+    ap.add_argument("--model", default=MODEL, help="the distance calibration (default models/kick_distance.yaml)")
+    ap.add_argument("--bearings", default="0,45,-45,90,-90")
+    ap.add_argument("--distances", default="0.5,0.75,1,1.5,2,2.5,3")
+    ap.add_argument("--tolerance", type=float, default=0.2)
+    ap.add_argument("--side-tolerance", type=float, default=0.3)
+    ap.add_argument("--min-tolerance-m", type=float, default=0.15)
+    ap.add_argument("--max-error", type=float, default=10.0)
+    ap.add_argument("--min-share", type=float, default=0.0, help="exit 1 below this share of good kicks")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--json", help="write the rows here")
+    ap.add_argument("--plot", help="write a PNG of requested vs reached distance here")
+    ap.add_argument("kick_sim_args", nargs="*", help="after --: passed to kick_sim")
+    a = ap.parse_args()
+    kick_sim = os.path.join(a.build_dir, "sim", "kick_sim")
+    region = os.path.join(a.build_dir, "src", "naokick_region")
+    bearings = [int(b) for b in a.bearings.split(",")]
+    distances = [float(x) for x in a.distances.split(",")]
+    jobs = []
+    for b in bearings:
+        ball = placement(region, b)
+        if ball is None:
+            print(f"{b} deg: no placement")
+            continue
+        jobs += [(ball, b, dist) for dist in distances]
+    with ThreadPoolExecutor(a.jobs) as ex:
+        rows = list(ex.map(lambda j: kick(kick_sim, *j, ["--distance-model", a.model] + a.kick_sim_args), jobs))
+    good = 0
+    for r in rows:
+        if "reached_m" not in r:
+            print(f"{r['bearing']:5d} deg {r['requested_m']:.2f} m: {r['status']} {r.get('error', '')}")
+            r["ok"] = False
+            continue
+        rel = a.tolerance if r["bearing"] == 0 else a.side_tolerance
+        tol = max(rel * r["requested_m"], a.min_tolerance_m)
+        e = r["direction_error_deg"]
+        r["ok"] = (r["status"] == "ok" and abs(r["reached_m"] - r["requested_m"]) <= tol
+                   and e is not None and e <= a.max_error)
+        good += r["ok"]
+        print(f"{r['bearing']:5d} deg {r['requested_m']:.2f} m: {r['status']:7} {r['mode']:7} {r['face']:7} "
+              f"reached {r['reached_m']:.2f} m (model {r['expected_m']:.2f}, limit {r['limit']}), "
+              f"error {e if e is None else round(e, 1)} deg {'ok' if r['ok'] else 'MISS'}")
+    share = good / len(rows) if rows else 0.0
+    print(f"{good} of {len(rows)} kicks within the distance tolerance and {a.max_error:g} deg ({100 * share:.0f} %)")
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(rows, f, indent=1)
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 5))
+        top = max(distances) * 1.3
+        ax.fill_between([0, top], [0, top * (1 - a.tolerance)], [0, top * (1 + a.tolerance)], color="0.9",
+                        label=f"±{100 * a.tolerance:.0f} %")
+        ax.plot([0, top], [0, top], "k--", lw=0.8)
+        for b in bearings:
+            pts = [(r["requested_m"], r["reached_m"]) for r in rows if r["bearing"] == b and "reached_m" in r]
+            if pts:
+                ax.plot(*zip(*pts), "o-", label=f"{b}°")
+        ax.set_xlabel("requested distance [m]")
+        ax.set_ylabel("rest distance in kick_sim [m]")
+        ax.set_xlim(0, top)
+        ax.set_ylim(0, top)
+        ax.legend()
+        ax.set_title("naokick: distance control (kick_sim)")
+        fig.tight_layout()
+        fig.savefig(a.plot, dpi=110)
+    return 0 if share >= a.min_share else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
