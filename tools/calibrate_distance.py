@@ -6,8 +6,9 @@ For each strength and each bearing (the ball at tools/direction_suite.py's place
 with the foot speed at contact fixed (config distance.foot_speed_mps) at every speed of the
 grid. The runs are grouped by the striking face (toe, inside, outside, heel). Per face and
 speed, the runs that stayed up and went within --max-error of the target direction give the
-median planned foot speed and the median launch speed (one table point); a speed where fewer than half of
-the face's runs are good (they aim badly) gives no point. The rolling fraction kappa is the median of sqrt(2 a D) / v_launch over the good
+median planned foot speed and the median launch speed (one table point); a speed where fewer
+than --min-share of the face's runs are good (they aim badly or fall) ends a run of points, and
+the table is the longest run. The rolling fraction kappa is the median of sqrt(2 a D) / v_launch over the good
 runs, with a the carpet's rolling deceleration (models/nao_facts.yaml, checked against the
 scene by test/sim_ball_roll_test.cc).
 
@@ -77,21 +78,27 @@ def good(r, max_error):
             and r["error"] <= max_error)
 
 
-def table(runs, speeds, a, max_error):
-    """One face's table from its runs, or None when it has fewer than 2 points."""
-    points = []
+def table(runs, speeds, a, max_error, min_share):
+    """One face's table from its runs, or None when it has fewer than 2 points. The table is the
+    longest run of consecutive good speeds (most points; ties: the faster): interpolating across a
+    speed whose kicks aim badly would plan such kicks."""
+    segments, current = [], []
     for v in speeds:
         at = [r for r in runs if abs(r["speed"] - v) < 1e-9]
-        ok = [r for r in at if good(r, max_error)]
         if not at:
             continue
-        if 2 * len(ok) < len(at):
-            continue  # kicks of this face at this speed aim badly: not a table point
+        ok = [r for r in at if good(r, max_error)]
+        if len(ok) < min_share * len(at):
+            segments.append(current)  # kicks of this face at this speed aim badly or fall
+            current = []
+            continue
         vf = statistics.median(r["vf"] for r in ok)
         launch = statistics.median(r["launch"] for r in ok)
-        if points and vf <= points[-1][0] + 1e-3:
+        if current and vf <= current[-1][0] + 1e-3:
             continue  # the joints capped the foot speed: no faster kick of this face
-        points.append((vf, max(launch, points[-1][1] if points else 0.0), ok))
+        current.append((vf, max(launch, current[-1][1] if current else 0.0), ok))
+    segments.append(current)
+    points = max(segments, key=lambda seg: (len(seg), seg[-1][0] if seg else 0.0))
     if len(points) < 2:
         return None
     used = [r for p in points for r in p[2]]
@@ -126,6 +133,8 @@ def main():
     ap.add_argument("--bearings", default="0,30,60,90,120,150,180,-150,-120,-90,-60,-30")
     ap.add_argument("--speeds", default="0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.2")
     ap.add_argument("--max-error", type=float, default=10.0, help="largest direction error of a good run [deg]")
+    ap.add_argument("--min-share", type=float, default=1.0,
+                    help="a speed is a table point when at least this share of the face's runs at it are good")
     a = ap.parse_args()
     kick_sim = os.path.join(a.build_dir, "sim", "kick_sim")
     region = os.path.join(a.build_dir, "src", "naokick_region")
@@ -154,7 +163,7 @@ def main():
         f"# within {a.max_error:g} deg of the target direction), the rolling fraction kappa, and the",
         "# measured spreads (median |direction error| [deg], median |D / D_model - 1|).",
         "provenance:",
-        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g}",
+        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g} --min-share {a.min_share:g}",
         f"  date: {datetime.date.today().isoformat()}",
         f"  commit: {commit}",
         f"  scene_sha256_16: {scene_sha}",
@@ -165,7 +174,7 @@ def main():
     for mode in ("precise", "strong"):
         faces = {}
         for face in FACES:
-            t = table([r for r in runs if r["mode"] == mode and r["face"] == face], speeds, decel, a.max_error)
+            t = table([r for r in runs if r["mode"] == mode and r["face"] == face], speeds, decel, a.max_error, a.min_share)
             if t is not None:
                 faces[face] = t
         if not faces:
