@@ -115,6 +115,8 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   out->end_tick = in.end_tick;
   out->end_time_s = in.end_time_s;
   out->motion_stable = in.motion_stable ? 1 : 0;
+  out->expected_distance_m = in.expected_distance_m;
+  out->distance_limit = static_cast<std::int8_t>(in.distance_limit);
   const KickDiagnostics& d = in.diag;
   naokick_lcm::kick_diagnostics_t& o = out->diag;
   Put(d.zmp_ref_m, o.zmp_ref_m);
@@ -131,6 +133,9 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   o.ik_clamped = d.ik_clamped ? 1 : 0;
   o.replans = d.replans;
   o.joint_error_rad = d.joint_error_rad;
+  o.contact_speed_mps = d.contact_speed_mps;
+  o.kick_ticks = d.kick_ticks;
+  o.face_normal_rad = d.face_normal_rad;
 }
 
 void SetDoneSignal(const JointCommand& in, naokick_lcm::kick_status_t* out) noexcept {
@@ -152,6 +157,7 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   if (in.outcome < C::OUTCOME_NONE || in.outcome > C::OUTCOME_GAVE_UP) return false;
   if (in.kick_id < 0 || in.kick_id > static_cast<std::int64_t>(UINT32_MAX)) return false;
   if (in.end_tick < -1) return false;
+  if (in.distance_limit < C::DISTANCE_NONE || in.distance_limit > C::DISTANCE_UNCONTROLLED) return false;
   out->tick = in.tick < 0 ? 0 : static_cast<std::uint64_t>(in.tick);
   for (int j = 0; j < kNumJoints; ++j) {
     out->angles_rad[static_cast<std::size_t>(j)] = in.angles_rad[j];
@@ -170,6 +176,8 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   out->end_tick = in.end_tick;
   out->end_time_s = in.end_time_s;
   out->motion_stable = in.motion_stable != 0;
+  out->expected_distance_m = in.expected_distance_m;
+  out->distance_limit = static_cast<DistanceLimit>(in.distance_limit);
   const naokick_lcm::kick_diagnostics_t& d = in.diag;
   KickDiagnostics& o = out->diag;
   o.zmp_ref_m = Get(d.zmp_ref_m);
@@ -186,6 +194,9 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   o.ik_clamped = d.ik_clamped != 0;
   o.replans = d.replans;
   o.joint_error_rad = d.joint_error_rad;
+  o.contact_speed_mps = d.contact_speed_mps;
+  o.kick_ticks = d.kick_ticks;
+  o.face_normal_rad = d.face_normal_rad;
   return true;
 }
 

@@ -108,6 +108,7 @@ TEST(KickEngineConfigTest, EveryFieldOfEveryConfigStructHasAKey) {
       {"gate.", CountFields<StartGateConfig>(), 1},
       {"stable.", CountFields<MotionStabilityConfig>(), 1},
       {"ball_filter.", CountFields<BallFilterConfig>(), 1},
+      {"distance.", CountFields<KickDistanceConfig>(), 0},
   };
   std::set<std::string> checked;
   for (const Row& r : rows) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "naokick/kick_distance.h"
 #include "naokick/arm_p_controller.h"
 #include "naokick/ball_filter.h"
 #include "naokick/bezier_planner.h"
@@ -163,6 +164,7 @@ struct KickEngineConfig {
   MotionStabilityConfig stable;
   /// The ball the kick is planned for, from late and noisy positions (BallFilter).
   BallFilterConfig ball_filter;
+  KickDistanceConfig distance;
   /// Throws std::invalid_argument naming the first bad field and the accepted range.
   void Validate() const;
 };
