@@ -93,6 +93,17 @@ bool IsFinite(const naokick_lcm::kick_request_t& in) noexcept {
   return AllFinite(in.ball_m) && AllFinite(in.target_m);
 }
 
+// the start gate's and the done signal's six fields, the same in joint_command_t and kick_status_t
+template <typename Message>
+void PutDoneSignal(const JointCommand& in, Message* out) noexcept {
+  out->wait_reason = static_cast<std::int8_t>(in.wait_reason);
+  out->kick_id = static_cast<std::int64_t>(in.kick_id);
+  out->outcome = static_cast<std::int8_t>(in.outcome);
+  out->end_tick = in.end_tick;
+  out->end_time_s = in.end_time_s;
+  out->motion_stable = in.motion_stable ? 1 : 0;
+}
+
 void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
            naokick_lcm::joint_command_t* out) noexcept {
   out->utime = utime_us;
@@ -109,12 +120,7 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   out->phase_progress = in.phase_progress;
   out->abort_reason = static_cast<std::int8_t>(in.abort_reason);
   out->fault_joint = static_cast<std::int8_t>(in.fault_joint);
-  out->wait_reason = static_cast<std::int8_t>(in.wait_reason);
-  out->kick_id = static_cast<std::int64_t>(in.kick_id);
-  out->outcome = static_cast<std::int8_t>(in.outcome);
-  out->end_tick = in.end_tick;
-  out->end_time_s = in.end_time_s;
-  out->motion_stable = in.motion_stable ? 1 : 0;
+  PutDoneSignal(in, out);
   out->expected_distance_m = in.expected_distance_m;
   out->distance_limit = static_cast<std::int8_t>(in.distance_limit);
   const KickDiagnostics& d = in.diag;
@@ -138,14 +144,7 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   o.face_normal_rad = d.face_normal_rad;
 }
 
-void SetDoneSignal(const JointCommand& in, naokick_lcm::kick_status_t* out) noexcept {
-  out->wait_reason = static_cast<std::int8_t>(in.wait_reason);
-  out->kick_id = static_cast<std::int64_t>(in.kick_id);
-  out->outcome = static_cast<std::int8_t>(in.outcome);
-  out->end_tick = in.end_tick;
-  out->end_time_s = in.end_time_s;
-  out->motion_stable = in.motion_stable ? 1 : 0;
-}
+void SetDoneSignal(const JointCommand& in, naokick_lcm::kick_status_t* out) noexcept { PutDoneSignal(in, out); }
 
 bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept {
   using C = naokick_lcm::joint_command_t;

@@ -6,7 +6,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "config_check.h"
+
 namespace naokick {
+
+using detail::In;
+using detail::Require;
+
 namespace {
 
 // the planner re-plans for a ball that moved more than this (KickPlan::replans) [m]
@@ -20,15 +26,6 @@ constexpr double kSlopeSigmas = 5.0;
 // a noisy ball's moves are judged on a σ̂ of at least this many positions (from 3, a small σ̂ by
 // chance made ordinary positions look far, and the window restarted again and again)
 constexpr int kMinNoisyPositions = 10;
-
-void Require(bool ok, const char* field, double value, const char* range) {
-  if (ok) return;
-  char buf[192];
-  std::snprintf(buf, sizeof(buf), "%s = %g is out of range; accepted: %s", field, value, range);
-  throw std::invalid_argument(buf);
-}
-
-bool In(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 }  // namespace
 

@@ -8,6 +8,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "config_check.h"
+
 namespace naokick {
 namespace {
 
@@ -64,17 +66,10 @@ void ReadTable(const YAML::Node& n, const std::string& source, const std::string
 }  // namespace
 
 void KickDistanceConfig::Validate() const {
-  auto require = [](bool ok, const char* field, double v, const char* range) {
-    if (!ok) {
-      std::ostringstream m;
-      m << field << " = " << v << " is out of range; accepted: " << range;
-      throw std::invalid_argument(m.str());
-    }
-  };
-  require(std::isfinite(foot_speed_mps) && (foot_speed_mps == 0.0 || (foot_speed_mps >= 0.05 && foot_speed_mps <= 3.0)),
+  detail::Require(std::isfinite(foot_speed_mps) && (foot_speed_mps == 0.0 || (foot_speed_mps >= 0.05 && foot_speed_mps <= 3.0)),
           "distance.foot_speed_mps", foot_speed_mps, "0 (by the model) or [0.05, 3] m/s");
-  require(std::isfinite(foot_lag_s) && foot_lag_s >= 0.0 && foot_lag_s <= 0.2, "distance.foot_lag_s", foot_lag_s, "[0, 0.2] s");
-  require(std::isfinite(cruise_before_contact_m) && cruise_before_contact_m >= 0.0 && cruise_before_contact_m <= 0.1,
+  detail::Require(std::isfinite(foot_lag_s) && foot_lag_s >= 0.0 && foot_lag_s <= 0.2, "distance.foot_lag_s", foot_lag_s, "[0, 0.2] s");
+  detail::Require(std::isfinite(cruise_before_contact_m) && cruise_before_contact_m >= 0.0 && cruise_before_contact_m <= 0.1,
           "distance.cruise_before_contact_m", cruise_before_contact_m, "[0, 0.1] m");
 }
 

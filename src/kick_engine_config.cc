@@ -11,18 +11,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "config_check.h"
+
 namespace naokick {
+
+using detail::In;
+using detail::Require;
+
 namespace {
-
-void Require(bool ok, const std::string& field, double value, const char* range) {
-  if (!ok) {
-    std::ostringstream msg;
-    msg << field << " = " << value << " is out of range; accepted: " << range;
-    throw std::invalid_argument(msg.str());
-  }
-}
-
-bool In(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 using internal::ConfigKey;
 using Field = ConfigKey;

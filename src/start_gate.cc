@@ -7,19 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "config_check.h"
+
 namespace naokick {
-namespace {
 
-void Require(bool ok, const char* field, double value, const char* range) {
-  if (ok) return;
-  char buf[192];
-  std::snprintf(buf, sizeof(buf), "%s = %g is out of range; accepted: %s", field, value, range);
-  throw std::invalid_argument(buf);
-}
-
-bool In(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
-
-}  // namespace
+using detail::In;
+using detail::Require;
 
 void StartGateConfig::Validate() const {
   Require(In(dt_s, 0.0, 0.1) && dt_s > 0.0, "gate.dt_s", dt_s, "(0, 0.1] s");

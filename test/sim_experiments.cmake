@@ -3,13 +3,8 @@
 if(NOT TARGET kick_sim)
   return()
 endif()
-set(_check /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_run.py $<TARGET_FILE:kick_sim>)
 
-function(naokick_experiment name)
-  cmake_parse_arguments(E "" "" "CHECKS;ARGS" ${ARGN})
-  add_test(NAME experiment_${name} COMMAND ${_check} ${E_CHECKS} -- ${E_ARGS})
-  set_tests_properties(experiment_${name} PROPERTIES LABELS "sim;experiments" TIMEOUT 120)
-endfunction()
+include(NaokickExperiment)  # naokick_experiment()
 
 # 1. both feet, 20 ms pushes on the torso: 60 N from either side, 55 N from behind, 30 N from
 #    the front (the thesis' survived pushes).
