@@ -33,6 +33,7 @@
 
 #include "naokick/kick_engine.h"
 #include "naokick/kick_engine_config.h"
+#include "naokick/kick_planner.h"
 #include "naokick/robot_model.h"
 #include "closed_loop.h"
 #include "plant.h"
@@ -688,8 +689,19 @@ int Run(const Options& o) {
                                 : result.refusal == KickRefusal::kOutOfReach
                                       ? std::string("is out of the kicking leg's reach")
                                       : "is refused: " + std::string(KickRefusalText(result.refusal));
+    // where the same kick works (the engine in this process; a remote one may be configured otherwise)
+    std::string nearest;
+    if (o.lcm_url.empty() && o.lola_path.empty() && result.refusal != KickRefusal::kNone) {
+      KickRequest asked = lc.request;
+      asked.ball_m = o.ball_m;
+      const KickPlacement p = engine->NearestPlacement(asked);
+      nearest = p.status == PlacementStatus::kOk
+                    ? "; the nearest ball for this kick (target moved with it) is " + Fmt(p.placement.x()) + "," +
+                          Fmt(p.placement.y()) + ", " + Fmt(1000.0 * (p.placement - o.ball_m).norm()) + " mm away"
+                    : "; no ball within " + Fmt(100.0 * KickPlanner::kPlacementSearchM) + " cm gives this kick";
+    }
     throw UsageError("--ball", "ball " + Fmt(o.ball_m.x()) + "," + Fmt(o.ball_m.y()) + " " + why +
-                                   " (the engine reported it unreachable)",
+                                   " (the engine reported it unreachable)" + nearest,
                      "a ball the chosen leg can kick towards the target, e.g. the default 0.17,-0.05; "
                      "naokick_region --bearing DEG names one for every bearing");
   }

@@ -309,14 +309,17 @@ struct KickEngine::Impl {
   }
 
   // A new request in kStand: plan it (a kick may be refused) and start it.
+  // leg and strength; kAuto kicks strong only beyond the longest precise kick the distance model knows
+  KickChoice Choose(const KickRequest& request) const noexcept {
+    const double precise_longest = distance.LongestDistance(false);
+    return precise_longest > 0.0 && distance.LongestDistance(true) > 0.0 ? machine.Choose(request, precise_longest)
+                                                                         : machine.Choose(request);
+  }
+
   KickStatus Accept(const KickRequest& request) noexcept {
     last_request_id = request.id;
     request_done = true;
-    // kAuto: strong only beyond the longest precise kick the distance model knows
-    const double precise_longest = distance.LongestDistance(false);
-    KickChoice choice = precise_longest > 0.0 && distance.LongestDistance(true) > 0.0
-                            ? machine.Choose(request, precise_longest)
-                            : machine.Choose(request);
+    KickChoice choice = Choose(request);
     // balance scenarios: the support foot is given, the other one is the "kicking" leg.
     if (request.action != KickAction::kKick) choice.kick_side = request.support_left ? Side::kRight : Side::kLeft;
     kick_side = choice.kick_side;
@@ -513,6 +516,20 @@ KickEngine::KickEngine(const KickEngineConfig& config, const std::string& urdf_p
                        const std::string& region_table_path)
     : impl_(std::make_unique<Impl>(config, urdf_path)) {
   impl_->regions = LoadKickRegionTable(region_table_path);
+}
+
+KickPlacement KickEngine::NearestPlacement(const KickRequest& request) const noexcept {
+  KickPlacement out;
+  KickRequest r = request;
+  r.action = KickAction::kKick;
+  const KickChoice choice = impl_->Choose(r);
+  const Eigen::Vector2d d = r.target_m - r.ball_m;
+  out.bearing_rad = std::atan2(d.y(), d.x());
+  out.strong = choice.strong;
+  out.leg = choice.kick_side;
+  out.placement = r.ball_m;
+  if (!impl_->planner.NearestAccepted(r, choice, &out.placement)) out.status = PlacementStatus::kNoKick;
+  return out;
 }
 
 void KickEngine::SetDistanceModel(const KickDistanceModel& model) noexcept {

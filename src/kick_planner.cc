@@ -451,6 +451,33 @@ double KickPlanner::CurveParameter(const KickPlan& plan, double f) noexcept {
   return (static_cast<double>(i) + std::clamp(w, 0.0, 1.0)) / kSamples;
 }
 
+bool KickPlanner::SearchRings(const KickChoice& choice, KickRequest* request, KickPlan* plan) const noexcept {
+  const Eigen::Vector2d center = request->ball_m, offset = request->target_m - request->ball_m;
+  const int rings = static_cast<int>(std::lround(kPlacementSearchM / kPlacementStepM));
+  for (int ring = 0; ring <= rings; ++ring) {
+    const int around = ring == 0 ? 1 : 8 * ring;
+    for (int k = 0; k < around; ++k) {
+      const double a = 2.0 * M_PI * k / around;
+      request->ball_m = center + ring * kPlacementStepM * Eigen::Vector2d(std::cos(a), std::sin(a));
+      request->target_m = request->ball_m + offset;
+      *plan = Plan(*request, choice);
+      if (plan->accepted()) return true;
+    }
+  }
+  request->ball_m = center;
+  request->target_m = center + offset;
+  return false;
+}
+
+bool KickPlanner::NearestAccepted(const KickRequest& request, const KickChoice& choice, Eigen::Vector2d* ball) const noexcept {
+  if (!request.ball_m.allFinite() || !request.target_m.allFinite()) return false;
+  KickRequest r = request;
+  KickPlan plan;
+  if (!SearchRings(choice, &r, &plan)) return false;
+  if (ball != nullptr) *ball = r.ball_m;
+  return true;
+}
+
 KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg leg,
                                      const KickRegionTable& table) const noexcept {
   KickPlacement out;
@@ -485,19 +512,10 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   KickRequest request;
   request.action = KickAction::kKick;
   request.mode = out.strong ? KickMode::kStrong : KickMode::kPrecise;
-  bool found = false;
   KickPlan plan;
-  const int rings = static_cast<int>(std::lround(kPlacementSearchM / kPlacementStepM));
-  for (int ring = 0; ring <= rings && !found; ++ring) {
-    const int around = ring == 0 ? 1 : 8 * ring;
-    for (int k = 0; k < around && !found; ++k) {
-      const double a = 2.0 * M_PI * k / around;
-      request.ball_m = ideal + ring * kPlacementStepM * Eigen::Vector2d(std::cos(a), std::sin(a));
-      request.target_m = request.ball_m + 2.0 * d;
-      plan = Plan(request, choice);
-      found = plan.accepted();
-    }
-  }
+  request.ball_m = ideal;
+  request.target_m = ideal + 2.0 * d;
+  const bool found = SearchRings(choice, &request, &plan);
   if (!found) {
     out.status = PlacementStatus::kNoKick;
     out.placement = ideal;

@@ -85,6 +85,17 @@ TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
   KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
   const TickCounts n = CountTicks(engine);
   EXPECT_EQ(n.allocations, 0) << "heap allocations during " << n.kicks << " actions";
+  // the nearest-placement query of a refused kick (not for the tick, but allocation-free too)
+  KickRequest refused;
+  refused.action = KickAction::kKick;
+  refused.ball_m = {0.17, -0.04};
+  refused.target_m = {2.17, -0.04};
+  g_allocations = 0;
+  g_counting = true;
+  const KickPlacement nearest = engine.NearestPlacement(refused);
+  g_counting = false;
+  EXPECT_EQ(nearest.status, PlacementStatus::kOk);
+  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations in NearestPlacement";
   EXPECT_GT(n.waiting, 0) << "the start gate's wait was exercised";
   EXPECT_GT(n.gave_up, 0) << "the start gate's give-up was exercised";
 }

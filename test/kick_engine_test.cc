@@ -308,6 +308,36 @@ TEST_F(KickEngineTest, BallOutOfReachIsRefusedWithItsReason) {
   EXPECT_EQ(ok.commands.back().refusal, KickRefusal::kNone);
 }
 
+// A refused kick names the nearest ball position from which the same kick (target moved with the
+// ball) is accepted: within the 8 cm search, and the engine then kicks from there; an accepted
+// request is its own answer; nothing is named for a ball far out of reach or a NaN ball.
+TEST_F(KickEngineTest, RefusedKicksNameTheNearestAcceptedBall) {
+  struct Case {
+    double bx, by, tx, ty;
+  };
+  for (const Case& c : {Case{0.17, -0.04, 2.17, -0.04}, Case{0.14, -0.05, 2.0, -0.05}, Case{0.30, -0.05, 2.3, -0.05},
+                        Case{0.07, 0.17, 2.07, 0.17}}) {
+    engine_.Reset(false);
+    const KickRequest asked = Kick(c.bx, c.by, c.tx, c.ty);
+    ASSERT_EQ(RunKick(asked, 5).commands.back().status, KickStatus::kUnreachable) << c.bx << "," << c.by;
+    const KickPlacement p = engine_.NearestPlacement(asked);
+    ASSERT_EQ(p.status, PlacementStatus::kOk) << c.bx << "," << c.by;
+    const Eigen::Vector2d moved = p.placement - asked.ball_m;
+    EXPECT_GT(moved.norm(), 0.0);
+    EXPECT_LE(moved.norm(), 0.08 + 1e-9);
+    engine_.Reset(false);
+    const JointCommand there =
+        RunKick(Kick(p.placement.x(), p.placement.y(), c.tx + moved.x(), c.ty + moved.y()), 5).commands.back();
+    EXPECT_NE(there.status, KickStatus::kUnreachable) << "from " << p.placement.transpose();
+    EXPECT_EQ(there.phase, Phase::kLean);
+  }
+  const KickPlacement same = engine_.NearestPlacement(Kick(0.17, -0.05, 2.0, 0.0));
+  EXPECT_EQ(same.status, PlacementStatus::kOk);
+  EXPECT_EQ(same.placement, Eigen::Vector2d(0.17, -0.05));
+  EXPECT_EQ(engine_.NearestPlacement(Kick(1.5, -0.05, 3.0, 0.0)).status, PlacementStatus::kNoKick);
+  EXPECT_EQ(engine_.NearestPlacement(Kick(std::nan(""), -0.05, 3.0, 0.0)).status, PlacementStatus::kNoKick);
+}
+
 // The done signal (issue 13): the kick's id and outcome on every command, the tick it ended at
 // (back in the stand phase), and motion_stable false from the lean until the body has settled.
 TEST_F(KickEngineTest, DoneSignalAndMotionStableOfADefaultKick) {

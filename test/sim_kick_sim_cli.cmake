@@ -113,7 +113,7 @@ case "$err" in "kick_sim: "*"; accepted: "*) ;; *) echo "CHECK FAILED: not 'kick
   # the engine refuses the ball on the first tick: exit 2 and the CSV begun for it is removed
   kick_sim_bad_case(ball_unreachable "--ball: .*out of the kicking leg's reach" --ball 0.6,0)
   kick_sim_bad_case(ball_on_foot "--ball: .*refused: the ball touches a foot" --ball 0.05,-0.05)
-  kick_sim_bad_case(ball_feet_too_close "--ball: .*refused: the kicking foot would pass too close to the support foot"
+  kick_sim_bad_case(ball_feet_too_close "--ball: .*refused: the kicking foot would pass too close to the support foot.*the nearest ball for this kick .target moved with it. is 0.166[0-9]*,-0.043[0-9]*, 5 mm away"
                     --ball 0.17,-0.04 --target 2.17,-0.04)
 
   # ---- the fault flags ----

@@ -62,6 +62,13 @@ class KickEngine {
   /// bearing rather than call it many times per frame.
   KickPlacement Placement(double bearing_rad, KickMode mode = KickMode::kPrecise,
                           KickLeg leg = KickLeg::kAuto) const noexcept;
+  /// For a kick request the engine refuses (JointCommand::refusal): the nearest ball position,
+  /// within 8 cm, from which it accepts the same kick (the target moved with the ball, the leg and
+  /// strength it would choose); status kNoKick when there is none, kOk with the ball itself when
+  /// the request is accepted as it is. Not for the 10 ms tick (up to ~5 ms: the same search as
+  /// Placement()); noexcept and allocation-free.
+  KickPlacement NearestPlacement(const KickRequest& request) const noexcept;
+
   /// Distance control from `model` (models/kick_distance.yaml, KickDistanceModel::Load): each
   /// kick's foot speed at contact is chosen for |target − ball| (an empty model: the fixed
   /// speeds of the configuration). Copies the model; not real-time: call between kicks.

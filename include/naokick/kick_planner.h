@@ -137,6 +137,11 @@ class KickPlanner {
   /// the bearing (RegionSizeFor, at most kRegionGapRad from a calibrated bearing), else none.
   KickPlacement Placement(double bearing_rad, KickMode mode, KickLeg leg, const KickRegionTable& table) const noexcept;
 
+  /// The ball position nearest `request.ball_m` (rings of kPlacementStepM up to
+  /// kPlacementSearchM, nearest first) from which Plan() accepts the same kick: the same
+  /// target offset (direction and distance) and `choice`. False when none is within reach.
+  bool NearestAccepted(const KickRequest& request, const KickChoice& choice, Eigen::Vector2d* ball) const noexcept;
+
   static constexpr double kPlacementApproachM = 0.02;
   static constexpr double kPlacementStepM = 0.005;
   static constexpr double kPlacementSearchM = 0.08;
@@ -144,6 +149,9 @@ class KickPlanner {
 
  private:
   bool Geometry(const KickRequest& request, bool with_curve, KickPlan* plan) const noexcept;
+  /// Rings of kPlacementStepM around request->ball_m up to kPlacementSearchM, nearest first, the
+  /// target moved with the ball: the first position Plan() accepts (request and plan set to it).
+  bool SearchRings(const KickChoice& choice, KickRequest* request, KickPlan* plan) const noexcept;
   /// The planning frame F of the plan's face for the request's kick direction `d` (the world
   /// turned by −foot yaw): sets the plan's foot yaw and strike offset as Geometry() does.
   struct FaceFrame {
