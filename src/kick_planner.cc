@@ -524,6 +524,24 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   out.placement = request.ball_m;
   out.face_normal_rad = plan.face_normal_rad;
   out.foot_yaw_rad = plan.foot_yaw_rad;
+  // the kick's expectations (for the 2 m kick planned here): its phases with the kick phase timed
+  // from the support foot
+  Time(TorsoOverSupport(Other(side), plan.foot_yaw_rad), stance_.pose()[static_cast<std::size_t>(Index(JointId::kLHipYawPitch))],
+       &plan);
+  const PhaseDurations& p = config_.phases.durations;
+  double others_s = 0.0;
+  for (const double s : {p.lean_s, p.lift_s, p.swing_back_s, p.return_s, p.put_down_s, p.center_s}) {
+    others_s += static_cast<double>(std::max(1L, std::lround(s / config_.dt_s))) * config_.dt_s;
+  }
+  out.duration_s = others_s + plan.choice.num_points * config_.dt_s;
+  const StrikeFace face = StrikeFaceFor(plan.face_normal_rad, side == Side::kLeft);
+  if (distance_ != nullptr && distance_->has(out.strong, face)) {
+    const KickDistanceTable& t = distance_->table(out.strong, face);
+    out.min_distance_m = distance_->MinDistance(out.strong, face);
+    out.max_distance_m = distance_->MaxDistance(out.strong, face);
+    out.direction_spread_deg = t.direction_spread_deg;
+    out.distance_spread = t.distance_spread;
+  }
   KickRegionEntry size;
   const bool calibrated = out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)
                                      : RegionSizeFor(table.precise, table.precise_count, b, kRegionGapRad, &size);

@@ -40,12 +40,14 @@ int main(int argc, char** argv) {
   std::string mode = "precise", leg = "auto", json_path, config_path;
   std::string urdf = NAOKICK_DEFAULT_MODEL_DIR "/nao.urdf";
   std::string regions = NAOKICK_DEFAULT_MODEL_DIR "/kick_regions.yaml";
+  std::string distance_model = "none";
   app.add_option("--bearing", bearing_deg, "kick direction atan2(y, x) [deg], [-180, 180]")->required();
   app.add_option("--mode", mode, "precise|strong (default precise)");
   app.add_option("--leg", leg, "auto|left|right (default auto)");
   app.add_option("--config", config_path, "engine parameters (YAML)");
   app.add_option("--urdf", urdf, "robot model (default models/nao.urdf)");
   app.add_option("--regions", regions, "region calibration (default models/kick_regions.yaml)");
+  app.add_option("--distance-model", distance_model, "distance calibration for the distance range (default none)");
   app.add_option("--json", json_path, "write the JSON to PATH, or '-' for stdout")->required();
   try {
     app.parse(argc, argv);
@@ -70,7 +72,14 @@ int main(int argc, char** argv) {
   try {
     const naokick::KickEngineConfig config =
         config_path.empty() ? naokick::KickEngineConfig{} : naokick::LoadKickEngineConfig(config_path);
-    const naokick::KickEngine engine(config, urdf, regions);
+    naokick::KickEngine engine(config, urdf, regions);
+    if (distance_model != "none") {
+      try {
+        engine.SetDistanceModel(naokick::KickDistanceModel::Load(distance_model));
+      } catch (const std::exception& e) {
+        return Fail("--distance-model: " + std::string(e.what()) + "; accepted: a distance calibration or 'none'");
+      }
+    }
     const naokick::KickPlacement p = engine.Placement(bearing_deg * M_PI / 180.0, m, l);
     if (p.status != naokick::PlacementStatus::kOk) {
       std::fprintf(stderr, "naokick_region: no ball position near the foot gives an accepted %s kick at %s deg with the %s leg\n",
@@ -82,7 +91,9 @@ int main(int argc, char** argv) {
           Number(p.face_normal_rad * 180.0 / M_PI) + ", \"foot_yaw_deg\": " + Number(p.foot_yaw_rad * 180.0 / M_PI) +
           ", \"placement\": " + Point(p.placement) + ", \"region\": [";
     for (int i = 0; i < p.region_size; ++i) out += (i ? ", " : "") + Point(p.region[static_cast<std::size_t>(i)]);
-    out += "]}\n";
+    out += "], \"duration_s\": " + Number(p.duration_s) + ", \"distance_range_m\": " +
+           Point(Eigen::Vector2d(p.min_distance_m, p.max_distance_m)) + ", \"direction_spread_deg\": " +
+           Number(p.direction_spread_deg) + ", \"distance_spread\": " + Number(p.distance_spread) + "}\n";
   } catch (const std::exception& e) {
     return Fail(e.what());
   }

@@ -92,3 +92,63 @@ TEST(KickPlacementQuery, RegionIsACounterClockwiseRectangleAroundThePlacement) {
 
 }  // namespace
 }  // namespace naokick
+
+namespace naokick {
+namespace {
+
+// The kick's expected duration (issue 13) against the engine's own kick from the placement: ticked
+// open loop (the state is the last command) from the first lean tick to the finished outcome.
+TEST(KickPlacementQuery, DurationIsHowLongTheKickFromThePlacementTakes) {
+  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  for (const KickMode mode : {KickMode::kPrecise, KickMode::kStrong}) {
+    for (const double bearing_deg : {0.0, 90.0, -60.0, 180.0}) {
+      const double b = bearing_deg * M_PI / 180.0;
+      const KickPlacement p = engine.Placement(b, mode);
+      ASSERT_EQ(p.status, PlacementStatus::kOk) << bearing_deg;
+      engine.Reset(false);
+      KickRequest r;
+      r.action = KickAction::kKick;
+      r.mode = mode;
+      r.id = 1;
+      r.ball_m = p.placement;
+      r.target_m = p.placement + 2.0 * Eigen::Vector2d(std::cos(b), std::sin(b));
+      RobotState s;
+      s.joint_angles_rad = engine.StandPose();
+      s.fsr_n.fill(13.0);
+      int ticks = 0;
+      for (int k = 0; k < 1000; ++k) {
+        s.tick = static_cast<std::uint64_t>(k);
+        s.time_s = 0.01 * k;
+        const JointCommand c = engine.Tick(s, r);
+        s.joint_angles_rad = c.angles_rad;
+        if (c.outcome == KickOutcome::kFinished) break;
+        if (c.phase != Phase::kStand) ++ticks;
+      }
+      EXPECT_NEAR(p.duration_s, 0.01 * ticks, 0.015) << "bearing " << bearing_deg << (mode == KickMode::kStrong ? " strong" : "");
+      EXPECT_DOUBLE_EQ(p.max_distance_m, 0.0) << "no distance model: no range";
+    }
+  }
+}
+
+// With a distance model the placement names the range its face can aim for, and its spreads.
+TEST(KickPlacementQuery, DistanceRangeIsTheModelsForTheFace) {
+  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  const KickDistanceModel model = KickDistanceModel::Parse(
+      "ball: {rolling_deceleration_m_s2: 0.13}\n"
+      "precise: {outside: {foot_speed_mps: [0.2, 0.8], launch_speed_mps: [0.3, 0.9], roll_fraction: 0.9,\n"
+      "                    direction_spread_deg: 2.5, distance_spread: 0.1}}\n",
+      "test");
+  engine.SetDistanceModel(model);
+  const KickPlacement side = engine.Placement(M_PI / 2);
+  ASSERT_EQ(side.status, PlacementStatus::kOk);
+  EXPECT_EQ(StrikeFaceFor(side.face_normal_rad, side.leg == Side::kLeft), StrikeFace::kOutside);
+  EXPECT_DOUBLE_EQ(side.min_distance_m, model.MinDistance(false, StrikeFace::kOutside));
+  EXPECT_DOUBLE_EQ(side.max_distance_m, model.MaxDistance(false, StrikeFace::kOutside));
+  EXPECT_DOUBLE_EQ(side.direction_spread_deg, 2.5);
+  EXPECT_DOUBLE_EQ(side.distance_spread, 0.1);
+  const KickPlacement ahead = engine.Placement(0.0);  // the toe: no table
+  EXPECT_DOUBLE_EQ(ahead.max_distance_m, 0.0);
+}
+
+}  // namespace
+}  // namespace naokick

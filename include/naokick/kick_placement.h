@@ -64,6 +64,17 @@ struct KickPlacement {
   /// bearing: then only the placement itself is claimed.
   std::array<Eigen::Vector2d, kMaxRegionVertices> region{};
   int region_size = 0;
+  /// What the behaviour can expect of the kick from the placement (issue 13):
+  /// its nominal duration, lean start to center end, with the kick phase timed as planned there
+  /// (the lean may last longer until the CoM is over the support foot) [s];
+  double duration_s = 0.0;
+  /// the rest distances the distance model can aim for with this strength and striking face, and
+  /// the calibration's measured spreads (median |direction error| [deg], median relative distance
+  /// error); all 0 without a distance model for them (the kick's speed is then fixed).
+  double min_distance_m = 0.0;
+  double max_distance_m = 0.0;
+  double direction_spread_deg = 0.0;
+  double distance_spread = 0.0;
 };
 
 /// Region sizes for `bearing` from the table: the entries of the two calibrated bearings around it
