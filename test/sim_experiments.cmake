@@ -55,3 +55,16 @@ endforeach()
 set(_fast_lean --config ${PROJECT_SOURCE_DIR}/test/config/fast_lean.yaml)
 naokick_experiment(fast_lean_preview CHECKS --status ok --min-distance 1.0 --max-error 10 ARGS ${_fast_lean})
 naokick_experiment(fast_lean_no_preview_falls CHECKS --status fell ARGS ${_fast_lean} --no-preview)
+
+# kick_sim --kick auto picks the strength by distance (phases.strong_distance_m 2.5 m without a
+# distance model): 1.5 m precise, 4 m strong.
+naokick_experiment(auto_near_is_precise CHECKS --status ok --mode precise ARGS --kick auto --target 1.67,-0.05)
+naokick_experiment(auto_far_is_strong CHECKS --status ok --mode strong ARGS --kick auto --target 4.17,-0.05)
+# distance control end to end with a hand-written (uncalibrated) model: the side kick's speed is
+# chosen for 1 m and the request lies inside the model's range; 20 m is beyond it: the longest kick.
+naokick_experiment(distance_model_in_range CHECKS --status ok --distance-limit none
+                   ARGS --distance-model ${PROJECT_SOURCE_DIR}/test/config/distance_model_uncalibrated.yaml
+                        --ball 0.05,0.16 --target 0.05,1.16 --kick precise)
+naokick_experiment(distance_model_beyond_range CHECKS --status ok --distance-limit longest
+                   ARGS --distance-model ${PROJECT_SOURCE_DIR}/test/config/distance_model_uncalibrated.yaml
+                        --ball 0.05,0.16 --target 0.05,8.16 --kick precise)

@@ -74,6 +74,8 @@ def main():
     ap.add_argument("kick_sim")
     ap.add_argument("--status")
     ap.add_argument("--leg")
+    ap.add_argument("--mode", choices=["precise", "strong"], help="the strength the engine chose")
+    ap.add_argument("--distance-limit", choices=["none", "longest", "shortest", "uncontrolled"])
     ap.add_argument("--max-error", type=float)
     ap.add_argument("--min-distance", type=float)
     ap.add_argument("--max-duration", type=float)
@@ -113,6 +115,10 @@ def main():
         check(s["status"] == a.status, f"status {s['status']} != {a.status}")
     if a.leg:
         check(s["kick_leg"] == a.leg, f"kick_leg {s['kick_leg']} != {a.leg}")
+    if a.mode:
+        check(s["kick_mode"] == a.mode, f"kick_mode {s['kick_mode']} != {a.mode}")
+    if a.distance_limit:
+        check(b["distance_limit"] == a.distance_limit, f"distance_limit {b['distance_limit']} != {a.distance_limit}")
     if a.max_error is not None:
         e = b["direction_error_deg"]
         check(e is not None and e <= a.max_error, f"direction error {e} > {a.max_error}")
