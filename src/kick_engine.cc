@@ -112,7 +112,7 @@ struct KickEngine::Impl {
                   balance.preview().config().com_height_m, balance.preview().config().gravity_m_s2),
         machine(config.phases),
         follow(config.joint_follow),
-        limiter(Limits(model), config.dt_s),
+        limiter(Limits(model), config.dt_s, config.stiffness_rise_per_s),
         gate(config.gate),
         stability(config.stable),
         ball_filter(config.ball_filter) {
@@ -546,7 +546,9 @@ KickPlacement KickEngine::Placement(double bearing_rad, KickMode mode, KickLeg l
 KickEngine::~KickEngine() = default;
 
 JointCommand KickEngine::Tick(const RobotState& state, const KickRequest& request) noexcept {
-  return impl_->Tick(state, request);
+  JointCommand cmd = impl_->Tick(state, request);
+  impl_->limiter.LimitStiffness(&cmd.stiffness);
+  return cmd;
 }
 
 void KickEngine::Reset(bool keep_last_command) noexcept { impl_->ResetState(keep_last_command); }

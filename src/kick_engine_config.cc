@@ -38,6 +38,7 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "kick_speed_fraction", &c->kick_speed_fraction);
   AddDouble(&t, "strong_toe_follow_through_m", &c->strong_toe_follow_through_m);
   AddInt(&t, "max_kick_ticks", &c->max_kick_ticks);
+  AddDouble(&t, "stiffness_rise_per_s", &c->stiffness_rise_per_s);
   AddDouble(&t, "distance.foot_speed_mps", &c->distance.foot_speed_mps);
   AddDouble(&t, "distance.foot_lag_s", &c->distance.foot_lag_s);
   AddDouble(&t, "distance.cruise_before_contact_m", &c->distance.cruise_before_contact_m);
@@ -255,6 +256,8 @@ void KickEngineConfig::Validate() const {
           kick_speed_fraction, "(0.1, 1]");
   Require(In(strong_toe_follow_through_m, 0.0, 0.2), "strong_toe_follow_through_m",
           strong_toe_follow_through_m, "[0, 0.2] m");
+  Require(In(stiffness_rise_per_s, 0.0, 1000.0) && stiffness_rise_per_s > 0.0, "stiffness_rise_per_s",
+          stiffness_rise_per_s, "(0, 1000] 1/s");
   if (max_kick_ticks < 1 || max_kick_ticks > 1000) {
     throw std::invalid_argument("max_kick_ticks = " + std::to_string(max_kick_ticks) + " is out of range [1, 1000]");
   }

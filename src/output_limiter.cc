@@ -21,4 +21,14 @@ void OutputLimiter::Limit(JointArray q, JointArray* out) noexcept {
   last_ = *out;
 }
 
+void OutputLimiter::LimitStiffness(JointArray* stiffness) noexcept {
+  const double rise = stiffness_rise_per_s_ * dt_s_;
+  for (std::size_t i = 0; i < stiffness->size(); ++i) {
+    double s = std::isfinite((*stiffness)[i]) ? std::clamp((*stiffness)[i], 0.0, 1.0) : last_stiffness_[i];
+    s = std::min(s, last_stiffness_[i] + rise);
+    (*stiffness)[i] = s;
+    last_stiffness_[i] = s;
+  }
+}
+
 }  // namespace naokick

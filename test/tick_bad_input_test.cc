@@ -184,6 +184,19 @@ TEST_F(TickBadInputTest, TiltedImuGivesTheProtectivePoseWithLowStiffness) {
   } while (c.status == KickStatus::kFalling && ticks < 10);
   EXPECT_LT(ticks, 10);
   EXPECT_EQ(c.status, KickStatus::kAborted);
+  // the servos take hold gradually: stiffness rises by stiffness_rise_per_s x dt per tick to 1
+  const double rise = engine_.config().stiffness_rise_per_s * 0.01;
+  double before = engine_.config().falling.stiffness;
+  int ramp = 1;
+  for (double st : c.stiffness) EXPECT_NEAR(st, before + rise, 1e-12);
+  before += rise;
+  while (c.stiffness[0] < 1.0 && ramp < 200) {
+    c = Tick(Following(), r);
+    for (double st : c.stiffness) EXPECT_NEAR(st, std::min(1.0, before + rise), 1e-12);
+    before = std::min(1.0, before + rise);
+    ++ramp;
+  }
+  EXPECT_EQ(ramp, static_cast<int>(std::ceil((1.0 - engine_.config().falling.stiffness) / rise - 1e-9)));
   for (double st : c.stiffness) EXPECT_EQ(st, 1.0);
   for (int k = 0; k < 300; ++k) c = Tick(Following(), r);
   EXPECT_EQ(c.phase, Phase::kStand);

@@ -134,6 +134,9 @@ struct KickEngineConfig {
   /// is still driven through it (kick_sim --kick strong: 2.8 → 4.0 m). Other kicks keep the
   /// short follow-through: longer, the ±90° side kicks fell and ±30° kicks erred 10°.
   double strong_toe_follow_through_m = 0.07;
+  /// How fast a joint's stiffness may rise [1/s], (0, 1000]: after a fall's protective pose (0.2)
+  /// the servos take hold over 0.4 s instead of at once; stiffness may always fall at once.
+  double stiffness_rise_per_s = 2.0;
   /// Largest length of the kick phase [ticks], [1, 1000] (a strong kick's time law is cut there).
   int max_kick_ticks = 100;
   StanceConfig stance;

@@ -15,13 +15,21 @@ class OutputLimiter {
  public:
   /// @param limits joint limits (position [rad], velocity [rad/s]) in JointId order
   /// @param dt_s control period Δt [s]
-  OutputLimiter(const std::array<JointLimits, kNumJoints>& limits, double dt_s) noexcept
-      : limits_(limits), dt_s_(dt_s) {}
+  /// @param stiffness_rise_per_s how fast a joint's stiffness may rise [1/s] (it may fall at once)
+  OutputLimiter(const std::array<JointLimits, kNumJoints>& limits, double dt_s, double stiffness_rise_per_s) noexcept
+      : limits_(limits), dt_s_(dt_s), stiffness_rise_per_s_(stiffness_rise_per_s) {
+    last_stiffness_.fill(1.0);
+  }
 
   /// The next command from the wanted angles `q`: RHipYawPitch := LHipYawPitch; a non-finite
   /// angle keeps the last command's; then q_j ∈ [lower_j, upper_j] ∩ [last_j − v_j Δt,
   /// last_j + v_j Δt]; the coupled joint follows the limited left one. Remembered as the last.
   void Limit(JointArray q, JointArray* out) noexcept;
+
+  /// Stiffness in [0, 1] (NaN: the last one), rising by at most stiffness_rise_per_s × Δt per
+  /// tick and falling at once: after a fall's low stiffness the servos take hold gradually. The
+  /// first command's stiffness is limited against 1 (the host starts the robot stiff).
+  void LimitStiffness(JointArray* stiffness) noexcept;
 
   /// Sets the command the next one is rate-limited against (e.g. the stand pose at start).
   void Restart(const JointArray& last) noexcept { last_ = last; }
@@ -31,7 +39,9 @@ class OutputLimiter {
  private:
   std::array<JointLimits, kNumJoints> limits_;
   double dt_s_;
+  double stiffness_rise_per_s_;
   JointArray last_{};
+  JointArray last_stiffness_{};
 };
 
 }  // namespace naokick
