@@ -19,7 +19,7 @@ balance:
   stabiliser_max_m: 0.03     # largest CoM correction of the stabiliser per axis [m]
   fall_tilt_rad: 0.7
   fall_capture_margin_m: 0.05
-  fall_capture_ticks: 4
+  fall_capture_s: 0.04
   com_height_from_model: true
 estimator:
   tilt_filter_s: 0.1          # complementary filter of the IMU's roll/pitch with the gyro [s]
@@ -64,7 +64,7 @@ bezier:
   # foot outline in the sole frame: centre of the LEFT foot (y mirrored), length and width [m]
   foot_center_m: [0.0225, 0.0075]
   foot_size_m: [0.16, 0.09]
-joint_follow: {enabled: true, leg_error_limit_rad: 0.1, error_limit_rad: 0.3, ticks: 5, history_ticks: 5, min_speed_rad_s: 0.5}
+joint_follow: {enabled: true, leg_error_limit_rad: 0.1, error_limit_rad: 0.3, report_after_s: 0.05, history_s: 0.05, min_speed_rad_s: 0.5}
 body: {max_torso_yaw_rad: 0.6, max_torso_step_m: 0.05}  # whole-body IK: torso yaw [rad], torso shift per iteration [m]
 # the kicking foot's faces: cost = |foot yaw| + penalty + over_yaw_weight * (|yaw| - max_foot_yaw_rad)+ [rad]
 faces: {outer_penalty_rad: 0.05, inner_penalty_rad: 0.1, heel_penalty_rad: 0.05, over_yaw_weight: 10.0}

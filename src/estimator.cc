@@ -40,7 +40,7 @@ Estimator::Estimator(const EstimatorConfig& config, const BalanceConfig& fall, c
       tilt_alpha_(config.tilt_filter_s / (config.tilt_filter_s + dt_s)),
       tilt_limit_rad_(fall.fall_tilt_rad),
       capture_margin_m_(fall.fall_capture_margin_m),
-      capture_ticks_(fall.fall_capture_ticks),
+      capture_ticks_(std::max(1, static_cast<int>(std::lround(fall.fall_capture_s / dt_s)))),
       release_tilt_rad_(config.fall_release_tilt_rad),
       release_ticks_(std::max(1, static_cast<int>(std::lround(config.fall_release_s / dt_s)))),
       gain_(SteadyStateGain(dt_s, config.com_noise_m, config.com_accel_noise_m_s2)) {}

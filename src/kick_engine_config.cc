@@ -52,7 +52,7 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "balance.com_velocity_feedback_gain", &c->balance.com_velocity_feedback_gain);
   AddDouble(&t, "balance.fall_tilt_rad", &c->balance.fall_tilt_rad);
   AddDouble(&t, "balance.fall_capture_margin_m", &c->balance.fall_capture_margin_m);
-  AddInt(&t, "balance.fall_capture_ticks", &c->balance.fall_capture_ticks);
+  AddDouble(&t, "balance.fall_capture_s", &c->balance.fall_capture_s);
   AddDouble(&t, "balance.com_error_gain", &c->balance.com_error_gain);
   AddDouble(&t, "balance.com_rate_gain_s", &c->balance.com_rate_gain_s);
   AddDouble(&t, "balance.stabiliser_max_m", &c->balance.stabiliser_max_m);
@@ -102,8 +102,8 @@ FieldTable Fields(KickEngineConfig* c) {
   AddBool(&t, "joint_follow.enabled", &c->joint_follow.enabled);
   AddDouble(&t, "joint_follow.leg_error_limit_rad", &c->joint_follow.leg_error_limit_rad);
   AddDouble(&t, "joint_follow.error_limit_rad", &c->joint_follow.error_limit_rad);
-  AddInt(&t, "joint_follow.ticks", &c->joint_follow.ticks);
-  AddInt(&t, "joint_follow.history_ticks", &c->joint_follow.history_ticks);
+  AddDouble(&t, "joint_follow.report_after_s", &c->joint_follow.report_after_s);
+  AddDouble(&t, "joint_follow.history_s", &c->joint_follow.history_s);
   AddDouble(&t, "joint_follow.min_speed_rad_s", &c->joint_follow.min_speed_rad_s);
   AddDouble(&t, "body.max_torso_yaw_rad", &c->body.max_torso_yaw_rad);
   AddDouble(&t, "body.max_torso_step_m", &c->body.max_torso_step_m);
@@ -205,10 +205,7 @@ void BalanceConfig::Validate() const {
   Require(In(fall_tilt_rad, 0.1, 1.5), "balance.fall_tilt_rad", fall_tilt_rad, "[0.1, 1.5] rad");
   Require(In(fall_capture_margin_m, 0.01, 1.0), "balance.fall_capture_margin_m", fall_capture_margin_m,
           "[0.01, 1] m");
-  if (fall_capture_ticks < 1 || fall_capture_ticks > 50) {
-    throw std::invalid_argument("balance.fall_capture_ticks = " + std::to_string(fall_capture_ticks) +
-                                " is out of range [1, 50]");
-  }
+  Require(In(fall_capture_s, 0.005, 0.5), "balance.fall_capture_s", fall_capture_s, "[0.005, 0.5] s");
   Require(In(com_error_gain, 0.0, 5.0), "balance.com_error_gain", com_error_gain, "[0, 5]");
   Require(In(com_rate_gain_s, 0.0, 1.0), "balance.com_rate_gain_s", com_rate_gain_s, "[0, 1] s");
   Require(In(stabiliser_max_m, 0.0, 0.1), "balance.stabiliser_max_m", stabiliser_max_m, "[0, 0.1] m");

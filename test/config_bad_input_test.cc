@@ -73,13 +73,13 @@ const Key kKeys[] = {
     {"phases.cross_kick_max_abs_y_m", 'd'},
     {"kick_speed_fraction", 'd'},
     {"balance.fall_capture_margin_m", 'd'},
-    {"balance.fall_capture_ticks", 'i'},
+    {"balance.fall_capture_s", 'd'},
     {"strong_toe_follow_through_m", 'd'},
     {"joint_follow.enabled", 'b'},
     {"joint_follow.leg_error_limit_rad", 'd'},
     {"joint_follow.error_limit_rad", 'd'},
-    {"joint_follow.ticks", 'i'},
-    {"joint_follow.history_ticks", 'i'},
+    {"joint_follow.report_after_s", 'd'},
+    {"joint_follow.history_s", 'd'},
     {"joint_follow.min_speed_rad_s", 'd'},
     {"max_kick_ticks", 'i'},
     {"balance.stabiliser_max_m", 'd'},
@@ -94,6 +94,10 @@ const Key kKeys[] = {
     {"falling.stiffness", 'd'},
     {"request.max_abs_m", 'd'},
     {"request.min_target_distance_m", 'd'},
+    {"stiffness_rise_per_s", 'd'},
+    {"distance.foot_speed_mps", 'd'},
+    {"distance.foot_lag_s", 'd'},
+    {"distance.cruise_before_contact_m", 'd'},
 };
 
 // "a.b.c" = value as nested YAML flow mappings: {a: {b: {c: value}}}

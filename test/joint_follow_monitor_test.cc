@@ -66,7 +66,7 @@ TEST(JointFollowMonitor, SlowButClosingJointIsHealthy) {
 
 TEST(JointFollowMonitor, StuckJointIsReportedAfterTicks) {
   JointFollowConfig c;
-  c.ticks = 7;
+  c.report_after_s = 0.07;
   JointFollowMonitor m(c);
   JointArray cmd = Filled(0.5), q = Filled(0.5);
   m.Commanded(cmd);
@@ -77,8 +77,8 @@ TEST(JointFollowMonitor, StuckJointIsReportedAfterTicks) {
     m.Commanded(cmd);
     if (m.Check(q) == kKnee) reported_at = k;
   }
-  // the first c.history_ticks commands still include the old one the knee sits on
-  EXPECT_EQ(reported_at, c.history_ticks - 1 + c.ticks - 1);
+  // the first 5 commands (history_s 0.05 s) still include the old one the knee sits on; 7 ticks then
+  EXPECT_EQ(reported_at, 5 - 1 + 7 - 1);
   EXPECT_EQ(m.failed_joint(), kKnee);
   // latched: the knee following again does not clear it, Reset does.
   q = cmd;
@@ -161,11 +161,11 @@ TEST(JointFollowMonitor, ConfigValidationNamesTheField) {
   c.error_limit_rad = std::nan("");
   EXPECT_NE(message(c).find("error_limit_rad = nan"), std::string::npos);
   c = {};
-  c.ticks = 0;
-  EXPECT_NE(message(c).find("ticks = 0"), std::string::npos);
+  c.report_after_s = 0.0;
+  EXPECT_NE(message(c).find("report_after_s = 0 is out of range [dt_s, 100 dt_s] = [0.01, 1] s"), std::string::npos);
   c = {};
-  c.history_ticks = 17;
-  EXPECT_NE(message(c).find("history_ticks = 17 is out of range [1, 16]"), std::string::npos);
+  c.history_s = 0.17;
+  EXPECT_NE(message(c).find("history_s = 0.17 is out of range [dt_s, 16 dt_s] = [0.01, 0.16] s"), std::string::npos);
   c = {};
   c.min_speed_rad_s = -1.0;
   EXPECT_NE(message(c).find("min_speed_rad_s"), std::string::npos);

@@ -40,8 +40,8 @@ struct EstimatedState {
 ///   (p the measured CoP), corrected by c_m; gains from com_noise_m and com_accel_noise_m_s2;
 /// - CoP = Σ f_i p_i / Σ f_i over the 8 FSRs at their positions in the soles.
 /// Falling (latched): the raw tilt over fall_tilt_rad, or ξ more than fall_capture_margin_m
-/// outside the support polygon of the feet on the ground for fall_capture_ticks consecutive
-/// ticks. Released when the tilt stays below fall_release_tilt_rad with ξ inside the polygon for
+/// outside the support polygon of the feet on the ground for fall_capture_s (in consecutive
+/// ticks). Released when the tilt stays below fall_release_tilt_rad with ξ inside the polygon for
 /// fall_release_s: the robot is up again.
 class Estimator {
  public:

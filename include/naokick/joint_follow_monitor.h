@@ -29,11 +29,12 @@ struct JointFollowConfig {
   /// The same for arms, head and hands (their motors saturate under the arm controller's
   /// steps and lag further) [rad], [0.05, 1.5].
   double error_limit_rad = 0.3;
-  /// Consecutive such ticks before the joint is reported, [1, 100].
-  int ticks = 5;
-  /// Commands the measurement is compared against (this tick's and the ones before it; covers
-  /// the actuator delay) [ticks], [1, 16].
-  int history_ticks = 5;
+  /// How long a joint must not follow before it is reported [s], [dt_s, 100 dt_s]: that many
+  /// consecutive ticks, round(report_after_s / dt_s).
+  double report_after_s = 0.05;
+  /// How far back the commands the measurement is compared against reach (this tick's and the
+  /// ones before it; covers the actuator delay) [s], [dt_s, 16 dt_s]: round(history_s / dt_s) commands.
+  double history_s = 0.05;
   /// A joint far from its commands still counts as following while it moves towards the
   /// latest command at least this fast [rad/s], [0, 10] (a healthy joint whose motor saturates
   /// lags far behind a large step but closes the gap; a limp or blocked one does not).
@@ -49,7 +50,7 @@ struct JointFollowConfig {
 ///   e_j(k) = min_{i = 0..H−1} |q_j(k) − u_j(k − i)|,
 /// and its speed towards the latest command v_j(k) = (q_j(k) − q_j(k−1))/Δt · sgn(u_j(k) − q_j(k)).
 /// A tick with e_j > error_limit and v_j < min_speed counts against the joint; a joint is "not
-/// following" after `ticks` consecutive such ticks. The report latches until Reset().
+/// following" after report_after_s of consecutive such ticks. The report latches until Reset().
 /// Real-time safe: fixed-size state, no allocation.
 class JointFollowMonitor {
  public:
@@ -63,7 +64,7 @@ class JointFollowMonitor {
   void Commanded(const JointArray& command_rad) noexcept;
 
   /// Checks this tick's measured joint angles against the recorded commands. Returns the index
-  /// (JointId) of the first joint that has not followed for `ticks` ticks (latched), or −1.
+  /// (JointId) of the first joint that has not followed for report_after_s (latched), or −1.
   /// Non-finite measurements are ignored (the caller rejects such states).
   int Check(const JointArray& measured_rad) noexcept;
 
@@ -77,8 +78,10 @@ class JointFollowMonitor {
  private:
   static constexpr int kMaxHistory = 16;
   JointFollowConfig config_;
+  int report_ticks_ = 5;   // round(report_after_s / dt_s)
+  int history_ticks_ = 5;  // round(history_s / dt_s), ≤ kMaxHistory
   std::array<JointArray, kMaxHistory> history_{};
-  int stored_ = 0;  // commands in history_ (≤ history_ticks)
+  int stored_ = 0;  // commands in history_ (≤ history_ticks_)
   int next_ = 0;    // ring position of the next command
   std::array<int, kNumJoints> count_{};
   JointArray previous_{};   // last checked measurement

@@ -56,7 +56,7 @@ struct BalanceConfig {
   /// ... for this many consecutive ticks, [1, 50]. In kick_sim (kicks, pushes that the robot
   /// survives, 30 ms delay with noise) the capture point never left the polygon by 3 cm for 3
   /// ticks; in runs that fall this fires 0–0.27 s before the tilt rule.
-  int fall_capture_ticks = 4;
+  double fall_capture_s = 0.04;  ///< [s], [0.005, 0.5]: round(fall_capture_s / dt_s) ticks, at least 1
   /// The CoM height used by the preview controller comes from the model at the stance
   /// (true) or from preview.com_height_m (false).
   bool com_height_from_model = true;

@@ -9,7 +9,7 @@ balance:
   com_velocity_feedback_gain: 0.0
   fall_tilt_rad: 0.7
   fall_capture_margin_m: 0.05
-  fall_capture_ticks: 4
+  fall_capture_s: 0.04
   com_height_from_model: true
 preview: {com_height_m: 0.26, q: 1.0, r: 1.0e-6, horizon_s: 1.6, gravity_m_s2: 9.81, integral: false, max_iterations: 100000, tolerance: 1.0e-12}
 phases:
@@ -21,7 +21,7 @@ phases:
   cross_kick_bearing_rad: 1.0471975511965976
 arms: {kp_pitch_rad_per_m: 25.0, kp_roll_rad_per_m: 25.0, max_offset_rad: 0.6}
 bezier: {swing_back_radius_m: 0.07, support_margin_m: 0.01, strike_height_m: 0.05, follow_through_m: 0.03, four_point_ratio: 0.35}
-joint_follow: {enabled: true, leg_error_limit_rad: 0.1, error_limit_rad: 0.3, ticks: 5, history_ticks: 5, min_speed_rad_s: 0.5}
+joint_follow: {enabled: true, leg_error_limit_rad: 0.1, error_limit_rad: 0.3, report_after_s: 0.05, history_s: 0.05, min_speed_rad_s: 0.5}
 max_kick_ticks: 100
 body: {max_torso_yaw_rad: 0.6, max_torso_step_m: 0.05}
 faces: {outer_penalty_rad: 0.05, inner_penalty_rad: 0.1, heel_penalty_rad: 0.05, over_yaw_weight: 10.0}

@@ -15,7 +15,7 @@ balance:
   com_rate_gain_s: 0.0
   fall_tilt_rad: 0.7
   fall_capture_margin_m: 0.05
-  fall_capture_ticks: 4
+  fall_capture_s: 0.04
   com_height_from_model: true
 preview:
   com_height_m: 0.26   # used only with balance.com_height_from_model: false
@@ -53,4 +53,4 @@ bezier:
   # foot outline in the sole frame: centre of the LEFT foot (y mirrored), length and width [m]
   foot_center_m: [0.0225, 0.0075]
   foot_size_m: [0.16, 0.09]
-joint_follow: {enabled: true, leg_error_limit_rad: 0.1, error_limit_rad: 0.3, ticks: 5, history_ticks: 5, min_speed_rad_s: 0.5}
+joint_follow: {enabled: true, leg_error_limit_rad: 0.1, error_limit_rad: 0.3, report_after_s: 0.05, history_s: 0.05, min_speed_rad_s: 0.5}
