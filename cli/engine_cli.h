@@ -29,7 +29,7 @@ inline KickDistanceModel LoadDistanceOption(const std::string& path) {
   try {
     return KickDistanceModel::Load(path);
   } catch (const std::exception& e) {
-    throw UsageError("--distance-model", OneLine(e.what()), "a distance calibration like models/kick_distance.yaml, or 'none'");
+    throw UsageError("--distance-model", OneLine(e.what()), "a distance calibration written by tools/calibrate_distance.py, or 'none'");
   }
 }
 

@@ -425,7 +425,8 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
     }
     if (o.distance_path != "none") {
       throw UsageError("--distance-model", std::string("configures the engine, which runs in ") + remote,
-                       "'none' with --lcm/--lola (the remote engines do not load a distance model yet)");
+                       std::string("'none' here; give it to the engine: ") +
+                           (o.lcm_url.empty() ? "naokick_lola --distance-model F" : "naokick_bridge --distance-model F"));
     }
   }
   if (!o.config_path.empty()) RequireFile("--config", o.config_path, "a readable YAML engine-parameters file");

@@ -4,3 +4,9 @@ if(TARGET lcm_bad_input_test AND TARGET naokick_bridge_core)
   target_link_libraries(lcm_bad_input_test PRIVATE naokick_bridge_core)
   target_compile_definitions(lcm_bad_input_test PRIVATE NAOKICK_HAVE_LCM)
 endif()
+
+# naokick_bridge: a distance calibration that cannot be read: exit 2, one line naming the flag
+if(TARGET naokick_bridge)
+  naokick_cli_bad_case(naokick_bridge_bad_distance_model "naokick_bridge: --distance-model: distance model '/nonexistent/d.yaml'"
+                       $<TARGET_FILE:naokick_bridge> --distance-model /nonexistent/d.yaml)
+endif()

@@ -92,3 +92,9 @@ if(TARGET naokick_lola)
     lola_bad_case(kick_with_lcm "--kick: cannot be combined with --lcm" --kick --lcm memq://)
   endif()
 endif()
+
+# a distance calibration that cannot be read: exit 2, one line naming the flag
+if(TARGET naokick_lola)
+  naokick_cli_bad_case(naokick_lola_bad_distance_model "naokick_lola: --distance-model: distance model '/nonexistent/d.yaml'"
+                       $<TARGET_FILE:naokick_lola> --distance-model /nonexistent/d.yaml)
+endif()
