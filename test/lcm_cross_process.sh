@@ -60,7 +60,10 @@ run "$sim" --json inproc.json --log inproc.csv; rc_in=$?
 # 2. logger and bridge inside the namespace, then kick_sim --lcm
 ip netns exec "$ns" "$logger" -f --lcm-url="$url" kick.lcmlog >logger.err 2>&1 &
 lp=$!
-ip netns exec "$ns" "$bridge" --lcm "$url" --stats bridge.json --exit-after 60 2>bridge.err &
+# --state-timeout 2: this test is about byte identity across processes, not the watchdog (its own
+# test: lcm_bridge_test StateTimeout...); at 0.1 s a loaded CI machine that stalls the plant for
+# 0.1 s between two states made the bridge start a new session mid-kick
+ip netns exec "$ns" "$bridge" --lcm "$url" --state-timeout 2 --stats bridge.json --exit-after 60 2>bridge.err &
 bp=$!
 i=0
 while [ ! -e kick.lcmlog ] && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
@@ -75,7 +78,7 @@ cat bridge.err
 [ "$rc_in" -eq 0 ] || fail "in-process kick_sim exit $rc_in"
 [ "$rc_lcm" -eq "$rc_in" ] || fail "kick_sim --lcm exit $rc_lcm, in-process $rc_in"
 [ "$rc_bridge" -eq 0 ] || fail "naokick_bridge exit $rc_bridge"
-cmp inproc.csv lcm.csv || fail "the CSV of the LCM run differs from the in-process run"
+cmp inproc.csv lcm.csv || fail "the CSV of the LCM run differs from the in-process run; bridge stats: $(cat bridge.json 2>/dev/null)"
 echo "CSV identical: $(($(wc -l <lcm.csv) - 1)) ticks"
 "$python" - <<'PY' || fail "JSON or bridge stats"
 import json, sys
