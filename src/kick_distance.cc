@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -74,13 +75,10 @@ void KickDistanceConfig::Validate() const {
 }
 
 KickDistanceModel KickDistanceModel::Load(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("distance model '" + path + "': " + e.what());
-  }
-  return Parse(YAML::Dump(root), path);
+  std::ifstream file(path);
+  std::stringstream text;
+  if (!file || !(text << file.rdbuf())) throw std::runtime_error("distance model '" + path + "': cannot be read");
+  return Parse(text.str(), path);
 }
 
 KickDistanceModel KickDistanceModel::Parse(const std::string& yaml_text, const std::string& source_name) {

@@ -255,8 +255,7 @@ struct KickEngine::Impl {
       case FootMotion::kAlongCurve: {
         // the curve is traversed in kick_time_s; the phase's last tick reaches its end
         const double elapsed = static_cast<double>(machine.ticks_in_phase() + 1) * config.dt_s;
-        const double f = plan.kick_time_s > 0.0 ? std::min(1.0, elapsed / plan.kick_time_s)
-                                                : static_cast<double>(machine.ticks_in_phase() + 1) / machine.PhaseTicks(Phase::kKick);
+        const double f = std::min(1.0, elapsed / std::max(plan.kick_time_s, config.dt_s));
         foot_target = KickPlanner::SoleAtStrike(plan, plan.curve.Evaluate(KickPlanner::CurveParameter(plan, f)));
         break;
       }
@@ -540,7 +539,9 @@ void KickEngine::SetDistanceModel(const KickDistanceModel& model) noexcept {
 const KickDistanceModel& KickEngine::distance_model() const noexcept { return impl_->distance; }
 
 KickPlacement KickEngine::Placement(double bearing_rad, KickMode mode, KickLeg leg) const noexcept {
-  return impl_->planner.Placement(bearing_rad, mode, leg, impl_->regions);
+  KickPlacement p = impl_->planner.Placement(bearing_rad, mode, leg, impl_->regions);
+  if (p.status == PlacementStatus::kOk) p.duration_s = impl_->machine.KickDuration(p.kick_ticks);
+  return p;
 }
 
 KickEngine::~KickEngine() = default;

@@ -20,6 +20,13 @@ using detail::Require;
 
 namespace {
 
+// a component's config validated with the engine's tick period (the engine copies dt_s into it)
+template <typename Config>
+void ValidateAtTick(Config c, double dt_s) {
+  c.dt_s = dt_s;
+  c.Validate();
+}
+
 using internal::ConfigKey;
 using Field = ConfigKey;
 using FieldTable = std::map<std::string, Field>;
@@ -261,30 +268,18 @@ void KickEngineConfig::Validate() const {
   stance.Validate();
   balance.Validate();
   estimator.Validate();
-  PreviewControllerConfig p = preview;
-  p.dt_s = dt_s;
-  p.Validate();
+  ValidateAtTick(preview, dt_s);
   arms.Validate();
   bezier.Validate();
-  KickStateMachineConfig m = phases;
-  m.dt_s = dt_s;
-  m.Validate();
-  JointFollowConfig f = joint_follow;
-  f.dt_s = dt_s;
-  f.Validate();
+  ValidateAtTick(phases, dt_s);
+  ValidateAtTick(joint_follow, dt_s);
   body.Validate();
   faces.Validate();
   falling.Validate();
   request.Validate();
-  StartGateConfig g = gate;
-  g.dt_s = dt_s;
-  g.Validate();
-  MotionStabilityConfig st = stable;
-  st.dt_s = dt_s;
-  st.Validate();
-  BallFilterConfig bf = ball_filter;
-  bf.dt_s = dt_s;
-  bf.Validate();
+  ValidateAtTick(gate, dt_s);
+  ValidateAtTick(stable, dt_s);
+  ValidateAtTick(ball_filter, dt_s);
   distance.Validate();
 }
 

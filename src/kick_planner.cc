@@ -306,14 +306,15 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     }
     previous = q;
   }
+  plan->contact_parameter = ContactParameter(*plan);  // the geometry: the same for every time law
   const double v_c = TargetContactSpeed(plan);
   plan->target_contact_speed_mps = v_c;
   plan->expected_distance_m = 0.0;
   if (v_c > 0.0) {
     // the speed profile along the arc length (see the header), never faster than the joints
     const BezierCurve& curve = plan->curve;
-    const double length = curve.ArcLengthAt(1.0);
-    const double t_c = ContactParameter(*plan);
+    const double length = curve.length_m();
+    const double t_c = plan->contact_parameter;
     const double s_c = curve.ArcLengthAt(t_c);
     // v_c is the speed along the kick direction: along the path, v_c / cos(tangent, d)
     const Eigen::Vector2d d2 = (plan->planned_target - plan->planned_ball).normalized();
@@ -346,7 +347,7 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     plan->time_scaled = true;
     plan->kick_time_s = plan->time_s[kSamples];
     plan->choice.num_points = TicksFor(plan->kick_time_s);
-    SetContact(plan);
+    SetContactSpeed(plan);
     const StrikeFace face = StrikeFaceFor(plan->face_normal_rad, plan->choice.kick_side == Side::kLeft);
     if (distance_ != nullptr && distance_->has(plan->choice.strong, face)) {
       plan->expected_distance_m = distance_->Distance(plan->contact_speed_mps, plan->choice.strong, face);
@@ -367,14 +368,14 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     plan->time_scaled = false;
     plan->kick_time_s = config_.phases.durations.kick_precise_s;
     plan->choice.num_points = TicksFor(plan->kick_time_s);
-    SetContact(plan);
+    SetContactSpeed(plan);
     return;
   }
   const int points = static_cast<int>(std::max(1L, std::lround(config_.phases.durations.kick_strong_s / config_.dt_s)));
   plan->time_scaled = needed > points;
   plan->choice.num_points = std::min(std::max(points, needed), config_.max_kick_ticks);
   plan->kick_time_s = plan->choice.num_points * config_.dt_s;
-  SetContact(plan);
+  SetContactSpeed(plan);
 }
 
 int KickPlanner::TicksFor(double kick_time_s) const noexcept {
@@ -422,20 +423,17 @@ double KickPlanner::TargetContactSpeed(KickPlan* plan) const noexcept {
   return distance_->FootSpeedFor(plan->requested_distance_m, plan->choice.strong, face, &plan->distance_limit);
 }
 
-void KickPlanner::SetContact(KickPlan* plan) const noexcept {
+void KickPlanner::SetContactSpeed(KickPlan* plan) const noexcept {
   const Eigen::Vector2d d2 = plan->planned_target - plan->planned_ball;
   if (!(d2.norm() > 0.0) || plan->curve.num_control_points() < 2) {
-    plan->contact_parameter = 1.0;
     plan->contact_speed_mps = 0.0;
     return;
   }
   const Eigen::Vector3d d(d2.x() / d2.norm(), d2.y() / d2.norm(), 0.0);
-  const double best_t = ContactParameter(*plan);
-  plan->contact_parameter = best_t;
+  const double best_t = plan->contact_parameter;
   constexpr double h = 0.02;
   const double t0 = std::max(0.0, best_t - h), t1 = std::min(1.0, best_t + h);
-  const double phase_s = plan->kick_time_s > 0.0 ? plan->kick_time_s : std::max(1, plan->choice.num_points) * config_.dt_s;
-  const double dtime = phase_s * (PhaseFraction(*plan, t1) - PhaseFraction(*plan, t0));
+  const double dtime = plan->kick_time_s * (PhaseFraction(*plan, t1) - PhaseFraction(*plan, t0));
   plan->contact_speed_mps = dtime > 0.0 ? (plan->curve.Evaluate(t1) - plan->curve.Evaluate(t0)).dot(d) / dtime : 0.0;
 }
 
@@ -524,16 +522,11 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   out.placement = request.ball_m;
   out.face_normal_rad = plan.face_normal_rad;
   out.foot_yaw_rad = plan.foot_yaw_rad;
-  // the kick's expectations (for the 2 m kick planned here): its phases with the kick phase timed
-  // from the support foot
+  // the kick's expectations (for the 2 m kick planned here): the kick phase timed from the support
+  // foot (the whole kick's duration: KickEngine::Placement, from the phase records)
   Time(TorsoOverSupport(Other(side), plan.foot_yaw_rad), stance_.pose()[static_cast<std::size_t>(Index(JointId::kLHipYawPitch))],
        &plan);
-  const PhaseDurations& p = config_.phases.durations;
-  double others_s = 0.0;
-  for (const double s : {p.lean_s, p.lift_s, p.swing_back_s, p.return_s, p.put_down_s, p.center_s}) {
-    others_s += static_cast<double>(std::max(1L, std::lround(s / config_.dt_s))) * config_.dt_s;
-  }
-  out.duration_s = others_s + plan.choice.num_points * config_.dt_s;
+  out.kick_ticks = plan.choice.num_points;
   const StrikeFace face = StrikeFaceFor(plan.face_normal_rad, side == Side::kLeft);
   if (distance_ != nullptr && distance_->has(out.strong, face)) {
     const KickDistanceTable& t = distance_->table(out.strong, face);

@@ -132,6 +132,14 @@ int KickStateMachine::PhaseTicks(Phase p) const noexcept {
   return 1;
 }
 
+double KickStateMachine::KickDuration(int kick_ticks) const noexcept {
+  int ticks = 0;
+  for (Phase p = Phase::kLean; p != Phase::kStand; p = Successor(KickAction::kKick, p)) {
+    ticks += p == Phase::kKick ? std::max(1, kick_ticks) : PhaseTicks(p);
+  }
+  return ticks * config_.dt_s;
+}
+
 double KickStateMachine::progress() const noexcept {
   if (phase_ == Phase::kStand || phase_ == Phase::kHold) return 1.0;
   return std::min(1.0, static_cast<double>(ticks_ + 1) / PhaseTicks(phase_));

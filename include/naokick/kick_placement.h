@@ -65,8 +65,9 @@ struct KickPlacement {
   std::array<Eigen::Vector2d, kMaxRegionVertices> region{};
   int region_size = 0;
   /// What the behaviour can expect of the kick from the placement (issue 13):
-  /// its nominal duration, lean start to center end, with the kick phase timed as planned there
-  /// (the lean may last longer until the CoM is over the support foot) [s];
+  /// the kick phase's length as planned there [ticks], and the whole kick's nominal duration,
+  /// lean start to center end (the lean may last longer until the CoM is over the support foot) [s];
+  int kick_ticks = 0;
   double duration_s = 0.0;
   /// the rest distances the distance model can aim for with this strength and striking face, and
   /// the calibration's measured spreads (median |direction error| [deg], median relative distance

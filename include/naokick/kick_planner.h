@@ -120,10 +120,6 @@ class KickPlanner {
   /// Ticks of a kick phase that lasts `kick_time_s`: ⌈kick_time_s / Δt⌉ in [1, max_kick_ticks].
   int TicksFor(double kick_time_s) const noexcept;
 
-  /// Sets the plan's contact_parameter and contact_speed_mps for its curve, time law and
-  /// kick-phase length (choice.num_points ticks of `dt_s`).
-  void SetContact(KickPlan* plan) const noexcept;
-
   /// The kicking sole whose strike point is at `strike`, turned by the plan's foot yaw.
   static Eigen::Isometry3d SoleAtStrike(const KickPlan& plan, const Eigen::Vector3d& strike) noexcept;
 
@@ -174,6 +170,9 @@ class KickPlanner {
 
   /// The curve parameter where the strike point reaches the ball (KickPlan::contact_parameter).
   double ContactParameter(const KickPlan& plan) const noexcept;
+  /// Sets the plan's contact_speed_mps at its contact_parameter for its curve, time law and
+  /// kick_time_s (set before).
+  void SetContactSpeed(KickPlan* plan) const noexcept;
   /// The contact speed the time law aims for [m/s] (0: uncontrolled), and the plan's requested
   /// distance and limit.
   double TargetContactSpeed(KickPlan* plan) const noexcept;

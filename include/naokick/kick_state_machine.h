@@ -136,6 +136,9 @@ class KickStateMachine {
   int ticks_in_phase() const noexcept { return ticks_; }
   /// Ticks the current phase lasts.
   int PhaseTicks(Phase p) const noexcept;
+  /// The nominal length of a whole kick, lean start to center end, with a kick phase of
+  /// `kick_ticks` [s] (a ready predicate may hold a phase longer).
+  double KickDuration(int kick_ticks) const noexcept;
   /// 0..1 progress within the current phase.
   double progress() const noexcept;
   /// True while the kicking foot is (planned to be) off the ground.
