@@ -2,7 +2,7 @@
 """Calibrates the kick distance model (include/naokick/kick_distance.h) in kick_sim and writes
 models/kick_distance.yaml.
 
-For each strength and each bearing (the ball at tools/direction_suite.py's placement) kick_sim kicks
+For each strength and each bearing (balls drawn within --jitter of naokick_region's placement) kick_sim kicks
 with the foot speed at contact fixed (config distance.foot_speed_mps) at every speed of the
 grid. The runs are grouped by the striking face (toe, inside, outside, heel). Per face and
 speed, the runs that stayed up and went within --max-error of the target direction give the
@@ -20,6 +20,7 @@ import hashlib
 import json
 import math
 import os
+import random
 import statistics
 import subprocess
 import sys
@@ -27,7 +28,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from direction_suite import PLACEMENT  # noqa: E402  placements with a clean contact per 30° bearing
+from placements import around, region_placement  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FACES = ("toe", "inside", "outside", "heel")
@@ -39,18 +40,6 @@ def rolling_deceleration():
     with open(os.path.join(ROOT, "models", "nao_facts.yaml")) as f:
         facts = yaml.safe_load(f)
     return float(facts["spl_ball"]["rolling_deceleration_bhuman_m_s2"])
-
-
-def placement(region_bin, bearing, mode):
-    """The ball of tools/direction_suite.py's PLACEMENT (where the face meets the ball cleanly), else
-    where naokick_region puts it."""
-    if bearing in PLACEMENT:
-        return PLACEMENT[bearing]
-    p = subprocess.run([region_bin, "--bearing", str(bearing), "--mode", mode, "--json", "-"],
-                       capture_output=True, text=True)
-    if p.returncode != 0:
-        return None
-    return json.loads(p.stdout)["placement"]
 
 
 def run(kick_sim, tmp, mode, bearing, ball, speed):
@@ -133,6 +122,9 @@ def main():
     ap.add_argument("--bearings", default="0,30,60,90,120,150,180,-150,-120,-90,-60,-30")
     ap.add_argument("--speeds", default="0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.2")
     ap.add_argument("--max-error", type=float, default=10.0, help="largest direction error of a good run [deg]")
+    ap.add_argument("--jitter", type=float, default=0.02, help="balls drawn within this radius of the placement [m]")
+    ap.add_argument("--samples", type=int, default=2, help="random balls per bearing, strength and speed")
+    ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--min-share", type=float, default=1.0,
                     help="a speed is a table point when at least this share of the face's runs at it are good")
     a = ap.parse_args()
@@ -141,14 +133,15 @@ def main():
     bearings = [int(b) for b in a.bearings.split(",")]
     speeds = [float(v) for v in a.speeds.split(",")]
     decel = rolling_deceleration()
+    rng = random.Random(a.seed)
     jobs = []
     for mode in ("precise", "strong"):
         for b in bearings:
-            ball = placement(region, b, mode)
+            ball = region_placement(region, b, mode)
             if ball is None:
                 print(f"{mode} {b} deg: no placement", file=sys.stderr)
                 continue
-            jobs += [(mode, b, ball, v) for v in speeds]
+            jobs += [(mode, b, around(ball, a.jitter, rng), v) for v in speeds for _ in range(a.samples)]
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as ex:
         runs = list(ex.map(lambda j: run(kick_sim, tmp, *j), jobs))
     runs = [r for r in runs if r is not None]
@@ -163,7 +156,8 @@ def main():
         f"# within {a.max_error:g} deg of the target direction), the rolling fraction kappa, and the",
         "# measured spreads (median |direction error| [deg], median |D / D_model - 1|).",
         "provenance:",
-        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g} --min-share {a.min_share:g}",
+        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g} "
+        f"--min-share {a.min_share:g} --jitter {a.jitter:g} --samples {a.samples} --seed {a.seed}",
         f"  date: {datetime.date.today().isoformat()}",
         f"  commit: {commit}",
         f"  scene_sha256_16: {scene_sha}",

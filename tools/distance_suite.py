@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Kicks as far as asked? Requested vs reached rest distance in kick_sim, with the distance model.
 
-For each bearing (the ball where naokick_region places it) and each requested distance, kick_sim
-kicks towards a target that far from the ball (--kick auto: the engine picks the strength) and
+For each bearing and each requested distance (a ball drawn within --jitter of where naokick_region
+places it, seeded), kick_sim kicks towards a target that far from the ball (--kick auto: the engine picks the strength) and
 the ball's rest distance is compared with the request: within --tolerance (relative; at least
 --min-tolerance-m) for bearing 0, --side-tolerance for the others, and the direction within
 --max-error. Prints one line per kick and a summary; --json writes all rows, --plot a figure.
@@ -14,21 +14,14 @@ import argparse
 import json
 import math
 import os
+import random
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 MODEL = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "models", "kick_distance.yaml")
-from direction_suite import PLACEMENT  # noqa: E402  placements with a clean contact per 30° bearing
-
-
-def placement(region_bin, bearing):
-    """tools/direction_suite.py's PLACEMENT for its bearings, else where naokick_region puts it."""
-    if bearing in PLACEMENT:
-        return PLACEMENT[bearing]
-    p = subprocess.run([region_bin, "--bearing", str(bearing), "--json", "-"], capture_output=True, text=True)
-    return json.loads(p.stdout)["placement"] if p.returncode == 0 else None
+from placements import around, region_placement  # noqa: E402
 
 
 def kick(kick_sim, ball, bearing, distance, extra):
@@ -58,6 +51,8 @@ def main():
     ap.add_argument("--min-tolerance-m", type=float, default=0.15)
     ap.add_argument("--max-error", type=float, default=10.0)
     ap.add_argument("--min-share", type=float, default=0.0, help="exit 1 below this share of good kicks")
+    ap.add_argument("--jitter", type=float, default=0.02, help="each ball drawn within this radius of the placement [m]")
+    ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--json", help="write the rows here")
     ap.add_argument("--plot", help="write a PNG of requested vs reached distance here")
@@ -67,13 +62,14 @@ def main():
     region = os.path.join(a.build_dir, "src", "naokick_region")
     bearings = [int(b) for b in a.bearings.split(",")]
     distances = [float(x) for x in a.distances.split(",")]
+    rng = random.Random(a.seed)
     jobs = []
     for b in bearings:
-        ball = placement(region, b)
+        ball = region_placement(region, b)
         if ball is None:
             print(f"{b} deg: no placement")
             continue
-        jobs += [(ball, b, dist) for dist in distances]
+        jobs += [(around(ball, a.jitter, rng), b, dist) for dist in distances]
     with ThreadPoolExecutor(a.jobs) as ex:
         rows = list(ex.map(lambda j: kick(kick_sim, *j, ["--distance-model", a.model] + a.kick_sim_args), jobs))
     good = 0

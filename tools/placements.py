@@ -1,0 +1,19 @@
+"""Ball positions for the kick tools: where the engine says the ball should lie (naokick_region),
+and seeded random positions around it (a walking robot places the ball within about 2 cm)."""
+import json
+import math
+import subprocess
+
+
+def region_placement(region_bin, bearing_deg, mode="precise"):
+    """naokick_region's placement [x, y] for the bearing and strength, or None where it names none."""
+    p = subprocess.run([region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--json", "-"],
+                       capture_output=True, text=True)
+    return json.loads(p.stdout)["placement"] if p.returncode == 0 else None
+
+
+def around(ball, radius_m, rng):
+    """A position drawn uniformly from the disk of radius_m around ball (rng: random.Random)."""
+    r = radius_m * math.sqrt(rng.random())
+    a = 2.0 * math.pi * rng.random()
+    return (ball[0] + r * math.cos(a), ball[1] + r * math.sin(a))
