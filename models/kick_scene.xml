@@ -277,7 +277,7 @@
          ball-foot contacts as before; geom1/geom2 in the automatic contacts' order -->
     <pair geom1="floor" geom2="l_foot" condim="3" friction="1 1 0.005 0.0001 0.0001" solref="0.02 1"/>
     <pair geom1="floor" geom2="r_foot" condim="3" friction="1 1 0.005 0.0001 0.0001" solref="0.02 1"/>
-    <pair geom1="floor" geom2="ball" condim="6" friction="1 1 0.005 0.0009276248726 0.0009276248726" solref="0.02 1"/>
+    <pair geom1="floor" geom2="ball" condim="6" friction="1 1 0.005 0.0009276248726 0.0009276248726" solref="0.02 1" solimp="0.99 0.999 0.001"/>
     <pair geom1="ball" geom2="l_foot" condim="6" friction="1 1 0.005 0.0009276248726 0.0009276248726" solref="0.02 1"/>
     <pair geom1="ball" geom2="r_foot" condim="6" friction="1 1 0.005 0.0009276248726 0.0009276248726" solref="0.02 1"/>
   </contact>

@@ -104,6 +104,21 @@ TEST_F(BallRollTest, DecelerationDoesNotDependOnSpeed) {
   EXPECT_NEAR(fast, slow, 0.15 * kStatedDecelerationMps2);
 }
 
+TEST_F(BallRollTest, RollsToRestAsConstantDecelerationPredicts) {
+  // Coulomb rolling friction decelerates the ball at a constant a to rest: D = v^2 / (2a),
+  // t = v / a (the engine's distance model, include/naokick/kick_distance.h, assumes the same);
+  // a soft contact would instead let the slow ball creep on as if under viscous drag
+  const double a = kStatedDecelerationMps2;
+  for (const double v : {0.4, 1.0}) {
+    Roll(-3.0, 3.0, v, 1.5 * v / a);
+    EXPECT_FALSE(HasWarnings(data_.get())) << DescribeWarnings(data_.get());
+    EXPECT_LT(speeds_.back(), 0.005) << "still rolling after 1.5 v/a";
+    const double travelled = data_->qpos[qpos_] + 3.0;
+    std::printf("rolled at %.1f m/s: rests after %.3f m (model %.3f m)\n", v, travelled, v * v / (2.0 * a));
+    EXPECT_NEAR(travelled, v * v / (2.0 * a), 0.1 * v * v / (2.0 * a));
+  }
+}
+
 TEST_F(BallRollTest, BallAtRestStaysAtRest) {
   Roll(0.0, 3.0, 0.0, 2.0);
   EXPECT_FALSE(HasWarnings(data_.get())) << DescribeWarnings(data_.get());

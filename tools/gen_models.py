@@ -63,6 +63,7 @@ USED_PRIMITIVES = [
 TIMESTEP_S = 0.002
 GRAVITY = -9.81
 CONTACT_SOLREF = (0.02, 1.0)  # MuJoCo's default; 0.02 s >= 2 x timestep (0.004 s)
+BALL_FLOOR_SOLIMP = (0.99, 0.999, 0.001)  # dmin, dmax, width [m]: see the ball-floor pair
 FOOT_FRICTION = (1.0, 0.005, 0.0001)
 FLOOR_FRICTION = (1.0, 0.005, 0.0001)
 BALL_FRICTION = (0.5, 0.005)  # sliding, torsional; rolling from rolling_friction()
@@ -672,8 +673,14 @@ def write_mjcf(robot, facts_sha):
     for g1, g2 in (("floor", "l_foot"), ("floor", "r_foot"), ("floor", "ball"),
                    ("ball", "l_foot"), ("ball", "r_foot")):
         condim, fr = contact_mix(contact_geoms[g1], contact_geoms[g2])
+        # ball-floor: the default impedance (solimp 0.9 0.95) leaves the rolling friction so
+        # soft that below ~0.3 m/s it acts like viscous drag and the ball creeps for 15 s
+        # (launched at 1 m/s: rest at 2.82 m after 18 s instead of the ~1.99 m of constant
+        # deceleration). With d = 0.99..0.999 it rolls to rest as Coulomb rolling friction
+        # predicts (1.988 m after 6.1 s; test/sim_ball_roll_test.cc). Other pairs unchanged.
+        solimp = f" solimp=\"{vec(BALL_FLOOR_SOLIMP)}\"" if (g1, g2) == ("floor", "ball") else ""
         out.append(f"    <pair geom1=\"{g1}\" geom2=\"{g2}\" condim=\"{condim}\" "
-                   f"friction=\"{vec(fr)}\" solref=\"{vec(CONTACT_SOLREF)}\"/>")
+                   f"friction=\"{vec(fr)}\" solref=\"{vec(CONTACT_SOLREF)}\"{solimp}/>")
     out += [
         "  </contact>",
         "",
