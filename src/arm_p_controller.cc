@@ -40,6 +40,7 @@ void ArmPControllerConfig::Validate() const {
   CheckRange("kp_pitch_rad_per_m", kp_pitch_rad_per_m, 0.0, 200.0);
   CheckRange("kp_roll_rad_per_m", kp_roll_rad_per_m, 0.0, 200.0);
   CheckRange("max_offset_rad", max_offset_rad, 0.0, 1.5);
+  reaction.Validate();
   for (int k = 0; k < kNumArmJoints; ++k) {
     const double lo = k == kHand ? 0.0 : -kPi;
     const double hi = k == kHand ? 1.0 : kPi;

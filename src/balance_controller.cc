@@ -4,17 +4,14 @@
 
 namespace naokick {
 
-namespace {
-// largest stabiliser correction of the CoM target per axis [m]
-}  // namespace
-
 BalanceController::BalanceController(const BalanceConfig& config, const PreviewControllerConfig& preview,
-                                     const ArmPController& arms)
-    : config_(config), preview_(preview), arms_(arms) {}
+                                     const ArmPController& arms, const ArmReaction& reaction)
+    : config_(config), preview_(preview), arms_(arms), reaction_(reaction) {}
 
 void BalanceController::Reset(const Eigen::Vector2d& center) noexcept {
   zmp_.Constant(center);
   (void)preview_.Reset(center, center);
+  reaction_.Reset();
 }
 
 void BalanceController::Refill(std::int64_t tick) noexcept {
@@ -55,13 +52,21 @@ BalanceOutput BalanceController::Step(std::int64_t tick, const EstimatedState& e
 }
 
 void BalanceController::Arms(const BalancePolicy& policy, const EstimatedState& est, const BalanceOutput& out,
-                             JointArray* q) const noexcept {
-  if (config_.arms_enabled && config_.feedback_enabled && policy.arms) {
+                             JointArray* q) noexcept {
+  const bool on = config_.arms_enabled && config_.feedback_enabled && policy.arms;
+  if (on) {
     // the CoM of this tick's sensors: the arms' loop is the one most sensitive to the filter's lag
     (void)arms_.Update(est.com_tilt_filtered.head<2>() - out.com_target, q);
   } else {
     arms_.Neutral(q);
   }
+  (void)reaction_.Step(est.cop - out.zmp_model, on && policy.one_foot && est.cop_valid);
+  reaction_.Apply(reaction_.slow_offset(), q);
+}
+
+void BalanceController::ReactArms(JointArray* q) const noexcept {
+  reaction_.Apply(reaction_.offset() - reaction_.slow_offset(), q);
 }
 
 }  // namespace naokick
+

@@ -107,7 +107,9 @@ struct KickEngine::Impl {
         stance(config.stance, model, ik, arms),
         body(config.body, model, ik, stance),
         planner(config, stance, body, Limits(model)),
-        balance(config.balance, PreviewConfig(config, stance), arms),
+        balance(config.balance, PreviewConfig(config, stance), arms,
+                ArmReaction(config.arms.reaction, model, stance.pose(), stance.torso(),
+                            config.preview.gravity_m_s2, config.dt_s)),
         estimator(config.estimator, config.balance, model, stance, config.dt_s,
                   balance.preview().config().com_height_m, balance.preview().config().gravity_m_s2),
         machine(config.phases),
@@ -473,7 +475,8 @@ struct KickEngine::Impl {
     const KickRequest& plan_request = last_good_request;
 
 
-    const BalancePolicy policy{machine.Holds(machine.record().stabilise), machine.Holds(machine.record().arms)};
+    const BalancePolicy policy{machine.Holds(machine.record().stabilise), machine.Holds(machine.record().arms),
+                               machine.FootInAir()};
     const BalanceOutput out = balance.Step(tick, est, policy);
     UpdateFootTarget(plan_request);
     JointArray q = limiter.last();
@@ -482,6 +485,7 @@ struct KickEngine::Impl {
     balance.Arms(policy, est, out, &q);
     const bool reached = body.Solve(out.com_target, kick_side, machine.FootInAir(), foot_target, &q);
     if (!reached && machine.phase() == Phase::kKick) diag.ik_clamped = true;
+    balance.ReactArms(&q);
     Emit(q, &cmd);
     FillDiagnostics(est, out);
 

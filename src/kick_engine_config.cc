@@ -95,6 +95,12 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "arms.kp_pitch_rad_per_m", &c->arms.kp_pitch_rad_per_m);
   AddDouble(&t, "arms.kp_roll_rad_per_m", &c->arms.kp_roll_rad_per_m);
   AddDouble(&t, "arms.max_offset_rad", &c->arms.max_offset_rad);
+  AddDouble(&t, "arms.reaction.zmp_gain", &c->arms.reaction.zmp_gain);
+  AddDouble(&t, "arms.reaction.return_hz", &c->arms.reaction.return_hz);
+  AddDouble(&t, "arms.reaction.damping_ratio", &c->arms.reaction.damping_ratio);
+  AddDouble(&t, "arms.reaction.max_speed_rad_s", &c->arms.reaction.max_speed_rad_s);
+  AddDouble(&t, "arms.reaction.max_offset_rad", &c->arms.reaction.max_offset_rad);
+  AddDouble(&t, "arms.reaction.ik_lag_s", &c->arms.reaction.ik_lag_s);
   AddDoubles(&t, "arms.neutral_left", c->arms.neutral_left.data(), static_cast<int>(c->arms.neutral_left.size()));
   AddDouble(&t, "bezier.ball_radius_m", &c->bezier.ball_radius_m);
   AddDoubles(&t, "bezier.foot_center_m", c->bezier.foot_center_m.data(), 2);

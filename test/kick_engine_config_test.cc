@@ -97,6 +97,7 @@ TEST(KickEngineConfigTest, EveryFieldOfEveryConfigStructHasAKey) {
       {"estimator.", CountFields<EstimatorConfig>(), 0},
       {"preview.", CountFields<PreviewControllerConfig>(), 1},
       {"arms.", CountFields<ArmPControllerConfig>(), 0},
+      {"arms.reaction.", CountFields<ArmReactionConfig>(), 0},
       {"bezier.", CountFields<BezierPlannerConfig>(), 0},
       {"phases.", CountFields<KickStateMachineConfig>(), 1},
       {"phases.durations.", CountFields<decltype(c.phases.durations)>(), 0},

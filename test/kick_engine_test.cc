@@ -26,13 +26,19 @@ class KickEngineTest : public ::testing::Test {
   KickEngineConfig config_;
   KickEngine engine_{config_, kUrdf};
 
-  // a robot that follows the commands exactly, with its weight on the feet as planned.
-  RobotState StateFrom(const JointArray& q, std::uint64_t tick) const {
+  // a robot that follows the commands exactly, with its weight on the feet as planned: on both
+  // feet evenly, or, after `last` lifted a foot, all on the other one.
+  RobotState StateFrom(const JointArray& q, std::uint64_t tick, const JointCommand* last = nullptr) const {
     RobotState s;
     s.tick = tick;
     s.time_s = 0.01 * static_cast<double>(tick);
     s.joint_angles_rad = q;
     s.fsr_n.fill(13.0);
+    const bool in_air = last != nullptr && last->phase >= Phase::kLift && last->phase <= Phase::kPutDown;
+    if (in_air) {
+      const std::size_t lifted = last->kick_left ? 0 : 4;  // FSR order: left foot's four, then the right's
+      for (std::size_t i = 0; i < 8; ++i) s.fsr_n[i] = i >= lifted && i < lifted + 4 ? 0.0 : 26.0;
+    }
     return s;
   }
 
@@ -53,7 +59,9 @@ class KickEngineTest : public ::testing::Test {
     Run run;
     JointArray q = engine_.StandPose();
     for (int k = 0; k < max_ticks; ++k) {
-      const JointCommand cmd = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), request);
+      const JointCommand cmd = engine_.Tick(
+          StateFrom(q, static_cast<std::uint64_t>(k), run.commands.empty() ? nullptr : &run.commands.back()),
+          request);
       run.commands.push_back(cmd);
       q = cmd.angles_rad;
       if (k > 5 && cmd.phase == Phase::kStand && cmd.status != KickStatus::kRunning) break;

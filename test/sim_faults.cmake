@@ -177,11 +177,12 @@ exec /usr/bin/python3 "$dir/check_run.py" "$json" "$log" "$rc" "$@"
   # the engine reacts (capture point outside the support foot, or the joint check) before the fall
   kick_sim_fault(broken_kick_hip_pitch ARGS --broken-joint RHipPitch:0.8
                  EXPECT --rc 1 --status aborted fell --engine-reacted aborted falling)
-  # a broken arm is reported too (the kick is not worth the risk)
-  # a limp shoulder hangs within 0.2 rad of where the arm controller (10 rad/m) commands it, so it
-  # does not stop following and the kick goes on (the monitor's arm threshold is 0.3 rad; a limp
-  # arm joint that does leave its command is covered in joint_follow_monitor_test)
-  kick_sim_fault(broken_shoulder ARGS --broken-joint LShoulderPitch:0.6 EXPECT ${_kick_ok})
+  # a broken arm is reported too: the arms' reaction drives the shoulders on one foot, a limp
+  # shoulder leaves its command by more than the monitor's arm threshold (0.3 rad), and the kick,
+  # which counts on the arms, is aborted into a safe stance
+  kick_sim_fault(broken_shoulder ARGS --broken-joint LShoulderPitch:0.6
+                 EXPECT --rc 1 --status aborted --engine-reacted aborted --safe-stance
+                        --reason "joint LShoulderPitch stopped following")
   # the ball vanishes (NaN in the request) before the kick: abort into a safe stance
   kick_sim_fault(ball_vanish_lift ARGS --ball-vanish 0.6
                  EXPECT --rc 1 --status aborted --engine-reacted aborted --safe-stance)

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "naokick/arm_reaction.h"
 #include "naokick/joints.h"
 #include "naokick/robot_model.h"
 
@@ -23,9 +24,9 @@ namespace naokick {
 /// the delayed CoM measurement does not make the arms oscillate. Tuned in simulation later.
 struct ArmPControllerConfig {
   /// K_p of CoM error x → ShoulderPitch (both arms) [rad/m], [0, 200].
-  double kp_pitch_rad_per_m = 10.0;
+  double kp_pitch_rad_per_m = 0.0;
   /// K_p of CoM error y → ShoulderRoll (both arms) [rad/m], [0, 200].
-  double kp_roll_rad_per_m = 10.0;
+  double kp_roll_rad_per_m = 0.0;
   /// Largest correction per joint [rad], [0, 1.5].
   double max_offset_rad = 0.6;
   /// Neutral left-arm angles [rad] (Hand: open fraction, [0, 1]): ShoulderPitch, ShoulderRoll,
@@ -33,6 +34,8 @@ struct ArmPControllerConfig {
   /// ElbowRoll and WristYaw negated; NAO joint conventions, models/nao_facts.yaml joints.list). Each
   /// angle finite and |angle| <= π.
   std::array<double, kNumArmJoints> neutral_left{1.45, 0.15, -1.2, -0.5, 0.0, 0.0};
+  /// The arms as a reaction mass on one foot (ArmReaction; keys arms.reaction.*).
+  ArmReactionConfig reaction;
 
   /// Throws std::invalid_argument naming the first bad field, its value and the accepted range.
   void Validate() const;

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "naokick/arm_p_controller.h"
+#include "naokick/arm_reaction.h"
 #include "naokick/estimator.h"
 #include "naokick/joints.h"
 #include "naokick/preview_controller.h"
@@ -23,6 +24,7 @@ struct BalanceConfig;
 struct BalancePolicy {
   bool stabilise = false;  ///< CoM stabiliser on top of the preview plan
   bool arms = false;       ///< arm P controller on the CoM error (else arms neutral)
+  bool one_foot = false;   ///< the robot stands on one foot (the arms' reaction acts only then)
 };
 
 /// The balance's result for one tick, in the ground frame [m].
@@ -35,8 +37,9 @@ struct BalanceOutput {
 
 class BalanceController {
  public:
+  /// `reaction`: the arms' reaction controller, built for the stand pose (ArmReaction).
   BalanceController(const BalanceConfig& config, const PreviewControllerConfig& preview,
-                    const ArmPController& arms);
+                    const ArmPController& arms, const ArmReaction& reaction);
 
   /// Starts over at rest with p_ref ≡ c = `center`.
   void Reset(const Eigen::Vector2d& center) noexcept;
@@ -54,9 +57,16 @@ class BalanceController {
   /// - stabiliser (policy.stabilise): c* ← c* − clamp(k_p (c − c*) + k_d (ċ − ċ*), ±3 cm).
   BalanceOutput Step(std::int64_t tick, const EstimatedState& est, const BalancePolicy& policy) noexcept;
 
-  /// The arm joints of `q`: ArmPController on e = c − c* under `policy`, neutral otherwise.
+  /// Before the whole-body IK: the arm joints of `q`, ArmPController on e = c − c* under
+  /// `policy` (neutral otherwise), plus one tick of the arms' reaction (ArmReaction) on the ZMP
+  /// error e_p = CoP − cart-table ZMP — driven with the arms on, on one foot and the FSRs loaded,
+  /// else it only returns to neutral — of which `q` gets the slow part, which the IK compensates.
   void Arms(const BalancePolicy& policy, const EstimatedState& est, const BalanceOutput& out,
-            JointArray* q) const noexcept;
+            JointArray* q) noexcept;
+  /// After the whole-body IK: adds the reaction's fast part (offset − slow part) to the
+  /// shoulders, so the IK does not cancel it by moving the torso.
+  void ReactArms(JointArray* q) const noexcept;
+  const ArmReaction& reaction() const noexcept { return reaction_; }
 
   const PreviewController& preview() const noexcept { return preview_; }
 
@@ -64,6 +74,7 @@ class BalanceController {
   const BalanceConfig& config_;
   PreviewController preview_;
   const ArmPController& arms_;
+  ArmReaction reaction_;
   ZmpSchedule zmp_;
 };
 

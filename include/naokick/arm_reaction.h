@@ -1,0 +1,74 @@
+#pragma once
+/// @file arm_reaction.h
+/// The arms as a reaction mass (docs/method.md, "Balance: arms"). Accelerating the arms moves
+/// the ZMP: with link masses m_i at heights z_i, the multi-body ZMP is
+///   p = Σ m_i x_i (z̈_i + g) / Σ m_i (z̈_i + g) − Σ m_i z_i ẍ_i / (M g) − L̇ / (M g),
+/// so turning both shoulders with acceleration θ̈ shifts it by Δp ≈ k·θ̈ with
+///   k = −Σ_arm m_i z_i (∂x_i/∂θ) / (M g)   [m per rad/s²]   (x for ShoulderPitch, y for ShoulderRoll),
+/// taken from the model at the stand pose. The controller drives the arms so that their
+/// reaction cancels a fraction g_p of the ZMP error e = p_measured − p_planned (the FSR centre of
+/// pressure against the cart-table model's ZMP), and pulls them back to neutral with a
+/// critically damped spring:
+///   θ̈ = −g_p e / k − ω_r² θ − 2 ζ ω_r θ̇,
+/// integrated each tick with |θ̇| and |θ| limited. The whole-body IK places the CoM with the arms
+/// at neutral, so it does not cancel this motion. Allocation-free after construction.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "naokick/joints.h"
+#include "naokick/robot_model.h"
+
+namespace naokick {
+
+/// Gains of the arms' reaction (config keys arms.reaction.*).
+struct ArmReactionConfig {
+  /// Fraction g_p of the ZMP error the arms' reaction cancels, [0, 5]; 0 turns it off.
+  double zmp_gain = 0.45;
+  /// Natural frequency ω_r/2π of the return to neutral [Hz], [0.1, 10].
+  double return_hz = 1.0;
+  /// Damping ratio ζ of the return, [0.1, 5].
+  double damping_ratio = 1.0;
+  /// Largest shoulder speed of the reaction [rad/s], (0, 10].
+  double max_speed_rad_s = 5.0;
+  /// Largest reaction offset per joint [rad], [0, 1.5].
+  double max_offset_rad = 0.6;
+  /// Time constant τ of the low-pass of the offset that the whole-body IK compensates [s], [0, 5]:
+  /// the torso cancels the arms' slow CoM shift, not their fast reaction.
+  double ik_lag_s = 0.2;
+  /// Throws std::invalid_argument naming the first bad field, its value and the accepted range.
+  void Validate() const;
+};
+
+class ArmReaction {
+ public:
+  /// `stand_pose`/`stand_torso`: the pose whose lever k is computed (arms at their neutral
+  /// angles in it) and its torso frame in the ground frame; `dt_s` the tick [s].
+  /// Throws std::invalid_argument for a bad `config` (naming the field).
+  ArmReaction(const ArmReactionConfig& config, const RobotModel& model, const JointArray& stand_pose,
+              const Eigen::Isometry3d& stand_torso, double gravity_m_s2, double dt_s);
+  /// Arms at rest at neutral.
+  void Reset() noexcept;
+  /// One tick. `zmp_error_m` = measured CoP − planned ZMP (ground frame) [m]; with `drive` false
+  /// (or a non-finite error) only the return acts. Returns the (pitch, roll) offsets [rad].
+  const Eigen::Vector2d& Step(const Eigen::Vector2d& zmp_error_m, bool drive) noexcept;
+  /// Adds `offset` (pitch, roll) [rad] to both shoulders of `q` (roll: + moves both arms to the
+  /// left), clamped to the joint limits.
+  void Apply(const Eigen::Vector2d& offset, JointArray* q) const noexcept;
+  /// k per axis [m per rad/s²]: ZMP shift per shoulder acceleration (x: pitch, y: roll).
+  const Eigen::Vector2d& lever() const noexcept { return lever_; }
+  const Eigen::Vector2d& offset() const noexcept { return offset_; }
+  /// The offset low-passed with τ = ik_lag_s: the part the whole-body IK compensates.
+  const Eigen::Vector2d& slow_offset() const noexcept { return slow_; }
+
+ private:
+  ArmReactionConfig config_;
+  double dt_s_;
+  std::array<JointLimits, kNumJoints> limits_{};
+  Eigen::Vector2d lever_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d rate_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d slow_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace naokick
