@@ -24,7 +24,7 @@ namespace naokick {
 /// Gains of the arms' reaction (config keys arms.reaction.*).
 struct ArmReactionConfig {
   /// Fraction g_p of the ZMP error the arms' reaction cancels, [0, 5]; 0 turns it off.
-  double zmp_gain = 0.45;
+  double zmp_gain = 0.6;
   /// Natural frequency ω_r/2π of the return to neutral [Hz], [0.1, 10].
   double return_hz = 1.0;
   /// Damping ratio ζ of the return, [0.1, 5].
