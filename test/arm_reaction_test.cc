@@ -76,10 +76,12 @@ TEST_F(ArmReactionTest, LeverIsTheZmpShiftPerShoulderAcceleration) {
       peak = std::max(peak, std::abs(predicted));
       worst = std::max(worst, std::abs(shift(axis) - predicted));
     }
-    // the static shift of the arms' CoM (first term) is second order here: A ω² ≫ A g / l
-    // does not hold, so allow the static part: |Δp_static| ≤ (m_arms / M) r A ≈ 0.2 mm
+    // what k leaves out: the arms' static CoM shift, (m_arms / M) r A ≈ 0.2 mm against a
+    // dynamic peak of k A ω² ≈ 5 mm, the vertical accelerations of the turning arms (z̈ terms:
+    // largest for the roll, whose arms hang slightly out) and the links' own rotation: 8 % and
+    // 15 % of the peak; a wrong sign or a factor 2 misses by 100 % or 50 %
     std::printf("axis %d: k %.3e m s^2/rad, predicted peak %.3e m, largest miss %.3e m\n", axis, k(axis), peak, worst);
-    EXPECT_LT(worst, 0.1 * peak + 2.5e-4) << "axis " << axis << ": predicted peak " << peak << " m";
+    EXPECT_LT(worst, 0.2 * peak) << "axis " << axis << ": predicted peak " << peak << " m";
     EXPECT_GT(peak, 1e-4) << "axis " << axis;
   }
 }
