@@ -44,6 +44,8 @@ void ArmReactionConfig::Validate() const {
   using detail::Require;
   Require(In(zmp_gain, 0.0, 5.0), "arms.reaction.zmp_gain", zmp_gain, "[0, 5]");
   Require(In(return_hz, 0.1, 10.0), "arms.reaction.return_hz", return_hz, "[0.1, 10]");
+  Require(pitch_return_hz == 0.0 || In(pitch_return_hz, 0.1, 10.0), "arms.reaction.pitch_return_hz", pitch_return_hz,
+          "0 or [0.1, 10]");
   Require(In(damping_ratio, 0.1, 5.0), "arms.reaction.damping_ratio", damping_ratio, "[0.1, 5]");
   Require(In(max_speed_rad_s, 1e-3, 10.0) , "arms.reaction.max_speed_rad_s", max_speed_rad_s, "(0, 10]");
   Require(In(max_offset_rad, 0.0, 1.5), "arms.reaction.max_offset_rad", max_offset_rad, "[0, 1.5]");
@@ -75,10 +77,12 @@ void ArmReaction::Reset() noexcept {
 }
 
 const Eigen::Vector2d& ArmReaction::Step(const Eigen::Vector2d& zmp_error_m, bool drive) noexcept {
-  const double w = 2.0 * kPi * config_.return_hz;
   const double vmax = config_.max_speed_rad_s, qmax = config_.max_offset_rad;
   const bool driven = drive && zmp_error_m.allFinite() && config_.zmp_gain > 0.0;
   for (int a = 0; a < 2; ++a) {
+    // a = 0: ShoulderPitch (x), 1: ShoulderRoll (y)
+    const double hz = a == 0 && config_.pitch_return_hz > 0.0 ? config_.pitch_return_hz : config_.return_hz;
+    const double w = 2.0 * kPi * hz;
     double acc = -w * w * offset_(a) - 2.0 * config_.damping_ratio * w * rate_(a);
     if (driven && std::abs(lever_(a)) > 1e-9) acc += -config_.zmp_gain * zmp_error_m(a) / lever_(a);
     rate_(a) = std::clamp(rate_(a) + acc * dt_s_, -vmax, vmax);

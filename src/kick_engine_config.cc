@@ -97,6 +97,7 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "arms.max_offset_rad", &c->arms.max_offset_rad);
   AddDouble(&t, "arms.reaction.zmp_gain", &c->arms.reaction.zmp_gain);
   AddDouble(&t, "arms.reaction.return_hz", &c->arms.reaction.return_hz);
+  AddDouble(&t, "arms.reaction.pitch_return_hz", &c->arms.reaction.pitch_return_hz);
   AddDouble(&t, "arms.reaction.damping_ratio", &c->arms.reaction.damping_ratio);
   AddDouble(&t, "arms.reaction.max_speed_rad_s", &c->arms.reaction.max_speed_rad_s);
   AddDouble(&t, "arms.reaction.max_offset_rad", &c->arms.reaction.max_offset_rad);

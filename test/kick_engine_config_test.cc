@@ -184,5 +184,17 @@ TEST(KickEngineConfigTest, ListsLoadIntoTheArmPoseAndTheFootOutline) {
   EXPECT_THROW(ParseKickEngineConfig("bezier: {ball_radius_m: 0.0}", "test"), std::runtime_error);
 }
 
+TEST(KickEngineConfigTest, ArmsPitchReturnFrequencyIsOffOrInRange) {
+  // 0 (the default): the ShoulderPitch return uses return_hz like the roll axis
+  EXPECT_EQ(KickEngineConfig{}.arms.reaction.pitch_return_hz, 0.0);
+  const KickEngineConfig c = ParseKickEngineConfig("arms: {reaction: {pitch_return_hz: 1.5}}\n", "test");
+  EXPECT_EQ(c.arms.reaction.pitch_return_hz, 1.5);
+  EXPECT_EQ(c.arms.reaction.return_hz, 1.0);
+  for (const char* bad : {"arms: {reaction: {pitch_return_hz: 0.05}}", "arms: {reaction: {pitch_return_hz: 11}}",
+                          "arms: {reaction: {pitch_return_hz: -1}}"}) {
+    EXPECT_THROW(ParseKickEngineConfig(bad, "test"), std::runtime_error) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace naokick

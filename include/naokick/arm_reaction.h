@@ -25,8 +25,16 @@ namespace naokick {
 struct ArmReactionConfig {
   /// Fraction g_p of the ZMP error the arms' reaction cancels, [0, 5]; 0 turns it off.
   double zmp_gain = 0.6;
-  /// Natural frequency ω_r/2π of the return to neutral [Hz], [0.1, 10].
+  /// Natural frequency ω_r/2π of the return to neutral [Hz], [0.1, 10] (both axes, unless
+  /// pitch_return_hz is set).
   double return_hz = 1.0;
+  /// Natural frequency of the ShoulderPitch (sagittal) return [Hz]: 0 = return_hz, else
+  /// [0.1, 10]. The reaction's ZMP shift is the error high-passed by the return's second-order
+  /// filter, s²/(s² + 2ζω_r s + ω_r²): at the sole's heel-toe rocking (about 2.2 Hz on one or both
+  /// feet) a 1 Hz return leads the error by only ~48° (mostly a spring, the arms store an offset
+  /// and pay it back after the put-down), 1.5 Hz by ~68° (mostly a damper). The roll axis keeps
+  /// return_hz: after a side-back kick it must carry a long outward push.
+  double pitch_return_hz = 0.0;
   /// Damping ratio ζ of the return, [0.1, 5].
   double damping_ratio = 1.0;
   /// Largest shoulder speed of the reaction [rad/s], (0, 10].
