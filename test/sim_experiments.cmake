@@ -50,6 +50,14 @@ foreach(_speed slow fast)
   set(_conf ${PROJECT_SOURCE_DIR}/test/config/phases_${_speed}.yaml)
   naokick_experiment(kick_duration_${_speed}_phases CHECKS --status ok --phases-of ${_conf} ARGS --config ${_conf})
 endforeach()
+# 8b. the faster kick of config/fast_kick.yaml (opt-in): at most 1.6 s, precise and strong, with
+#     the default and strong kicks' aim, and the robot calm after the put-down (true ZMP near a
+#     toe/heel edge in at most 2 % of the post-kick ticks)
+set(_fast_kick --config ${PROJECT_SOURCE_DIR}/config/fast_kick.yaml)
+naokick_experiment(fast_kick_precise CHECKS --status ok --max-duration 1.6 --max-error 5 --min-distance 1.5
+                   --max-edge-share 0.02 ARGS ${_fast_kick})
+naokick_experiment(fast_kick_strong CHECKS --status ok --max-duration 1.6 --max-error 10 --min-distance 3.2
+                   --max-edge-share 0.02 ARGS ${_fast_kick} --kick strong)
 # 9. a fast lean (0.15 s) where preview control is what keeps the robot up: with preview the
 #    default kick stands and kicks; following the ZMP reference open loop (--no-preview) it falls.
 set(_fast_lean --config ${PROJECT_SOURCE_DIR}/test/config/fast_lean.yaml)

@@ -89,6 +89,8 @@ def main():
     ap.add_argument("--max-wait", type=float)
     ap.add_argument("--wait-reason", choices=["robot_swaying", "ball_rolling"])
     ap.add_argument("--motion-stable-at-end", action="store_true")
+    ap.add_argument("--max-edge-share", type=float,
+                    help="largest share of post-kick ticks with the true ZMP within 7 mm of a toe/heel edge")
     a = ap.parse_args(argv[:split])
     run = subprocess.run([a.kick_sim, *argv[split + 1:], "--json", "-"], capture_output=True, text=True)
     try:
@@ -153,6 +155,10 @@ def main():
     if a.motion_stable_at_end:
         check(s["motion_stable_at_end"], "motion_stable is false at the end")
         check(s["motion_stable_after_end_s"] is not None, "motion_stable never came after the end")
+    if a.max_edge_share is not None:
+        n, edge = s["post_kick_ticks"], s["post_kick_edge_ticks"]
+        check(n is not None and n > 0 and edge / n <= a.max_edge_share,
+              f"post-kick edge ticks {edge} of {n} > {a.max_edge_share}")
     for f in failed:
         print("FAILED:", f)
     return 1 if failed else 0
