@@ -17,6 +17,10 @@ balance:
   com_error_gain: 0.0
   com_rate_gain_s: 0.0
   stabiliser_max_m: 0.03     # largest CoM correction of the stabiliser per axis [m]
+  # the lifted leg as a counterweight in the lift hold (LegCounterweight): its HipRoll moves the
+  # whole-body CoM against zmp_gain of the ZMP error (FSR CoP - cart-table ZMP) and com_gain of the
+  # CoM error (estimate - plan), low-passed with filter_s [s], within max_offset_rad [rad] and max_speed_rad_s
+  counterweight: {zmp_gain: 0.08, com_gain: 0.2, filter_s: 0.015, max_offset_rad: 0.3, max_speed_rad_s: 5.0}
   fall_tilt_rad: 0.7
   fall_capture_margin_m: 0.05
   fall_capture_s: 0.04

@@ -5,13 +5,15 @@
 namespace naokick {
 
 BalanceController::BalanceController(const BalanceConfig& config, const PreviewControllerConfig& preview,
-                                     const ArmPController& arms, const ArmReaction& reaction)
-    : config_(config), preview_(preview), arms_(arms), reaction_(reaction) {}
+                                     const ArmPController& arms, const ArmReaction& reaction,
+                                     const LegCounterweight& counterweight)
+    : config_(config), preview_(preview), arms_(arms), reaction_(reaction), counterweight_(counterweight) {}
 
 void BalanceController::Reset(const Eigen::Vector2d& center) noexcept {
   zmp_.Constant(center);
   (void)preview_.Reset(center, center);
   reaction_.Reset();
+  counterweight_.Reset();
 }
 
 void BalanceController::Refill(std::int64_t tick) noexcept {
@@ -62,10 +64,17 @@ void BalanceController::Arms(const BalancePolicy& policy, const EstimatedState& 
   }
   (void)reaction_.Step(est.cop - out.zmp_model, on && policy.one_foot && est.cop_valid);
   reaction_.Apply(reaction_.slow_offset(), q);
+  const bool leg = config_.feedback_enabled && policy.one_foot && policy.leg_free && est.cop_valid;
+  (void)counterweight_.Step(policy.lifted, est.cop - out.zmp_model, est.com.head<2>() - out.com_plan,
+                            policy.torso_yaw_rad, leg);
 }
 
 void BalanceController::ReactArms(JointArray* q) const noexcept {
   reaction_.Apply(reaction_.offset() - reaction_.slow_offset(), q);
+}
+
+void BalanceController::ReactLeg(const BalancePolicy& policy, JointArray* q) const noexcept {
+  counterweight_.Apply(policy.lifted, q);
 }
 
 }  // namespace naokick

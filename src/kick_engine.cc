@@ -109,7 +109,8 @@ struct KickEngine::Impl {
         planner(config, stance, body, Limits(model)),
         balance(config.balance, PreviewConfig(config, stance), arms,
                 ArmReaction(config.arms.reaction, model, stance.pose(), stance.torso(),
-                            config.preview.gravity_m_s2, config.dt_s)),
+                            config.preview.gravity_m_s2, config.dt_s),
+                LegCounterweight(config.balance.counterweight, model, stance.pose(), stance.torso(), config.dt_s)),
         estimator(config.estimator, config.balance, model, stance, config.dt_s,
                   balance.preview().config().com_height_m, balance.preview().config().gravity_m_s2),
         machine(config.phases),
@@ -475,8 +476,10 @@ struct KickEngine::Impl {
     const KickRequest& plan_request = last_good_request;
 
 
+    // the lifted leg is free (a counterweight) only while the lift pose is held
     const BalancePolicy policy{machine.Holds(machine.record().stabilise), machine.Holds(machine.record().arms),
-                               machine.FootInAir()};
+                               machine.FootInAir(), machine.phase() == Phase::kHold && machine.FootInAir(),
+                               kick_side, body.torso_yaw()};
     const BalanceOutput out = balance.Step(tick, est, policy);
     UpdateFootTarget(plan_request);
     JointArray q = limiter.last();
@@ -486,6 +489,7 @@ struct KickEngine::Impl {
     const bool reached = body.Solve(out.com_target, kick_side, machine.FootInAir(), foot_target, &q);
     if (!reached && machine.phase() == Phase::kKick) diag.ik_clamped = true;
     balance.ReactArms(&q);
+    balance.ReactLeg(policy, &q);
     Emit(q, &cmd);
     FillDiagnostics(est, out);
 

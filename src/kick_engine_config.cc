@@ -63,6 +63,11 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "balance.com_error_gain", &c->balance.com_error_gain);
   AddDouble(&t, "balance.com_rate_gain_s", &c->balance.com_rate_gain_s);
   AddDouble(&t, "balance.stabiliser_max_m", &c->balance.stabiliser_max_m);
+  AddDouble(&t, "balance.counterweight.zmp_gain", &c->balance.counterweight.zmp_gain);
+  AddDouble(&t, "balance.counterweight.com_gain", &c->balance.counterweight.com_gain);
+  AddDouble(&t, "balance.counterweight.filter_s", &c->balance.counterweight.filter_s);
+  AddDouble(&t, "balance.counterweight.max_offset_rad", &c->balance.counterweight.max_offset_rad);
+  AddDouble(&t, "balance.counterweight.max_speed_rad_s", &c->balance.counterweight.max_speed_rad_s);
   AddBool(&t, "balance.com_height_from_model", &c->balance.com_height_from_model);
   AddBool(&t, "balance.feedback_enabled", &c->balance.feedback_enabled);
   AddDouble(&t, "estimator.tilt_filter_s", &c->estimator.tilt_filter_s);
@@ -223,6 +228,7 @@ void BalanceConfig::Validate() const {
   Require(In(com_error_gain, 0.0, 5.0), "balance.com_error_gain", com_error_gain, "[0, 5]");
   Require(In(com_rate_gain_s, 0.0, 1.0), "balance.com_rate_gain_s", com_rate_gain_s, "[0, 1] s");
   Require(In(stabiliser_max_m, 0.0, 0.1), "balance.stabiliser_max_m", stabiliser_max_m, "[0, 0.1] m");
+  counterweight.Validate();
 }
 
 void WholeBodyConfig::Validate() const {

@@ -94,6 +94,7 @@ TEST(KickEngineConfigTest, EveryFieldOfEveryConfigStructHasAKey) {
       {"", CountFields<KickEngineConfig>(), 0},
       {"stance.", CountFields<StanceConfig>(), 0},
       {"balance.", CountFields<BalanceConfig>(), 0},
+      {"balance.counterweight.", CountFields<LegCounterweightConfig>(), 0},
       {"estimator.", CountFields<EstimatorConfig>(), 0},
       {"preview.", CountFields<PreviewControllerConfig>(), 1},
       {"arms.", CountFields<ArmPControllerConfig>(), 0},

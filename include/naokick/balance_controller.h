@@ -13,6 +13,7 @@
 #include "naokick/arm_reaction.h"
 #include "naokick/estimator.h"
 #include "naokick/joints.h"
+#include "naokick/leg_counterweight.h"
 #include "naokick/preview_controller.h"
 #include "naokick/zmp_schedule.h"
 
@@ -25,6 +26,10 @@ struct BalancePolicy {
   bool stabilise = false;  ///< CoM stabiliser on top of the preview plan
   bool arms = false;       ///< arm P controller on the CoM error (else arms neutral)
   bool one_foot = false;   ///< the robot stands on one foot (the arms' reaction acts only then)
+  /// the lifted leg holds its pose (the lift hold), free to act as the counterweight
+  bool leg_free = false;
+  Side lifted = Side::kRight;   ///< the lifted (or kicking) leg
+  double torso_yaw_rad = 0.0;   ///< the planned torso yaw (the counterweight acts along the torso's lateral axis)
 };
 
 /// The balance's result for one tick, in the ground frame [m].
@@ -37,9 +42,10 @@ struct BalanceOutput {
 
 class BalanceController {
  public:
-  /// `reaction`: the arms' reaction controller, built for the stand pose (ArmReaction).
+  /// `reaction`: the arms' reaction controller, `counterweight` the lifted leg's, both built
+  /// for the stand pose (ArmReaction, LegCounterweight).
   BalanceController(const BalanceConfig& config, const PreviewControllerConfig& preview,
-                    const ArmPController& arms, const ArmReaction& reaction);
+                    const ArmPController& arms, const ArmReaction& reaction, const LegCounterweight& counterweight);
 
   /// Starts over at rest with p_ref ≡ c = `center`.
   void Reset(const Eigen::Vector2d& center) noexcept;
@@ -60,12 +66,19 @@ class BalanceController {
   /// Before the whole-body IK: the arm joints of `q`, ArmPController on e = c − c* under
   /// `policy` (neutral otherwise), plus one tick of the arms' reaction (ArmReaction) on the ZMP
   /// error e_p = CoP − cart-table ZMP — driven with the arms on, on one foot and the FSRs loaded,
-  /// else it only returns to neutral — of which `q` gets the slow part, which the IK compensates.
+  /// else it only returns to neutral — of which `q` gets the slow part, which the IK compensates;
+  /// and one tick of the lifted leg's counterweight (LegCounterweight) on e_p and the CoM error
+  /// ĉ − c_plan, driven with feedback on, on one foot with the leg free (policy.leg_free) and the
+  /// FSRs loaded, else it returns to zero.
   void Arms(const BalancePolicy& policy, const EstimatedState& est, const BalanceOutput& out,
             JointArray* q) noexcept;
   /// After the whole-body IK: adds the reaction's fast part (offset − slow part) to the
   /// shoulders, so the IK does not cancel it by moving the torso.
   void ReactArms(JointArray* q) const noexcept;
+  /// After the whole-body IK: adds the counterweight's HipRoll offset to the lifted leg, so the
+  /// IK does not cancel its CoM shift.
+  void ReactLeg(const BalancePolicy& policy, JointArray* q) const noexcept;
+  const LegCounterweight& counterweight() const noexcept { return counterweight_; }
   const ArmReaction& reaction() const noexcept { return reaction_; }
 
   const PreviewController& preview() const noexcept { return preview_; }
@@ -75,6 +88,7 @@ class BalanceController {
   PreviewController preview_;
   const ArmPController& arms_;
   ArmReaction reaction_;
+  LegCounterweight counterweight_;
   ZmpSchedule zmp_;
 };
 

@@ -11,6 +11,7 @@
 #include "naokick/ball_filter.h"
 #include "naokick/bezier_planner.h"
 #include "naokick/joint_follow_monitor.h"
+#include "naokick/leg_counterweight.h"
 #include "naokick/kick_state_machine.h"
 #include "naokick/motion_stability.h"
 #include "naokick/preview_controller.h"
@@ -48,6 +49,8 @@ struct BalanceConfig {
   double com_rate_gain_s = 0.0;
   /// Largest CoM correction of the stabiliser per ground axis [m], [0, 0.1].
   double stabiliser_max_m = 0.03;
+  /// The lifted leg as a counterweight in the lift hold (LegCounterweight; keys balance.counterweight.*).
+  LegCounterweightConfig counterweight;
   /// Torso tilt (from the IMU) above which the robot is falling, (0.1, 1.5] rad.
   double fall_tilt_rad = 0.7;
   /// Fall from the support polygon: the capture point ξ = c + ċ/√(g/z_c) more than this far
