@@ -476,10 +476,10 @@ struct KickEngine::Impl {
     const KickRequest& plan_request = last_good_request;
 
 
-    // the lifted leg is free (a counterweight) only while the lift pose is held
-    const BalancePolicy policy{machine.Holds(machine.record().stabilise), machine.Holds(machine.record().arms),
-                               machine.FootInAir(), machine.phase() == Phase::kHold && machine.FootInAir(),
-                               kick_side, body.torso_yaw()};
+    // the phase's record says whether the lifted leg is free (a counterweight: the lift hold)
+    const PhaseRecord& record = machine.record();
+    const BalancePolicy policy{machine.Holds(record.stabilise), machine.Holds(record.arms), machine.FootInAir(),
+                               machine.Holds(record.leg_free), kick_side, body.torso_yaw()};
     const BalanceOutput out = balance.Step(tick, est, policy);
     UpdateFootTarget(plan_request);
     JointArray q = limiter.last();

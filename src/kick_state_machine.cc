@@ -149,18 +149,18 @@ const PhaseRecord& KickStateMachine::Record(Phase p) noexcept {
   using F = FootMotion;
   using Z = ZmpGoal;
   using W = When;
-  // phase       foot             ZMP by the end  in air  stabiliser      arms             abort to          bad request aborts  ready
+  // phase       foot             ZMP by the end  in air  stabiliser      arms     leg free         abort to          bad request aborts  ready
   static constexpr std::array<PhaseRecord, kNumPhases> kTable = {{
-      {Phase::kStand, F::kGround, Z::kCenter, false, W::kAlways, W::kNever, Phase::kStand, false, ReadyWhen::kTimeUp},
-      {Phase::kLean, F::kGround, Z::kSupport, false, W::kNever, W::kAlways, Phase::kCenter, true, ReadyWhen::kComOverSupport},
-      {Phase::kLift, F::kToLifted, Z::kSupport, true, W::kNever, W::kAlways, Phase::kPutDown, true, ReadyWhen::kTimeUp},
-      {Phase::kSwingBack, F::kToSwingBack, Z::kSupport, true, W::kNever, W::kAlways, Phase::kPutDown, true, ReadyWhen::kTimeUp},
-      {Phase::kKick, F::kAlongCurve, Z::kSupport, true, W::kNever, W::kAlways, Phase::kPutDown, false, ReadyWhen::kTimeUp},
-      {Phase::kReturn, F::kToLifted, Z::kSupport, true, W::kNever, W::kAlways, Phase::kPutDown, false, ReadyWhen::kTimeUp},
-      {Phase::kPutDown, F::kToGround, Z::kSupport, true, W::kNever, W::kAlways, Phase::kPutDown, false, ReadyWhen::kTimeUp},
-      {Phase::kCenter, F::kGround, Z::kCenter, false, W::kNever, W::kAlways, Phase::kCenter, false, ReadyWhen::kTimeUp},
+      {Phase::kStand, F::kGround, Z::kCenter, false, W::kAlways, W::kNever, W::kNever, Phase::kStand, false, ReadyWhen::kTimeUp},
+      {Phase::kLean, F::kGround, Z::kSupport, false, W::kNever, W::kAlways, W::kNever, Phase::kCenter, true, ReadyWhen::kComOverSupport},
+      {Phase::kLift, F::kToLifted, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, true, ReadyWhen::kTimeUp},
+      {Phase::kSwingBack, F::kToSwingBack, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, true, ReadyWhen::kTimeUp},
+      {Phase::kKick, F::kAlongCurve, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, false, ReadyWhen::kTimeUp},
+      {Phase::kReturn, F::kToLifted, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, false, ReadyWhen::kTimeUp},
+      {Phase::kPutDown, F::kToGround, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, false, ReadyWhen::kTimeUp},
+      {Phase::kCenter, F::kGround, Z::kCenter, false, W::kNever, W::kAlways, W::kNever, Phase::kCenter, false, ReadyWhen::kTimeUp},
       // a held pose: the lift hold keeps the foot up (arms on), the lean hold both feet down (stabiliser on)
-      {Phase::kHold, F::kHoldPose, Z::kSupport, false, W::kFeetDown, W::kFootInAir, Phase::kCenter, true, ReadyWhen::kTimeUp},
+      {Phase::kHold, F::kHoldPose, Z::kSupport, false, W::kFeetDown, W::kFootInAir, W::kFootInAir, Phase::kCenter, true, ReadyWhen::kTimeUp},
   }};
   return kTable[static_cast<std::size_t>(p)];
 }

@@ -81,6 +81,7 @@ struct PhaseRecord {
   bool foot_in_air;           ///< the kicking foot is off the ground (kHold: in a lift action only)
   When stabilise;             ///< the CoM stabiliser acts
   When arms;                  ///< the arm P controller acts
+  When leg_free;              ///< the lifted leg has no task of its own (the counterweight acts)
   Phase abort_to;             ///< the phase an abort goes to (the phase itself: no change)
   bool abort_on_bad_request;  ///< a request that goes bad here aborts (before the kick)
   ReadyWhen ready;
