@@ -27,6 +27,14 @@ naokick_experiment(lift_hold_4s CHECKS --status ok --max-com-tracking-error 0.02
                    ARGS --scenario lift --support left --duration 4)
 naokick_experiment(lift_hold_push_15N CHECKS --status ok
                    ARGS --scenario lift --support right --duration 4 --push 2:0,15)
+# 3b. 30 N, 20 ms side pushes on one foot, outwards and inwards, at 1.5 s and at 6 seeded random
+#     times of the hold: the closed loop moves the CoM less than --no-feedback, at most 1.25x the
+#     inverted pendulum's least travel (ZMP at the sole's edge from the first instant), and at
+#     1.5 s inwards at least 1.5x less than --no-feedback (tools/one_foot_push.py)
+add_test(NAME experiment_one_foot_push_feedback
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/one_foot_push.py $<TARGET_FILE:kick_sim>
+                 --times 1.5 --random 6 --seed 11 --check)
+set_tests_properties(experiment_one_foot_push_feedback PROPERTIES LABELS "experiments;sim" TIMEOUT 300)
 # 4. precise kicks over the full circle (ball in front of, beside or behind a foot).
 add_test(NAME experiment_directions_full_circle
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/direction_suite.py $<TARGET_FILE:kick_sim>
