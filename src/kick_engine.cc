@@ -57,6 +57,18 @@ PreviewControllerConfig PreviewConfig(const KickEngineConfig& c, const Stance& s
   return p;
 }
 
+// Ticks of the kick phase: the curve's ticks plus the foot's tracking lag. The servos follow
+// the commanded foot about distance.foot_lag_s late, so when the command reaches the curve's
+// end the real foot is still on its way through the ball (a heel kick strikes in the phase's
+// last ticks). The command holds the curve's end until the lagging foot has got there too, and
+// only then does the return start to reverse it: started at once, the return swept the foot
+// sideways while its heel was still on the slow ball and dragged it (the +-150 deg heel kicks
+// erred ~40 deg with every link mass +2 % or the faster phase split, instead of ~8 deg).
+int FootLagTicks(const KickEngineConfig& c) {
+  return std::max(0, static_cast<int>(std::ceil(c.distance.foot_lag_s / c.dt_s - 1e-6)));
+}
+int KickPhaseTicks(const KickPlan& plan, const KickEngineConfig& c) { return plan.choice.num_points + FootLagTicks(c); }
+
 }  // namespace
 
 // The facade: owns the components and runs one tick through them (README, "Components"):
@@ -215,7 +227,7 @@ struct KickEngine::Impl {
     if (request.action == KickAction::kKick) {
       // the kick phase's length from the curve planned at acceptance (re-timed when it starts)
       planner.Time(body.torso(), limiter.last()[Index(JointId::kLHipYawPitch)], &plan);
-      machine.SetKickTicks(plan.choice.num_points);
+      machine.SetKickTicks(KickPhaseTicks(plan, config));
     }
     PlanZmpFrom(Phase::kLean, tick, stance.Center());
     foot_from = stance.ground_sole(kick_side);
@@ -240,7 +252,7 @@ struct KickEngine::Impl {
     (void)planner.StartCurve(request, foot_target, &plan);
     const int planned = machine.PhaseTicks(Phase::kKick);
     planner.Time(body.torso(), limiter.last()[Index(JointId::kLHipYawPitch)], &plan);
-    machine.SetKickTicks(plan.choice.num_points);
+    machine.SetKickTicks(KickPhaseTicks(plan, config));
     // the kick phase changed its length: the ZMP's way back to the middle moves with it.
     if (machine.PhaseTicks(Phase::kKick) != planned) PlanZmpFrom(Phase::kKick, tick + 1, stance.SoleCenter(Other(kick_side)));
   }
@@ -256,7 +268,8 @@ struct KickEngine::Impl {
         foot_target = LerpPose(foot_from, KickPlanner::SoleAtStrike(plan, plan.swing_back), SmoothStep(s));
         break;
       case FootMotion::kAlongCurve: {
-        // the curve is traversed in kick_time_s; the phase's last tick reaches its end
+        // the curve is traversed in kick_time_s, then its end is held for the foot's lag
+        // (KickPhaseTicks)
         const double elapsed = static_cast<double>(machine.ticks_in_phase() + 1) * config.dt_s;
         const double f = std::min(1.0, elapsed / std::max(plan.kick_time_s, config.dt_s));
         foot_target = KickPlanner::SoleAtStrike(plan, plan.curve.Evaluate(KickPlanner::CurveParameter(plan, f)));
@@ -548,7 +561,7 @@ const KickDistanceModel& KickEngine::distance_model() const noexcept { return im
 
 KickPlacement KickEngine::Placement(double bearing_rad, KickMode mode, KickLeg leg) const noexcept {
   KickPlacement p = impl_->planner.Placement(bearing_rad, mode, leg, impl_->regions);
-  if (p.status == PlacementStatus::kOk) p.duration_s = impl_->machine.KickDuration(p.kick_ticks);
+  if (p.status == PlacementStatus::kOk) p.duration_s = impl_->machine.KickDuration(p.kick_ticks + FootLagTicks(impl_->config));
   return p;
 }
 
