@@ -32,11 +32,14 @@
 # Costs (kick_sim): the CoM's lateral swing to the middle is faster, the true ZMP touches an outer
 # side edge of a sole for 13 (precise) / 21 (strong) post-kick ticks (2.2 s kick: 9 / 0), and the
 # capture point leaves the two-foot polygon by up to 3.8 cm in the stand phase (2.2 s: stays
-# inside); the +-150 deg heel kicks err ~40 deg: the heel rides onto the ball after the strike
+# inside). The kick phase lasts distance.foot_lag_s (4 ticks) past the curve's end, so that the
+# lagging foot has passed its strike before the return reverses it (KickPhaseTicks in
+# kick_engine.cc); the centre phase gives those 0.04 s back (0.13 -> 0.09 s, 1.58 s in all).
+# Before that the +-150 deg heel kicks erred ~40 deg: the heel rode onto the ball after the strike
 # and drags it; the 2.2 s kick does the same with every link mass +2 % (37 / 40 deg), so that
 # is a knife edge of the heel kick, not of these durations.
 phases:
   durations: {lean_s: 0.3, lift_s: 0.2, swing_back_s: 0.25, kick_precise_s: 0.2, kick_strong_s: 0.14,
-              return_s: 0.25, put_down_s: 0.25, center_s: 0.13}
+              return_s: 0.25, put_down_s: 0.25, center_s: 0.09}
 arms:
   reaction: {pitch_return_hz: 1.5}
