@@ -24,6 +24,8 @@
 namespace naokick {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 template <std::size_t N>
 bool Finite(const std::array<double, N>& a) noexcept {
   for (double x : a) {
@@ -262,7 +264,16 @@ struct KickEngine::Impl {
     const Eigen::Isometry3d& ground = stance.ground_sole(kick_side);
     switch (machine.record().foot) {
       case FootMotion::kGround: foot_target = ground; break;
-      case FootMotion::kToLifted: foot_target = LerpPose(foot_from, stance.LiftedNeutral(kick_side), SmoothStep(s)); break;
+      case FootMotion::kToLifted:
+        foot_target = LerpPose(foot_from, stance.LiftedNeutral(kick_side), SmoothStep(s));
+        // The return rises over the ball's path, by the ball's radius at its middle: the curve
+        // ends beside the ball at strike height, and the lagging foot overshoots it and rides up
+        // (the robot rolls outwards); going straight back, the heel of a side-back kick slid
+        // along the slow ball and dragged it sideways, or pulled it under the foot.
+        if (machine.phase() == Phase::kReturn) {
+          foot_target.translation().z() += config.bezier.ball_radius_m * std::sin(kPi * s);
+        }
+        break;
       case FootMotion::kToSwingBack:
         (void)planner.UpdateSwingBack(request, &plan);  // follows the latest ball
         foot_target = LerpPose(foot_from, KickPlanner::SoleAtStrike(plan, plan.swing_back), SmoothStep(s));
