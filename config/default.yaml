@@ -17,6 +17,12 @@ balance:
   com_error_gain: 0.0
   com_rate_gain_s: 0.0
   stabiliser_max_m: 0.03     # largest CoM correction of the stabiliser per axis [m]
+  # capture-point (DCM) feedback on both feet: the commanded CoM moves by -gain (xi_measured - xi_plan),
+  # xi = c + c'/omega, within +-max_m per axis; on one foot the offset decays with fade_s [s]
+  capture_point_gain: 0.3
+  capture_point_max_m: 0.03
+  capture_point_fade_s: 0.1
+  capture_point_deadband_m: 0.005  # no feedback on errors within it (no rocking with a servo delay)
   # the lifted leg as a counterweight in the lift hold (LegCounterweight): its HipRoll moves the
   # whole-body CoM against zmp_gain of the ZMP error (FSR CoP - cart-table ZMP) and com_gain of the
   # CoM error (estimate - plan), low-passed with filter_s [s], within max_offset_rad [rad] and max_speed_rad_s

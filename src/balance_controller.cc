@@ -1,5 +1,7 @@
 #include "naokick/balance_controller.h"
 
+#include <cmath>
+
 #include "naokick/kick_engine_config.h"
 
 namespace naokick {
@@ -14,6 +16,7 @@ void BalanceController::Reset(const Eigen::Vector2d& center) noexcept {
   (void)preview_.Reset(center, center);
   reaction_.Reset();
   counterweight_.Reset();
+  capture_offset_.setZero();
 }
 
 void BalanceController::Refill(std::int64_t tick) noexcept {
@@ -50,7 +53,37 @@ BalanceOutput BalanceController::Step(std::int64_t tick, const EstimatedState& e
     const Eigen::Vector2d correction = config_.com_error_gain * error + config_.com_rate_gain_s * rate;
     if (correction.allFinite()) out.com_target -= correction.cwiseMax(-config_.stabiliser_max_m).cwiseMin(config_.stabiliser_max_m);
   }
+  CaptureFeedback(est, policy, &out);
   return out;
+}
+
+void BalanceController::CaptureFeedback(const EstimatedState& est, const BalancePolicy& policy,
+                                        BalanceOutput* out) noexcept {
+  // On both feet the measured divergent component of motion ξ̂ = c + ċ/ω is compared with the
+  // plan's ξ* = c* + ċ*/ω; the commanded CoM moves against the difference, so the position-
+  // controlled legs push the ZMP towards the side ξ̂ runs off to (and the body's counter-motion
+  // brakes a rotation about a sole edge). Where it may not act (on one foot, a joint not
+  // following: policy.capture) the offset fades out, so c* does not step.
+  const PreviewControllerConfig& pc = preview_.config();
+  const double omega = std::sqrt(pc.gravity_m_s2 / pc.com_height_m);
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();
+  const bool on = config_.preview_enabled && config_.feedback_enabled && policy.capture &&
+                  config_.capture_point_gain > 0.0;
+  if (on) {
+    const Eigen::Vector2d xi_plan = out->com_plan + preview_.com_velocity() / omega;
+    // a dead band: errors within it are the feet's own (the ankles' stiffness holds them); the
+    // feedback, which acts one servo delay late, adds nothing there but a rocking limit cycle
+    const Eigen::Vector2d raw = est.capture_point - xi_plan;
+    const double db = config_.capture_point_deadband_m;
+    const Eigen::Vector2d dead = raw.unaryExpr([db](double x) { return x > db ? x - db : x < -db ? x + db : 0.0; });
+    const Eigen::Vector2d e = config_.capture_point_gain * dead;
+    if (e.allFinite()) target = e.cwiseMax(-config_.capture_point_max_m).cwiseMin(config_.capture_point_max_m);
+    capture_offset_ = target;
+  } else {
+    const double a = std::exp(-pc.dt_s / std::max(config_.capture_point_fade_s, pc.dt_s));
+    capture_offset_ *= a;
+  }
+  out->com_target -= capture_offset_;
 }
 
 void BalanceController::Arms(const BalancePolicy& policy, const EstimatedState& est, const BalanceOutput& out,

@@ -503,7 +503,8 @@ struct KickEngine::Impl {
     // the phase's record says whether the lifted leg is free (a counterweight: the lift hold)
     const PhaseRecord& record = machine.record();
     const BalancePolicy policy{machine.Holds(record.stabilise), machine.Holds(record.arms), machine.FootInAir(),
-                               machine.Holds(record.leg_free), kick_side, body.torso_yaw()};
+                               machine.Holds(record.leg_free), kick_side, body.torso_yaw(),
+                               !machine.FootInAir() && follow.failed_joint() < 0};
     const BalanceOutput out = balance.Step(tick, est, policy);
     UpdateFootTarget(plan_request);
     JointArray q = limiter.last();

@@ -63,6 +63,10 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "balance.com_error_gain", &c->balance.com_error_gain);
   AddDouble(&t, "balance.com_rate_gain_s", &c->balance.com_rate_gain_s);
   AddDouble(&t, "balance.stabiliser_max_m", &c->balance.stabiliser_max_m);
+  AddDouble(&t, "balance.capture_point_gain", &c->balance.capture_point_gain);
+  AddDouble(&t, "balance.capture_point_max_m", &c->balance.capture_point_max_m);
+  AddDouble(&t, "balance.capture_point_fade_s", &c->balance.capture_point_fade_s);
+  AddDouble(&t, "balance.capture_point_deadband_m", &c->balance.capture_point_deadband_m);
   AddDouble(&t, "balance.counterweight.zmp_gain", &c->balance.counterweight.zmp_gain);
   AddDouble(&t, "balance.counterweight.com_gain", &c->balance.counterweight.com_gain);
   AddDouble(&t, "balance.counterweight.filter_s", &c->balance.counterweight.filter_s);
@@ -228,6 +232,11 @@ void BalanceConfig::Validate() const {
   Require(In(com_error_gain, 0.0, 5.0), "balance.com_error_gain", com_error_gain, "[0, 5]");
   Require(In(com_rate_gain_s, 0.0, 1.0), "balance.com_rate_gain_s", com_rate_gain_s, "[0, 1] s");
   Require(In(stabiliser_max_m, 0.0, 0.1), "balance.stabiliser_max_m", stabiliser_max_m, "[0, 0.1] m");
+  Require(In(capture_point_gain, 0.0, 5.0), "balance.capture_point_gain", capture_point_gain, "[0, 5]");
+  Require(In(capture_point_max_m, 0.0, 0.1), "balance.capture_point_max_m", capture_point_max_m, "[0, 0.1] m");
+  Require(In(capture_point_fade_s, 0.001, 1.0), "balance.capture_point_fade_s", capture_point_fade_s, "[0.001, 1] s");
+  Require(In(capture_point_deadband_m, 0.0, 0.05), "balance.capture_point_deadband_m", capture_point_deadband_m,
+          "[0, 0.05] m");
   counterweight.Validate();
 }
 

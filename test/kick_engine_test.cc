@@ -770,6 +770,9 @@ TEST(KickEngineFall, CapturePointOutsideTheFeetIsAFall) {
   const auto first_falling_roll = [](double margin_m) {
     KickEngineConfig config;
     config.balance.fall_capture_margin_m = margin_m;
+    // the fall rules alone: the capture-point feedback would lean the commanded CoM up to 3 cm
+    // against the tip, which this plant (joints as commanded, no dynamics) takes off the measured CoM
+    config.balance.capture_point_gain = 0.0;
     KickEngine engine(config, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
     JointArray q = engine.StandPose();
     for (int k = 0; k < 100; ++k) {

@@ -30,6 +30,9 @@ struct BalancePolicy {
   bool leg_free = false;
   Side lifted = Side::kRight;   ///< the lifted (or kicking) leg
   double torso_yaw_rad = 0.0;   ///< the planned torso yaw (the counterweight acts along the torso's lateral axis)
+  /// the capture-point feedback may act: both feet down and every joint following (it acts through
+  /// the legs' servos and reads their encoders; a leg that does not follow only makes it push)
+  bool capture = false;
 };
 
 /// The balance's result for one tick, in the ground frame [m].
@@ -82,14 +85,19 @@ class BalanceController {
   const ArmReaction& reaction() const noexcept { return reaction_; }
 
   const PreviewController& preview() const noexcept { return preview_; }
+  /// The capture-point feedback's current CoM offset (subtracted from the CoM target) [m].
+  const Eigen::Vector2d& capture_offset() const noexcept { return capture_offset_; }
 
  private:
+  void CaptureFeedback(const EstimatedState& est, const BalancePolicy& policy, BalanceOutput* out) noexcept;
+
   const BalanceConfig& config_;
   PreviewController preview_;
   const ArmPController& arms_;
   ArmReaction reaction_;
   LegCounterweight counterweight_;
   ZmpSchedule zmp_;
+  Eigen::Vector2d capture_offset_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace naokick

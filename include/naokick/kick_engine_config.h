@@ -49,6 +49,18 @@ struct BalanceConfig {
   double com_rate_gain_s = 0.0;
   /// Largest CoM correction of the stabiliser per ground axis [m], [0, 0.1].
   double stabiliser_max_m = 0.03;
+  /// Capture-point (DCM) feedback on both feet: the commanded CoM moves by
+  /// −capture_point_gain·(ξ̂ − ξ*), ξ = c + ċ/ω, the measured against the preview plan's, clamped
+  /// to ±capture_point_max_m per axis; on one foot the offset decays with capture_point_fade_s.
+  /// [0, 5], [0, 0.1] m, [0.001, 1] s; gain 0: off. At 0.3 (kick_sim, 20 ms pushes at mid-lean,
+  /// tools/push_phases.py) the push towards the kicking foot the lean survives rises from 0.49 to
+  /// 0.67 of its capture-point bound; without the dead band 0.7 topples the standing robot after
+  /// the kick and 1 the kick itself, and 0.2 rocks the standing robot with a 30 ms servo delay.
+  double capture_point_gain = 0.3;
+  double capture_point_max_m = 0.03;
+  double capture_point_fade_s = 0.1;
+  /// Dead band of the capture-point error per axis [m], [0, 0.05]: within it no feedback.
+  double capture_point_deadband_m = 0.005;
   /// The lifted leg as a counterweight in the lift hold (LegCounterweight; keys balance.counterweight.*).
   LegCounterweightConfig counterweight;
   /// Torso tilt (from the IMU) above which the robot is falling, (0.1, 1.5] rad.
