@@ -1,5 +1,6 @@
 #include "naokick/balance_controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "naokick/kick_engine_config.h"
@@ -9,7 +10,11 @@ namespace naokick {
 BalanceController::BalanceController(const BalanceConfig& config, const PreviewControllerConfig& preview,
                                      const ArmPController& arms, const ArmReaction& reaction,
                                      const LegCounterweight& counterweight)
-    : config_(config), preview_(preview), arms_(arms), reaction_(reaction), counterweight_(counterweight) {}
+    : config_(config), preview_(preview), arms_(arms), reaction_(reaction), counterweight_(counterweight) {
+  const PreviewControllerConfig& pc = preview_.config();
+  omega_ = std::sqrt(pc.gravity_m_s2 / pc.com_height_m);
+  capture_fade_ = std::exp(-pc.dt_s / std::max(config_.capture_point_fade_s, pc.dt_s));
+}
 
 void BalanceController::Reset(const Eigen::Vector2d& center) noexcept {
   zmp_.Constant(center);
@@ -64,13 +69,11 @@ void BalanceController::CaptureFeedback(const EstimatedState& est, const Balance
   // controlled legs push the ZMP towards the side ξ̂ runs off to (and the body's counter-motion
   // brakes a rotation about a sole edge). Where it may not act (on one foot, a joint not
   // following: policy.capture) the offset fades out, so c* does not step.
-  const PreviewControllerConfig& pc = preview_.config();
-  const double omega = std::sqrt(pc.gravity_m_s2 / pc.com_height_m);
   Eigen::Vector2d target = Eigen::Vector2d::Zero();
   const bool on = config_.preview_enabled && config_.feedback_enabled && policy.capture &&
                   config_.capture_point_gain > 0.0;
   if (on) {
-    const Eigen::Vector2d xi_plan = out->com_plan + preview_.com_velocity() / omega;
+    const Eigen::Vector2d xi_plan = out->com_plan + preview_.com_velocity() / omega_;
     // a dead band: errors within it are the feet's own (the ankles' stiffness holds them); the
     // feedback, which acts one servo delay late, adds nothing there but a rocking limit cycle
     const Eigen::Vector2d raw = est.capture_point - xi_plan;
@@ -80,8 +83,7 @@ void BalanceController::CaptureFeedback(const EstimatedState& est, const Balance
     if (e.allFinite()) target = e.cwiseMax(-config_.capture_point_max_m).cwiseMin(config_.capture_point_max_m);
     capture_offset_ = target;
   } else {
-    const double a = std::exp(-pc.dt_s / std::max(config_.capture_point_fade_s, pc.dt_s));
-    capture_offset_ *= a;
+    capture_offset_ *= capture_fade_;
   }
   out->com_target -= capture_offset_;
 }
@@ -97,16 +99,17 @@ void BalanceController::Arms(const BalancePolicy& policy, const EstimatedState& 
   }
   (void)reaction_.Step(est.cop - out.zmp_model, on && policy.one_foot && est.cop_valid);
   reaction_.Apply(reaction_.slow_offset(), q);
-  const bool leg = config_.feedback_enabled && policy.one_foot && policy.leg_free && est.cop_valid;
-  (void)counterweight_.Step(policy.lifted, est.cop - out.zmp_model, est.com.head<2>() - out.com_plan,
-                            policy.torso_yaw_rad, leg);
 }
 
 void BalanceController::ReactArms(JointArray* q) const noexcept {
   reaction_.Apply(reaction_.offset() - reaction_.slow_offset(), q);
 }
 
-void BalanceController::ReactLeg(const BalancePolicy& policy, JointArray* q) const noexcept {
+void BalanceController::ReactLeg(const BalancePolicy& policy, const EstimatedState& est, const BalanceOutput& out,
+                                 JointArray* q) noexcept {
+  const bool leg = config_.feedback_enabled && policy.one_foot && policy.leg_free && est.cop_valid;
+  (void)counterweight_.Step(policy.lifted, est.cop - out.zmp_model, est.com.head<2>() - out.com_plan,
+                            policy.torso_yaw_rad, leg);
   counterweight_.Apply(policy.lifted, q);
 }
 

@@ -264,15 +264,14 @@ struct KickEngine::Impl {
     const Eigen::Isometry3d& ground = stance.ground_sole(kick_side);
     switch (machine.record().foot) {
       case FootMotion::kGround: foot_target = ground; break;
-      case FootMotion::kToLifted:
+      case FootMotion::kToLifted: foot_target = LerpPose(foot_from, stance.LiftedNeutral(kick_side), SmoothStep(s)); break;
+      case FootMotion::kOverBall:
+        // Rises over the ball's path, by the ball's radius at its middle: the curve ends beside
+        // the ball at strike height, and the lagging foot overshoots it and rides up (the robot
+        // rolls outwards); going straight back, the heel of a side-back kick slid along the slow
+        // ball and dragged it sideways, or pulled it under the foot.
         foot_target = LerpPose(foot_from, stance.LiftedNeutral(kick_side), SmoothStep(s));
-        // The return rises over the ball's path, by the ball's radius at its middle: the curve
-        // ends beside the ball at strike height, and the lagging foot overshoots it and rides up
-        // (the robot rolls outwards); going straight back, the heel of a side-back kick slid
-        // along the slow ball and dragged it sideways, or pulled it under the foot.
-        if (machine.phase() == Phase::kReturn) {
-          foot_target.translation().z() += config.bezier.ball_radius_m * std::sin(kPi * s);
-        }
+        foot_target.translation().z() += config.bezier.ball_radius_m * std::sin(kPi * s);
         break;
       case FootMotion::kToSwingBack:
         (void)planner.UpdateSwingBack(request, &plan);  // follows the latest ball
@@ -514,7 +513,7 @@ struct KickEngine::Impl {
     const bool reached = body.Solve(out.com_target, kick_side, machine.FootInAir(), foot_target, &q);
     if (!reached && machine.phase() == Phase::kKick) diag.ik_clamped = true;
     balance.ReactArms(&q);
-    balance.ReactLeg(policy, &q);
+    balance.ReactLeg(policy, est, out, &q);
     Emit(q, &cmd);
     FillDiagnostics(est, out);
 

@@ -156,7 +156,7 @@ const PhaseRecord& KickStateMachine::Record(Phase p) noexcept {
       {Phase::kLift, F::kToLifted, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, true, ReadyWhen::kTimeUp},
       {Phase::kSwingBack, F::kToSwingBack, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, true, ReadyWhen::kTimeUp},
       {Phase::kKick, F::kAlongCurve, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, false, ReadyWhen::kTimeUp},
-      {Phase::kReturn, F::kToLifted, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, false, ReadyWhen::kTimeUp},
+      {Phase::kReturn, F::kOverBall, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, false, ReadyWhen::kTimeUp},
       {Phase::kPutDown, F::kToGround, Z::kSupport, true, W::kNever, W::kAlways, W::kNever, Phase::kPutDown, false, ReadyWhen::kTimeUp},
       {Phase::kCenter, F::kGround, Z::kCenter, false, W::kNever, W::kAlways, W::kNever, Phase::kCenter, false, ReadyWhen::kTimeUp},
       // a held pose: the lift hold keeps the foot up (arms on), the lean hold both feet down (stabiliser on)

@@ -69,18 +69,18 @@ class BalanceController {
   /// Before the whole-body IK: the arm joints of `q`, ArmPController on e = c − c* under
   /// `policy` (neutral otherwise), plus one tick of the arms' reaction (ArmReaction) on the ZMP
   /// error e_p = CoP − cart-table ZMP — driven with the arms on, on one foot and the FSRs loaded,
-  /// else it only returns to neutral — of which `q` gets the slow part, which the IK compensates;
-  /// and one tick of the lifted leg's counterweight (LegCounterweight) on e_p and the CoM error
-  /// ĉ − c_plan, driven with feedback on, on one foot with the leg free (policy.leg_free) and the
-  /// FSRs loaded, else it returns to zero.
+  /// else it only returns to neutral — of which `q` gets the slow part, which the IK compensates.
   void Arms(const BalancePolicy& policy, const EstimatedState& est, const BalanceOutput& out,
             JointArray* q) noexcept;
   /// After the whole-body IK: adds the reaction's fast part (offset − slow part) to the
   /// shoulders, so the IK does not cancel it by moving the torso.
   void ReactArms(JointArray* q) const noexcept;
-  /// After the whole-body IK: adds the counterweight's HipRoll offset to the lifted leg, so the
-  /// IK does not cancel its CoM shift.
-  void ReactLeg(const BalancePolicy& policy, JointArray* q) const noexcept;
+  /// After the whole-body IK: one tick of the lifted leg's counterweight (LegCounterweight) on
+  /// e_p and the CoM error ĉ − c_plan — driven with feedback on, on one foot with the leg free
+  /// (policy.leg_free) and the FSRs loaded, else it returns to zero — and its HipRoll offset added
+  /// to the lifted leg, so the IK does not cancel its CoM shift.
+  void ReactLeg(const BalancePolicy& policy, const EstimatedState& est, const BalanceOutput& out,
+                JointArray* q) noexcept;
   const LegCounterweight& counterweight() const noexcept { return counterweight_; }
   const ArmReaction& reaction() const noexcept { return reaction_; }
 
@@ -98,6 +98,8 @@ class BalanceController {
   LegCounterweight counterweight_;
   ZmpSchedule zmp_;
   Eigen::Vector2d capture_offset_ = Eigen::Vector2d::Zero();
+  double omega_ = 0.0;        // √(g / z_c) of the preview model [1/s]
+  double capture_fade_ = 1.0; // the offset's decay per tick where the feedback may not act
 };
 
 }  // namespace naokick

@@ -51,6 +51,7 @@ struct KickStateMachineConfig {
 enum class FootMotion : int {
   kGround = 0,    ///< on its ground pose
   kToLifted,      ///< from where the phase began to the lifted neutral pose (smoothstep)
+  kOverBall,      ///< as kToLifted, rising over the ball's path by its radius at the middle (after a kick)
   kToSwingBack,   ///< to the plan's swing-back point, following the latest ball (smoothstep)
   kAlongCurve,    ///< along the plan's Bézier curve, by its time law
   kToGround,      ///< down to its ground pose (smoothstep)
