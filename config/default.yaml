@@ -47,7 +47,8 @@ preview:
   max_iterations: 100000
   tolerance: 1.0e-12
 phases:
-  durations: {lean_s: 0.5, lift_s: 0.25, swing_back_s: 0.25, return_s: 0.25, put_down_s: 0.25, center_s: 0.5,
+  # 1.58 s precise / 1.60 s strong in all (docs/method.md, "Phase timing"); config/slow_kick.yaml: 2.24 s
+  durations: {lean_s: 0.3, lift_s: 0.2, swing_back_s: 0.25, return_s: 0.25, put_down_s: 0.25, center_s: 0.09,
               kick_precise_s: 0.2, kick_strong_s: 0.14}
   precise_control_points: 4
   strong_control_points: 3
@@ -65,7 +66,7 @@ arms:
   # (FSR CoP - cart-table ZMP) and return to neutral (return_hz, damping_ratio); the IK compensates
   # their offset low-passed with ik_lag_s [s]; pitch_return_hz > 0: the ShoulderPitch return's own
   # frequency (0: return_hz)
-  reaction: {zmp_gain: 0.6, return_hz: 1.0, pitch_return_hz: 0.0, damping_ratio: 1.0, max_speed_rad_s: 5.0, max_offset_rad: 0.6, ik_lag_s: 0.2}
+  reaction: {zmp_gain: 0.6, return_hz: 1.0, pitch_return_hz: 1.5, damping_ratio: 1.0, max_speed_rad_s: 5.0, max_offset_rad: 0.6, ik_lag_s: 0.2}
   # left arm: ShoulderPitch, ShoulderRoll, ElbowYaw, ElbowRoll, WristYaw [rad], Hand [0..1];
   # the right arm mirrors it
   neutral_left: [1.45, 0.15, -1.2, -0.5, 0.0, 0.0]

@@ -186,10 +186,10 @@ TEST(KickEngineConfigTest, ListsLoadIntoTheArmPoseAndTheFootOutline) {
 }
 
 TEST(KickEngineConfigTest, ArmsPitchReturnFrequencyIsOffOrInRange) {
-  // 0 (the default): the ShoulderPitch return uses return_hz like the roll axis
-  EXPECT_EQ(KickEngineConfig{}.arms.reaction.pitch_return_hz, 0.0);
-  const KickEngineConfig c = ParseKickEngineConfig("arms: {reaction: {pitch_return_hz: 1.5}}\n", "test");
-  EXPECT_EQ(c.arms.reaction.pitch_return_hz, 1.5);
+  // 1.5 Hz (the default) on ShoulderPitch; 0: it uses return_hz like the roll axis
+  EXPECT_EQ(KickEngineConfig{}.arms.reaction.pitch_return_hz, 1.5);
+  const KickEngineConfig c = ParseKickEngineConfig("arms: {reaction: {pitch_return_hz: 0}}\n", "test");
+  EXPECT_EQ(c.arms.reaction.pitch_return_hz, 0.0);
   EXPECT_EQ(c.arms.reaction.return_hz, 1.0);
   for (const char* bad : {"arms: {reaction: {pitch_return_hz: 0.05}}", "arms: {reaction: {pitch_return_hz: 11}}",
                           "arms: {reaction: {pitch_return_hz: -1}}"}) {

@@ -226,7 +226,7 @@ TEST_F(KickEngineTest, LegAndStrengthFollowTheRequest) {
   EXPECT_TRUE(run.commands.back().kick_left);
   EXPECT_FALSE(run.commands.back().strong);
   EXPECT_EQ(run.commands.back().status, KickStatus::kDone);
-  engine_.Reset();
+  engine_.Reset(/*keep_last_command=*/false);  // RunKick starts the robot in the stand pose
   KickRequest strong = Kick(0.17, 0.05, 4.0, 0.0);
   run = RunKick(strong);
   ExpectSafe(run);

@@ -29,8 +29,9 @@ naokick_experiment(lift_hold_push_15N CHECKS --status ok
                    ARGS --scenario lift --support right --duration 4 --push 2:0,15)
 # 3b. 30 N, 20 ms side pushes on one foot, outwards and inwards, at 1.5 s and at 6 seeded random
 #     times of the hold: the closed loop moves the CoM less than --no-feedback, at most 1.25x the
-#     inverted pendulum's least travel (ZMP at the sole's edge from the first instant), and at
-#     1.5 s inwards at least 1.5x less than --no-feedback (tools/one_foot_push.py)
+#     inverted pendulum's least travel (ZMP at the sole's edge from the first instant), and each
+#     at least 1.5x less than --no-feedback, or 0.9x of the best ratio where the bound rules
+#     1.5x out (tools/one_foot_push.py)
 add_test(NAME experiment_one_foot_push_feedback
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/one_foot_push.py $<TARGET_FILE:kick_sim>
                  --times 1.5 --random 6 --seed 11 --check)
@@ -58,14 +59,19 @@ foreach(_speed slow fast)
   set(_conf ${PROJECT_SOURCE_DIR}/test/config/phases_${_speed}.yaml)
   naokick_experiment(kick_duration_${_speed}_phases CHECKS --status ok --phases-of ${_conf} ARGS --config ${_conf})
 endforeach()
-# 8b. the faster kick of config/fast_kick.yaml (opt-in): at most 1.6 s, precise and strong, with
-#     the default and strong kicks' aim, and the robot calm after the put-down (true ZMP near a
-#     toe/heel edge in at most 2 % of the post-kick ticks)
-set(_fast_kick --config ${PROJECT_SOURCE_DIR}/config/fast_kick.yaml)
-naokick_experiment(fast_kick_precise CHECKS --status ok --max-duration 1.6 --max-error 5 --min-distance 1.5
-                   --max-edge-share 0.02 ARGS ${_fast_kick})
-naokick_experiment(fast_kick_strong CHECKS --status ok --max-duration 1.6 --max-error 10 --min-distance 3.2
-                   --max-edge-share 0.02 ARGS ${_fast_kick} --kick strong)
+# 8b. the whole kick at most 1.6 s (the default timing), precise and strong, with the default and
+#     strong kicks' aim, and the robot calm after the put-down (true ZMP near a toe/heel edge in at
+#     most 2 % of the post-kick ticks); the same calm with the earlier 2.2 s timing
+#     (config/slow_kick.yaml)
+naokick_experiment(kick_at_most_1_6s_precise CHECKS --status ok --max-duration 1.6 --max-error 5 --min-distance 1.5
+                   --max-edge-share 0.02)
+naokick_experiment(kick_at_most_1_6s_strong CHECKS --status ok --max-duration 1.6 --max-error 10 --min-distance 3.2
+                   --max-edge-share 0.02 ARGS --kick strong)
+set(_slow_kick --config ${PROJECT_SOURCE_DIR}/config/slow_kick.yaml)
+naokick_experiment(slow_kick_precise CHECKS --status ok --max-error 5 --min-distance 1.5
+                   --max-edge-share 0.02 --phases-of ${PROJECT_SOURCE_DIR}/config/slow_kick.yaml ARGS ${_slow_kick})
+naokick_experiment(slow_kick_strong CHECKS --status ok --max-error 10 --min-distance 3.2
+                   --max-edge-share 0.02 ARGS ${_slow_kick} --kick strong)
 # 9. a fast lean (0.15 s) where preview control is what keeps the robot up: with preview the
 #    default kick stands and kicks; following the ZMP reference open loop (--no-preview) it falls.
 set(_fast_lean --config ${PROJECT_SOURCE_DIR}/test/config/fast_lean.yaml)

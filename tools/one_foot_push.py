@@ -11,9 +11,10 @@ engine's CoM height, M the URDF's total mass.
 
     tools/one_foot_push.py build/sim/kick_sim [--times 1.5] [--random 6 --seed 1] [--check]
 
---check exits 1 unless every closed-loop deviation is below its --no-feedback one and within
---max-over-bound of the bound, and, at the --ratio-time push, inwards is at least --min-ratio
-times smaller than --no-feedback.
+--check exits 1 unless, for every push, the closed-loop deviation is within --max-over-bound of
+the bound and at least --min-ratio times smaller than --no-feedback's -- or, where the bound itself
+rules that ratio out (no controller can beat the bound, so the best ratio is no-fb / bound),
+at least --share-of-best of that best ratio.
 """
 import argparse
 import json
@@ -48,14 +49,15 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--max-over-bound", type=float, default=1.25)
-    ap.add_argument("--ratio-time", type=float, default=1.5)
     ap.add_argument("--min-ratio", type=float, default=1.5)
+    ap.add_argument("--share-of-best", type=float, default=0.9)
     a = ap.parse_args()
     rng = random.Random(a.seed)
     times = list(a.times) + [round(rng.uniform(1.2, 2.2), 2) for _ in range(a.random)]
     mass = total_mass(os.path.join(ROOT, "models", "nao.urdf"))
     failed = []
-    print(f"{'t [s]':>6} {'dir':>9} {'closed mm':>10} {'no-fb mm':>9} {'ratio':>6} {'bound mm':>9} {'closed/bound':>12}")
+    print(f"{'t [s]':>6} {'dir':>9} {'closed mm':>10} {'no-fb mm':>9} {'ratio':>6} {'bound mm':>9} {'closed/bound':>12} "
+          f"{'best ratio':>10}")
     for t in times:
         for fy, name in ((1.0, "outwards"), (-1.0, "inwards")):
             c = run(a.kick_sim, t, fy, a.force, [])
@@ -67,14 +69,17 @@ def main():
             v0 = push["impulse_ns"] / mass
             bound = v0 * v0 / (2.0 * (G / c["com_height_m"]) * push["d_edge_m"])
             dc, dn = c["com_max_deviation_m"], n["com_max_deviation_m"]
+            best = dn / bound
+            need = min(a.min_ratio, a.share_of_best * best)
             print(f"{t:6.2f} {name:>9} {1000 * dc:10.2f} {1000 * dn:9.2f} {dn / dc:6.2f} {1000 * bound:9.2f} "
-                  f"{dc / bound:12.2f}")
+                  f"{dc / bound:12.2f} {best:10.2f}")
             if dc >= dn:
                 failed.append(f"t {t} {name}: closed loop {dc:.4f} m not below --no-feedback {dn:.4f} m")
             if dc > a.max_over_bound * bound:
                 failed.append(f"t {t} {name}: closed loop {dc:.4f} m over {a.max_over_bound} x the bound {bound:.4f} m")
-            if name == "inwards" and abs(t - a.ratio_time) < 1e-9 and dn / dc < a.min_ratio:
-                failed.append(f"t {t} inwards: ratio {dn / dc:.2f} < {a.min_ratio}")
+            if dn / dc < need:
+                failed.append(f"t {t} {name}: ratio {dn / dc:.2f} < {need:.2f} (min({a.min_ratio}, "
+                              f"{a.share_of_best} x the best ratio {best:.2f}))")
     for f in failed:
         print("FAILED:", f)
     return 1 if (a.check and failed) else 0

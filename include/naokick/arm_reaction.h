@@ -34,7 +34,7 @@ struct ArmReactionConfig {
   /// feet) a 1 Hz return leads the error by only ~48° (mostly a spring, the arms store an offset
   /// and pay it back after the put-down), 1.5 Hz by ~68° (mostly a damper). The roll axis keeps
   /// return_hz: after a side-back kick it must carry a long outward push.
-  double pitch_return_hz = 0.0;
+  double pitch_return_hz = 1.5;
   /// Damping ratio ζ of the return, [0.1, 5].
   double damping_ratio = 1.0;
   /// Largest shoulder speed of the reaction [rad/s], (0, 10].

@@ -16,12 +16,12 @@ namespace naokick {
 /// Durations of the timed phases [s]. The kick phase lasts num_points ticks (one Bézier
 /// interpolation point per tick).
 struct PhaseDurations {
-  double lean_s = 0.50;
-  double lift_s = 0.25;
+  double lean_s = 0.30;
+  double lift_s = 0.20;
   double swing_back_s = 0.25;
   double return_s = 0.25;
   double put_down_s = 0.25;
-  double center_s = 0.50;
+  double center_s = 0.09;
   /// The kick phase: a precise and a strong kick's curve is followed in this time (one Bézier
   /// interpolation point per tick: round(kick_*_s / dt_s) points); a strong kick is stretched when
   /// its joints need longer (KickPlanner::Time). The thesis used 10 and 5 points in Webots; on the
