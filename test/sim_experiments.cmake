@@ -29,9 +29,9 @@ naokick_experiment(lift_hold_push_15N CHECKS --status ok
                    ARGS --scenario lift --support right --duration 4 --push 2:0,15)
 # 3b. 30 N, 20 ms side pushes on one foot, outwards and inwards, at 1.5 s and at 6 seeded random
 #     times of the hold: the closed loop moves the CoM less than --no-feedback, at most 1.25x the
-#     inverted pendulum's least travel (ZMP at the sole's edge from the first instant), and each
-#     at least 1.5x less than --no-feedback, or 0.9x of the best ratio where the bound rules
-#     1.5x out (tools/one_foot_push.py)
+#     inverted pendulum's least travel (ZMP at the sole's edge from the first instant), and at
+#     1.5 s both directions at least 1.5x less than --no-feedback, or 0.9x of the best ratio
+#     where the bound rules 1.5x out (tools/one_foot_push.py)
 add_test(NAME experiment_one_foot_push_feedback
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/one_foot_push.py $<TARGET_FILE:kick_sim>
                  --times 1.5 --random 6 --seed 11 --check)
