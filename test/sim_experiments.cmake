@@ -77,6 +77,8 @@ naokick_experiment(slow_kick_strong CHECKS --status ok --max-error 10 --min-dist
 set(_fast_lean --config ${PROJECT_SOURCE_DIR}/test/config/fast_lean.yaml)
 naokick_experiment(fast_lean_preview CHECKS --status ok --min-distance 1.0 --max-error 10 ARGS ${_fast_lean})
 naokick_experiment(fast_lean_no_preview_falls CHECKS --status fell ARGS ${_fast_lean} --no-preview)
+# ... and the default 0.3 s lean is such a lean too: without preview the default kick falls.
+naokick_experiment(default_kick_no_preview_falls CHECKS --status fell ARGS --no-preview)
 
 # kick_sim --kick auto picks the strength by distance (phases.strong_distance_m 2.5 m without a
 # distance model): 1.5 m precise, 4 m strong.
