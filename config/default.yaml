@@ -64,9 +64,10 @@ arms:
   max_offset_rad: 0.6
   # the arms as a reaction mass on one foot (ArmReaction): they cancel zmp_gain of the ZMP error
   # (FSR CoP - cart-table ZMP) and return to neutral (return_hz, damping_ratio); the IK compensates
-  # their offset low-passed with ik_lag_s [s]; pitch_return_hz > 0: the ShoulderPitch return's own
-  # frequency (0: return_hz)
-  reaction: {zmp_gain: 0.6, return_hz: 1.0, pitch_return_hz: 1.5, damping_ratio: 1.0, max_speed_rad_s: 5.0, max_offset_rad: 0.6, ik_lag_s: 0.2}
+  # their offset low-passed with ik_lag_s [s] on the axes with ik_compensation_pitch/_roll true (the
+  # roll offset goes on after the IK whole, so its lateral CoM shift stays); pitch_return_hz > 0:
+  # the ShoulderPitch return's own frequency (0: return_hz)
+  reaction: {zmp_gain: 0.6, return_hz: 1.0, pitch_return_hz: 1.5, damping_ratio: 1.0, max_speed_rad_s: 5.0, max_offset_rad: 0.6, ik_compensation_pitch: true, ik_compensation_roll: false, ik_lag_s: 0.2}
   # left arm: ShoulderPitch, ShoulderRoll, ElbowYaw, ElbowRoll, WristYaw [rad], Hand [0..1];
   # the right arm mirrors it
   neutral_left: [1.45, 0.15, -1.2, -0.5, 0.0, 0.0]

@@ -91,6 +91,8 @@ const Eigen::Vector2d& ArmReaction::Step(const Eigen::Vector2d& zmp_error_m, boo
     if (offset_(a) != next) rate_(a) = 0.0;
   }
   slow_ += (offset_ - slow_) * (dt_s_ / (config_.ik_lag_s + dt_s_));
+  if (!config_.ik_compensation_pitch) slow_.x() = 0.0;
+  if (!config_.ik_compensation_roll) slow_.y() = 0.0;
   return offset_;
 }
 

@@ -110,6 +110,8 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "arms.reaction.damping_ratio", &c->arms.reaction.damping_ratio);
   AddDouble(&t, "arms.reaction.max_speed_rad_s", &c->arms.reaction.max_speed_rad_s);
   AddDouble(&t, "arms.reaction.max_offset_rad", &c->arms.reaction.max_offset_rad);
+  AddBool(&t, "arms.reaction.ik_compensation_pitch", &c->arms.reaction.ik_compensation_pitch);
+  AddBool(&t, "arms.reaction.ik_compensation_roll", &c->arms.reaction.ik_compensation_roll);
   AddDouble(&t, "arms.reaction.ik_lag_s", &c->arms.reaction.ik_lag_s);
   AddDoubles(&t, "arms.neutral_left", c->arms.neutral_left.data(), static_cast<int>(c->arms.neutral_left.size()));
   AddDouble(&t, "bezier.ball_radius_m", &c->bezier.ball_radius_m);

@@ -129,6 +129,34 @@ TEST_F(ArmReactionTest, KeepsItsLimitsAndIgnoresANonFiniteError) {
   }
 }
 
+// By default the IK compensates the low-passed ShoulderPitch offset only: the roll offset goes on
+// after the IK whole, so slow_offset().y() stays zero while the roll moves; with the roll's
+// compensation on it follows the offset's low-pass like the pitch.
+TEST_F(ArmReactionTest, IkCompensatesTheAxesItIsToldTo) {
+  const Eigen::Vector2d error(0.01, 0.01);
+  for (int i = 0; i < 30; ++i) (void)reaction_.Step(error, true);
+  EXPECT_GT(std::abs(reaction_.offset().y()), 1e-3);
+  EXPECT_EQ(reaction_.slow_offset().y(), 0.0);
+  EXPECT_GT(std::abs(reaction_.slow_offset().x()), 1e-4);
+  EXPECT_LT(reaction_.slow_offset().x() * reaction_.offset().x(), reaction_.offset().x() * reaction_.offset().x());
+  ArmReactionConfig both = config_;
+  both.ik_compensation_roll = true;
+  ArmReaction r(both, model_, engine_.StandPose(), engine_.StandTorsoPose(), kG, kDt);
+  ArmReactionConfig neither = config_;
+  neither.ik_compensation_pitch = false;
+  ArmReaction n(neither, model_, engine_.StandPose(), engine_.StandTorsoPose(), kG, kDt);
+  for (int i = 0; i < 30; ++i) {
+    (void)r.Step(error, true);
+    (void)n.Step(error, true);
+  }
+  // the offsets themselves do not depend on who compensates them
+  EXPECT_EQ(r.offset(), reaction_.offset());
+  EXPECT_EQ(n.offset(), reaction_.offset());
+  EXPECT_EQ(r.slow_offset().x(), reaction_.slow_offset().x());
+  EXPECT_GT(r.slow_offset().y() * r.offset().y(), 0.0);
+  EXPECT_TRUE(n.slow_offset().isZero());
+}
+
 TEST_F(ArmReactionTest, BadConfigNamesTheField) {
   ArmReactionConfig c;
   c.return_hz = 0.0;

@@ -11,7 +11,8 @@
 /// critically damped spring:
 ///   θ̈ = −g_p e / k − ω_r² θ − 2 ζ ω_r θ̇,
 /// integrated each tick with |θ̇| and |θ| limited. The whole-body IK places the CoM with the arms
-/// at neutral, so it does not cancel this motion. Allocation-free after construction.
+/// at neutral (or, with ik_compensation_*, at their slow offset), so it does not cancel this motion.
+/// Allocation-free after construction.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -41,8 +42,19 @@ struct ArmReactionConfig {
   double max_speed_rad_s = 5.0;
   /// Largest reaction offset per joint [rad], [0, 1.5].
   double max_offset_rad = 0.6;
-  /// Time constant τ of the low-pass of the offset that the whole-body IK compensates [s], [0, 5]:
-  /// the torso cancels the arms' slow CoM shift, not their fast reaction.
+  /// Whether the whole-body IK compensates the ShoulderPitch offset low-passed with ik_lag_s (the
+  /// torso then cancels the arms' slow sagittal CoM shift). On by default: without it the strong
+  /// kick rocks on toe and heel after the put-down in 5 of 209 ticks (kick_sim), more than 2 %.
+  bool ik_compensation_pitch = true;
+  /// The same for the ShoulderRoll offset. Off by default: the whole roll offset is added after the
+  /// IK, like the leg counterweight's, so the arms' static lateral shift stays in the CoM. The
+  /// reaction, driven by a CoP out towards the support sole's edge, holds the arms towards the other
+  /// side, which moves the CoM back towards the plan; the IK moving the torso against it took that
+  /// away (kick_sim: the CoM's largest deviation rose above the no-arms run after the kick's return,
+  /// and a lift hold settled further out than without arms).
+  bool ik_compensation_roll = false;
+  /// Time constant τ of the low-pass of the offset that the whole-body IK compensates [s], [0, 5]
+  /// (on an axis with ik_compensation_pitch / ik_compensation_roll on).
   double ik_lag_s = 0.2;
   /// Throws std::invalid_argument naming the first bad field, its value and the accepted range.
   void Validate() const;
@@ -66,7 +78,8 @@ class ArmReaction {
   /// k per axis [m per rad/s²]: ZMP shift per shoulder acceleration (x: pitch, y: roll).
   const Eigen::Vector2d& lever() const noexcept { return lever_; }
   const Eigen::Vector2d& offset() const noexcept { return offset_; }
-  /// The offset low-passed with τ = ik_lag_s: the part the whole-body IK compensates.
+  /// The part [rad] (pitch, roll) the whole-body IK compensates: the offset low-passed with
+  /// τ = ik_lag_s on an axis whose ik_compensation_* is on, else zero.
   const Eigen::Vector2d& slow_offset() const noexcept { return slow_; }
 
  private:
