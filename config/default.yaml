@@ -57,10 +57,10 @@ phases:
   cross_kick_bearing_rad: 1.0471975511965976
   cross_kick_max_abs_y_m: 0.1
 arms:
-  # the thesis' P law on the CoM error; off: the whole-body IK places the CoM with the arms in it,
-  # so it cancels the arms' static shift (and its onset's reaction works against the error)
+  # the thesis' P law, here on the capture-point error (xi = c + c'/omega, measured - planned) and
+  # added after the whole-body IK (which would cancel the arms' static shift); roll only: pitch off
   kp_pitch_rad_per_m: 0.0
-  kp_roll_rad_per_m: 0.0
+  kp_roll_rad_per_m: 10.0
   max_offset_rad: 0.6
   # the arms as a reaction mass on one foot (ArmReaction): they cancel zmp_gain of the ZMP error
   # (FSR CoP - cart-table ZMP) and return to neutral (return_hz, damping_ratio); the IK compensates

@@ -22,6 +22,7 @@ void BalanceController::Reset(const Eigen::Vector2d& center) noexcept {
   reaction_.Reset();
   counterweight_.Reset();
   capture_offset_.setZero();
+  arm_p_delta_.fill(0.0);
 }
 
 void BalanceController::Refill(std::int64_t tick) noexcept {
@@ -91,18 +92,25 @@ void BalanceController::CaptureFeedback(const EstimatedState& est, const Balance
 void BalanceController::Arms(const BalancePolicy& policy, const EstimatedState& est, const BalanceOutput& out,
                              JointArray* q) noexcept {
   const bool on = config_.arms_enabled && config_.feedback_enabled && policy.arms;
+  arms_.Neutral(q);
+  arm_p_delta_.fill(0.0);
   if (on) {
-    // the CoM of this tick's sensors: the arms' loop is the one most sensitive to the filter's lag
-    (void)arms_.Update(est.com_tilt_filtered.head<2>() - out.com_target, q);
-  } else {
-    arms_.Neutral(q);
+    // the P law on the capture-point error, not the CoM error: ξ leads c by ċ/ω, so the arms
+    // move while the CoM is still running out (kick_sim, K_roll 10 rad/m: on ξ the CoM's largest
+    // deviation was below --no-arms in 40 of 40 perturbed runs, on c in 37). Its offset goes on
+    // after the IK (ReactArms), so the IK does not cancel its CoM shift.
+    const Eigen::Vector2d xi_plan = out.com_plan + preview_.com_velocity() / omega_;
+    JointArray p = *q;
+    (void)arms_.Update(est.capture_point - xi_plan, &p);
+    for (std::size_t j = 0; j < p.size(); ++j) arm_p_delta_[j] = p[j] - (*q)[j];
   }
   (void)reaction_.Step(est.cop - out.zmp_model, on && policy.one_foot && est.cop_valid);
   reaction_.Apply(reaction_.slow_offset(), q);
 }
 
 void BalanceController::ReactArms(JointArray* q) const noexcept {
-  reaction_.Apply(reaction_.offset() - reaction_.slow_offset(), q);
+  for (std::size_t j = 0; j < q->size(); ++j) (*q)[j] += arm_p_delta_[j];
+  reaction_.Apply(reaction_.offset() - reaction_.slow_offset(), q);  // clamps the shoulders to their limits
 }
 
 void BalanceController::ReactLeg(const BalancePolicy& policy, const EstimatedState& est, const BalanceOutput& out,

@@ -21,12 +21,17 @@ namespace naokick {
 /// Δq moves the whole-body CoM (5.31 kg) by ≈ 2·0.579·0.09/5.31·Δq ≈ 0.02 m/rad·Δq, in x for
 /// pitch and in y for roll. Cancelling an error e completely would take ≈ 50 rad/m; 25 rad/m
 /// (a 1 cm error → 0.25 rad, half the error corrected statically) keeps the loop gain at ½, so
-/// the delayed CoM measurement does not make the arms oscillate. Tuned in simulation later.
+/// the delayed CoM measurement does not make the arms oscillate. Tuned in kick_sim since (on the
+/// capture-point error, see kp_roll_rad_per_m): pitch 0, roll 10 rad/m.
 struct ArmPControllerConfig {
   /// K_p of CoM error x → ShoulderPitch (both arms) [rad/m], [0, 200].
   double kp_pitch_rad_per_m = 0.0;
-  /// K_p of CoM error y → ShoulderRoll (both arms) [rad/m], [0, 200].
-  double kp_roll_rad_per_m = 0.0;
+  /// K_p of CoM error y → ShoulderRoll (both arms) [rad/m], [0, 200]. In the kick engine the error
+  /// is the capture point's, ξ̂ − ξ* (BalanceController::Arms), and the offset goes on after the
+  /// whole-body IK. 10 (kick_sim): the CoM's largest deviation from the kick's start below
+  /// --no-arms in 80 of 80 perturbed kicks and holds; 20 raised the strong kick's CoM tracking
+  /// error above --no-arms, at 40 the precise kick's deviation was back at 58.7 mm (--no-arms 58.9).
+  double kp_roll_rad_per_m = 10.0;
   /// Largest correction per joint [rad], [0, 1.5].
   double max_offset_rad = 0.6;
   /// Neutral left-arm angles [rad] (Hand: open fraction, [0, 1]): ShoulderPitch, ShoulderRoll,
@@ -42,7 +47,7 @@ struct ArmPControllerConfig {
 };
 
 /// Two decoupled P controllers on the CoM error e = measured CoM − reference CoM (ground frame,
-/// x forward, y left) [m]:
+/// x forward, y left) [m] (the kick engine's BalanceController passes the capture point's error):
 ///   ShoulderPitch_{L,R} = neutral + clamp(K_pitch·e_x, ±max_offset)   (+x error → arms back)
 ///   ShoulderRoll_{L,R}  = neutral − clamp(K_roll·e_y, ±max_offset)     (+y error → arms right)
 /// then clamped to the joint limits. NAO conventions: ShoulderPitch 0 = arm forward, π/2 =

@@ -66,14 +66,17 @@ class BalanceController {
   /// - stabiliser (policy.stabilise): c* ← c* − clamp(k_p (c − c*) + k_d (ċ − ċ*), ±3 cm).
   BalanceOutput Step(std::int64_t tick, const EstimatedState& est, const BalancePolicy& policy) noexcept;
 
-  /// Before the whole-body IK: the arm joints of `q`, ArmPController on e = c − c* under
-  /// `policy` (neutral otherwise), plus one tick of the arms' reaction (ArmReaction) on the ZMP
-  /// error e_p = CoP − cart-table ZMP — driven with the arms on, on one foot and the FSRs loaded,
-  /// else it only returns to neutral — of which `q` gets the slow part, which the IK compensates.
+  /// Before the whole-body IK: the arm joints of `q` at neutral plus the slow part of one tick of
+  /// the arms' reaction (ArmReaction) on the ZMP error e_p = CoP − cart-table ZMP [m] — driven with
+  /// the arms on, on one foot and the FSRs loaded, else it only returns to neutral — which the IK
+  /// compensates. With the arms on under `policy` it also runs ArmPController on the capture-point
+  /// error e = ξ̂ − ξ* [m] (ξ = c + ċ/ω, measured against the preview plan's, as the capture-point
+  /// feedback), whose offset ReactArms adds after the IK.
   void Arms(const BalancePolicy& policy, const EstimatedState& est, const BalanceOutput& out,
             JointArray* q) noexcept;
-  /// After the whole-body IK: adds the reaction's fast part (offset − slow part) to the
-  /// shoulders, so the IK does not cancel it by moving the torso.
+  /// After the whole-body IK: adds the ArmPController offset and the reaction's fast part
+  /// (offset − slow part) to the shoulders, within the joint limits, so the IK does not cancel
+  /// them by moving the torso.
   void ReactArms(JointArray* q) const noexcept;
   /// After the whole-body IK: one tick of the lifted leg's counterweight (LegCounterweight) on
   /// e_p and the CoM error ĉ − c_plan — driven with feedback on, on one foot with the leg free
@@ -98,6 +101,7 @@ class BalanceController {
   LegCounterweight counterweight_;
   ZmpSchedule zmp_;
   Eigen::Vector2d capture_offset_ = Eigen::Vector2d::Zero();
+  JointArray arm_p_delta_{};  // ArmPController's offset from neutral [rad], added after the IK
   double omega_ = 0.0;        // √(g / z_c) of the preview model [1/s]
   double capture_fade_ = 1.0; // the offset's decay per tick where the feedback may not act
 };
