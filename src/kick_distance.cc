@@ -72,6 +72,8 @@ void KickDistanceConfig::Validate() const {
   detail::Require(std::isfinite(foot_lag_s) && foot_lag_s >= 0.0 && foot_lag_s <= 0.2, "distance.foot_lag_s", foot_lag_s, "[0, 0.2] s");
   detail::Require(std::isfinite(cruise_before_contact_m) && cruise_before_contact_m >= 0.0 && cruise_before_contact_m <= 0.1,
           "distance.cruise_before_contact_m", cruise_before_contact_m, "[0, 0.1] m");
+  detail::Require(std::isfinite(lift_slope) && (lift_slope == 0.0 || (lift_slope >= 1.0 && lift_slope <= 4.0)),
+                  "distance.lift_slope", lift_slope, "0 (level) or [1, 4] m/m");
 }
 
 KickDistanceModel KickDistanceModel::Load(const std::string& path) {

@@ -282,7 +282,7 @@ struct KickEngine::Impl {
         // (KickPhaseTicks)
         const double elapsed = static_cast<double>(machine.ticks_in_phase() + 1) * config.dt_s;
         const double f = std::min(1.0, elapsed / std::max(plan.kick_time_s, config.dt_s));
-        foot_target = KickPlanner::SoleAtStrike(plan, plan.curve.Evaluate(KickPlanner::CurveParameter(plan, f)));
+        foot_target = KickPlanner::SoleAtStrike(plan, KickPlanner::StrikePoint(plan, KickPlanner::CurveParameter(plan, f)));
         break;
       }
       case FootMotion::kToGround: foot_target = LerpPose(foot_from, ground, SmoothStep(s)); break;

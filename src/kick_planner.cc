@@ -289,11 +289,35 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
   const Side s = plan->choice.kick_side;
   const NaoLegIK& ik = body_.ik();
   std::array<double, 6> previous{}, q{};
+  plan->contact_parameter = ContactParameter(*plan);  // the geometry: the same for every time law
+  const double v_c = TargetContactSpeed(plan);
+  plan->target_contact_speed_mps = v_c;
+  plan->expected_distance_m = 0.0;
+  // under distance control the toe rises past the contact plane (KickDistanceConfig::lift_slope)
+  plan->lift_slope = 0.0;
+  const Eigen::Vector2d offset = plan->planned_target - plan->planned_ball;
+  if (v_c > 0.0 && offset.norm() > 0.0) {
+    // from the last timing sample at or before the contact: the steps before it keep their
+    // joint timing, so the foot arrives as fast as on the level curve
+    plan->lift_dir = offset / offset.norm();
+    const Eigen::Vector2d c = plan->planned_ball - config_.bezier.ball_radius_m * plan->lift_dir;
+    int i_l = static_cast<int>(std::floor(plan->contact_parameter * KickPlan::kTimingSamples));
+    while (i_l > 0 && (plan->curve.Evaluate(static_cast<double>(i_l) / KickPlan::kTimingSamples).head<2>() - c).dot(plan->lift_dir) > 0.0) --i_l;
+    plan->lift_parameter = static_cast<double>(i_l) / KickPlan::kTimingSamples;
+    plan->lift_from_m = plan->curve.Evaluate(plan->lift_parameter).head<2>();
+    plan->lift_slope = config_.distance.lift_slope;
+    // where the leg does not reach the raised path (within LegReaches' 5 mm), the path stays level
+    for (int i = 0; i <= KickPlan::kTimingSamples && plan->lift_slope > 0.0; ++i) {
+      const double t = static_cast<double>(i) / KickPlan::kTimingSamples;
+      if (t < plan->lift_parameter) continue;
+      if (!body_.LegReaches(s, torso, SoleAtStrike(*plan, StrikePoint(*plan, t)))) plan->lift_slope = 0.0;
+    }
+  }
   plan->time_s[0] = 0.0;
   constexpr int kSamples = KickPlan::kTimingSamples;
   for (int i = 0; i <= kSamples; ++i) {
     const double t = static_cast<double>(i) / kSamples;
-    const Eigen::Isometry3d sole = body_.RelaxedKickSole(s, torso, SoleAtStrike(*plan, plan->curve.Evaluate(t)));
+    const Eigen::Isometry3d sole = body_.RelaxedKickSole(s, torso, SoleAtStrike(*plan, StrikePoint(*plan, t)));
     (void)ik.SolveLegWithHipYawPitch(s, torso, sole, hip_yaw_pitch_rad, &q);
     if (i > 0) {
       double dt = 0.0;
@@ -306,10 +330,6 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     }
     previous = q;
   }
-  plan->contact_parameter = ContactParameter(*plan);  // the geometry: the same for every time law
-  const double v_c = TargetContactSpeed(plan);
-  plan->target_contact_speed_mps = v_c;
-  plan->expected_distance_m = 0.0;
   if (v_c > 0.0) {
     // the speed profile along the arc length (see the header), never faster than the joints
     const BezierCurve& curve = plan->curve;
@@ -321,7 +341,9 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     const Eigen::Vector3d tangent = curve.Derivative(t_c).normalized();
     const double along = std::max(0.3, tangent.x() * d2.x() + tangent.y() * d2.y());
     const double v_path = v_c / (std::isfinite(along) ? along : 1.0);
-    const double s_a = std::max(0.005, s_c - config_.distance.cruise_before_contact_m);
+    // (a raised path: before the rise, so the foot arrives there at speed)
+    const double s_lift = plan->lift_slope > 0.0 ? std::min(s_c, curve.ArcLengthAt(plan->lift_parameter)) : s_c;
+    const double s_a = std::max(0.005, s_lift - config_.distance.cruise_before_contact_m);
     const double s_d = std::min(length, s_c + v_path * config_.distance.foot_lag_s + 0.005);
     double s_prev = 0.0, joint_prev = 0.0;
     for (int i = 1; i <= kSamples; ++i) {
@@ -378,6 +400,12 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
   SetContactSpeed(plan);
 }
 
+Eigen::Vector3d KickPlanner::StrikePoint(const KickPlan& plan, double t) noexcept {
+  Eigen::Vector3d p = plan.curve.Evaluate(t);
+  if (plan.lift_slope > 0.0) p.z() += plan.lift_slope * std::max(0.0, (p.head<2>() - plan.lift_from_m).dot(plan.lift_dir));
+  return p;
+}
+
 int KickPlanner::TicksFor(double kick_time_s) const noexcept {
   const int n = static_cast<int>(std::ceil(kick_time_s / config_.dt_s - 1e-6));
   return std::clamp(n, 1, config_.max_kick_ticks);
@@ -430,9 +458,12 @@ void KickPlanner::SetContactSpeed(KickPlan* plan) const noexcept {
     return;
   }
   const Eigen::Vector3d d(d2.x() / d2.norm(), d2.y() / d2.norm(), 0.0);
-  const double best_t = plan->contact_parameter;
   constexpr double h = 0.02;
-  const double t0 = std::max(0.0, best_t - h), t1 = std::min(1.0, best_t + h);
+  // a raised path turns upward at its lift parameter (and the joints may slow it there): the
+  // speed it arrives with
+  const bool raised = plan->lift_slope > 0.0;
+  const double best_t = raised ? plan->lift_parameter : plan->contact_parameter;
+  const double t0 = std::max(0.0, best_t - (raised ? 1.0 / KickPlan::kTimingSamples : h)), t1 = raised ? best_t : std::min(1.0, best_t + h);
   const double dtime = plan->kick_time_s * (PhaseFraction(*plan, t1) - PhaseFraction(*plan, t0));
   plan->contact_speed_mps = dtime > 0.0 ? (plan->curve.Evaluate(t1) - plan->curve.Evaluate(t0)).dot(d) / dtime : 0.0;
 }

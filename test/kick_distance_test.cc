@@ -154,6 +154,20 @@ TEST(KickDistanceConfigTest, ValidateNamesTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("distance.foot_lag_s"), std::string::npos);
   }
+  // the toe's rise: 0 (level) or [1, 4], a slope below 1 would still press the ball down
+  for (const double slope : {0.5, 4.5, -1.0, std::nan("")}) {
+    c = KickDistanceConfig{};
+    c.lift_slope = slope;
+    try {
+      c.Validate();
+      FAIL() << slope;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("distance.lift_slope"), std::string::npos);
+    }
+  }
+  c = KickDistanceConfig{};
+  c.lift_slope = 0.0;
+  EXPECT_NO_THROW(c.Validate());
 }
 
 }  // namespace

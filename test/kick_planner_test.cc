@@ -202,7 +202,8 @@ TEST_F(KickPlannerTest, TheLegReachesEveryPointOfTheCurve) {
 }
 
 // Distance control's time law (distance.foot_speed_mps fixed): the strike point meets the ball at
-// the asked speed along the kick direction (or slower where the joints cannot), measured
+// the asked speed along the kick direction (or slower where the joints cannot; on a raised path
+// the speed with which it arrives at the contact plane), measured
 // independently of the plan's own figure by sampling the engine's time law tick by tick; the
 // kick phase covers the whole curve; the time law is monotone.
 TEST_F(KickPlannerTest, TheTimeLawMeetsTheBallAtTheAskedSpeed) {
@@ -226,12 +227,16 @@ TEST_F(KickPlannerTest, TheTimeLawMeetsTheBallAtTheAskedSpeed) {
     }
     // the oracle: positions along the engine's time law, 1 ms apart, around the contact time
     const Eigen::Vector2d d = (r.target_m - r.ball_m).normalized();
-    const double tc = KickPlanner::PhaseFraction(plan, plan.contact_parameter) * plan.kick_time_s;
+    const double tc = KickPlanner::PhaseFraction(plan, plan.lift_slope > 0.0 ? plan.lift_parameter : plan.contact_parameter) *
+                      plan.kick_time_s;
     auto along = [&](double tau) {
       const Eigen::Vector3d p = plan.curve.Evaluate(KickPlanner::CurveParameter(plan, tau / plan.kick_time_s));
       return p.x() * d.x() + p.y() * d.y();
     };
-    const double measured = (along(tc + 0.002) - along(tc - 0.002)) / 0.004;
+    // a raised path (distance.lift_slope) turns upward at the contact: the speed it arrives with
+    // (its rise starts at the last timing sample before the contact plane)
+    const double measured = plan.lift_slope > 0.0 ? (along(tc) - along(tc - 0.001)) / 0.001
+                                                  : (along(tc + 0.002) - along(tc - 0.002)) / 0.004;
     EXPECT_NEAR(measured, plan.contact_speed_mps, 0.05 * v) << "ball " << r.ball_m.transpose();
     // faster only where the kick phase hit max_kick_ticks and the law was compressed
     if (plan.kick_time_s < config_.max_kick_ticks * config_.dt_s - 1e-9) {
@@ -243,6 +248,66 @@ TEST_F(KickPlannerTest, TheTimeLawMeetsTheBallAtTheAskedSpeed) {
   std::printf("%d plans, %d of them slower than asked (joint limits)\n", checked, joint_limited);
   EXPECT_GT(checked, 50);
   EXPECT_LT(joint_limited, checked / 4);
+}
+
+// Distance control raises the toe from the contact on (distance.lift_slope): Time() sets the slope
+// and where the rise starts (the last timing sample before the contact plane of the request's
+// own ball and direction), StrikePoint() is the curve before it and rises by slope × the
+// distance past it along the request's direction, and the leg reaches
+// every raised path (FK of the IK's answer within 5 mm; where it would not, Time() keeps the
+// path level); without distance control the path is the curve.
+TEST_F(KickPlannerTest, DistanceControlRaisesTheToePastTheContact) {
+  int checked = 0, raised_plans = 0, raised = 0, worst_count = 0;
+  double worst = 0.0;
+  ForAcceptedPlans(31u, 300, [&](const KickRequest& r, const KickPlan& accepted) {
+    const Side side = accepted.choice.kick_side;
+    Eigen::Isometry3d torso = stance_.torso();
+    torso.translation().head<2>() += stance_.SoleCenter(Other(side)) - stance_.Center();
+    torso.linear() = Eigen::AngleAxisd(0.5 * accepted.foot_yaw_rad, Eigen::Vector3d::UnitZ()) * stance_.torso().linear();
+    const double hyp = stance_.pose()[static_cast<std::size_t>(Index(JointId::kLHipYawPitch))];
+    KickPlan level = accepted;
+    planner_.Time(torso, hyp, &level);
+    EXPECT_EQ(level.lift_slope, 0.0);
+    for (int k = 0; k <= 20; ++k) {
+      const Eigen::Vector3d a = KickPlanner::StrikePoint(level, k / 20.0), b = level.curve.Evaluate(k / 20.0);
+      ASSERT_EQ(a, b);
+    }
+    KickPlan plan = accepted;
+    config_.distance.foot_speed_mps = 0.4;
+    planner_.Time(torso, hyp, &plan);
+    config_.distance.foot_speed_mps = 0.0;
+    ++checked;
+    if (plan.lift_slope == 0.0) return;  // the leg would not reach the raised path
+    ASSERT_EQ(plan.lift_slope, config_.distance.lift_slope);
+    ++raised_plans;
+    const Eigen::Vector2d d = (r.target_m - r.ball_m).normalized();
+    const Eigen::Vector2d c = r.ball_m - config_.bezier.ball_radius_m * d;
+    // the rise starts at most one timing sample before the contact plane, and not after it
+    const Eigen::Vector2d from = plan.curve.Evaluate(plan.lift_parameter).head<2>();
+    EXPECT_LE((from - c).dot(d), 1e-9);
+    EXPECT_GE((plan.curve.Evaluate(plan.lift_parameter + 1.0 / KickPlan::kTimingSamples).head<2>() - c).dot(d), -1e-9);
+    for (int k = 0; k <= 50; ++k) {
+      const Eigen::Vector3d on_curve = plan.curve.Evaluate(k / 50.0), p = KickPlanner::StrikePoint(plan, k / 50.0);
+      const double past = (on_curve.head<2>() - from).dot(d);
+      EXPECT_EQ(p.head<2>(), on_curve.head<2>());
+      EXPECT_NEAR(p.z() - on_curve.z(), config_.distance.lift_slope * std::max(0.0, past), 1e-9);
+      if (past > 0.0) ++raised;
+      const Eigen::Isometry3d sole = body_.RelaxedKickSole(side, torso, KickPlanner::SoleAtStrike(plan, p));
+      std::array<double, 6> leg{};
+      (void)ik_.SolveLeg(side, torso, sole, &leg);
+      JointArray q = stance_.pose();
+      for (int j = 0; j < 6; ++j) q[static_cast<std::size_t>(LegJoint(side, j))] = leg[static_cast<std::size_t>(j)];
+      const double miss = (torso * model_.SolePose(side, q).translation() - sole.translation()).norm();
+      worst = std::max(worst, miss);
+      if (miss > 0.005) ++worst_count;
+    }
+  });
+  std::printf("%d plans, %d raised (%d raised samples); largest miss of the leg along the raised paths %.4f m, %d beyond 5 mm\n",
+              checked, raised_plans, raised, worst, worst_count);
+  EXPECT_GT(checked, 50);
+  EXPECT_GT(raised_plans, checked * 3 / 4);
+  EXPECT_GT(raised, raised_plans);  // every raised curve's follow-through rises
+  EXPECT_EQ(worst_count, 0);
 }
 
 }  // namespace

@@ -90,3 +90,10 @@ naokick_experiment(distance_model_in_range CHECKS --status ok --distance-limit n
 naokick_experiment(distance_model_beyond_range CHECKS --status ok --distance-limit longest
                    ARGS --distance-model ${PROJECT_SOURCE_DIR}/test/config/distance_model_uncalibrated.yaml
                         --ball 0.05,0.16 --target 0.05,8.16 --kick precise)
+# slow straight toe kicks at fixed foot speeds (issue 13): the toe rises from the contact on
+# (distance.lift_slope), so the ball is not wedged under it and keeps its aim; level, the same
+# kicks went 18.5, 14.8 and 8.0 deg off.
+foreach(_speed 0_35 0_5 0_7)
+  naokick_experiment(slow_toe_kick_${_speed} CHECKS --status ok --max-error 5 --min-distance 0.5
+                     ARGS --config ${PROJECT_SOURCE_DIR}/test/config/foot_speed_${_speed}.yaml --target 2.17,-0.05)
+endforeach()

@@ -27,6 +27,15 @@ struct KickDistanceConfig {
   double foot_lag_s = 0.035;
   /// The strike point reaches the contact speed this far before the contact [m], [0, 0.1].
   double cruise_before_contact_m = 0.01;
+  /// With distance control, the strike point rises this much per metre it travels along the
+  /// kick direction past the contact plane [m/m], 0 (level, as the curve is planned) or [1, 4]
+  /// (KickPlan::lift_slope). A level toe meets the rolling ball's back, which moves up at the
+  /// ball's speed: the toe's friction (μ 1) pulls it down, and the ball, wedged between toe and
+  /// carpet, is pressed with a mean 9.5-20 N (0.35-0.7 m/s, for 46-138 ms) where it needs
+  /// ~0.5 N, and rolls off with the toe's sideways speed (8-18.5 deg off). A toe that rises
+  /// faster than that point (slope > 1; 1.2 leaves a margin) turns the friction upward: a mean
+  /// 0.9-3.1 N, and the ball leaves along the face (0.5-2.9 deg).
+  double lift_slope = 1.2;
   void Validate() const;
 };
 

@@ -56,8 +56,21 @@ struct KickPlan {
   double expected_distance_m = 0.0;
   DistanceLimit distance_limit = DistanceLimit::kUncontrolled;
   /// Planned speed of the strike point along d at t* [m/s]: (C(t*+h) − C(t*−h))·d over the
-  /// time the kick phase takes between the two, for its length and time law; set by Time().
+  /// time the kick phase takes between the two, for its length and time law; on a raised path
+  /// (lift_slope > 0), which turns upward at t_l = lift_parameter, the speed it arrives with:
+  /// along the last timing step, (C(t_l) − C(t_l − 1/kTimingSamples))·d over its time; h = 0.02.
+  /// Set by Time().
   double contact_speed_mps = 0.0;
+  /// Rise of the strike point per metre it travels along the kick direction d past the plane
+  /// through `lift_from_m` normal to d [m/m]; 0: the curve as planned. Set by Time():
+  /// distance.lift_slope under distance control (where the leg reaches the raised path), else
+  /// 0. StrikePoint() applies it.
+  double lift_slope = 0.0;
+  /// Curve parameter where the rise starts: the last timing sample i/kTimingSamples at or
+  /// before contact_parameter (at most one sample, 2-5 mm, before the contact plane).
+  double lift_parameter = 1.0;
+  Eigen::Vector2d lift_from_m = Eigen::Vector2d::Zero();  ///< C(lift_parameter) on the ground [m]
+  Eigen::Vector2d lift_dir = Eigen::Vector2d::UnitX();    ///< d, unit
   /// times the plan was made again for a ball or target that had moved (more than 0.1 mm) since
   /// the plan before: swing-back points and the kick curve follow the latest ball
   int replans = 0;
@@ -105,10 +118,18 @@ class KickPlanner {
   /// With distance control (a model for the strength, or distance.foot_speed_mps > 0) both
   /// strengths follow a speed profile along the curve's arc length s instead: the strike point
   /// accelerates uniformly to the contact speed v_c (v = v_c·√(s/s_a), s_a = s_c − cruise
-  /// before contact), keeps v_c until s_c + v_c·foot_lag + 5 mm, then slows (v = v_c·
+  /// before contact; on a raised path from where its rise starts), keeps v_c until s_c + v_c·foot_lag + 5 mm, then slows (v = v_c·
   /// max(0.3, √((L − s)/(L − s_d)))); each step lasts max(Δs/v, the joints' Δτ_i). v_c comes
-  /// from the model for |target − ball| (KickDistanceModel::FootSpeedFor).
+  /// from the model for |target − ball| (KickDistanceModel::FootSpeedFor). Under distance
+  /// control the strike point also rises from the contact on (distance.lift_slope, StrikePoint());
+  /// the joints' Δτ_i are those of the raised path, the speed profile is along the planned curve;
+  /// where the leg does not reach a raised sample past t* (WholeBodyIK::LegReaches) the path
+  /// stays level.
   void Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad, KickPlan* plan) const noexcept;
+
+  /// The strike point at curve parameter `t` [m]: C(t), raised by lift_slope·max(0, (C(t) −
+  /// lift_from_m)·d) (KickPlan::lift_slope; exactly C(t) when it is 0).
+  static Eigen::Vector3d StrikePoint(const KickPlan& plan, double t) noexcept;
 
   /// Curve parameter t at the fraction `f` of the kick phase (the inverse of the time law).
   static double CurveParameter(const KickPlan& plan, double f) noexcept;

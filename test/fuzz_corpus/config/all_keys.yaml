@@ -28,7 +28,7 @@ faces: {outer_penalty_rad: 0.05, inner_penalty_rad: 0.1, heel_penalty_rad: 0.05,
 falling: {arm_pitch_rad: 0.3, arm_roll_rad: 0.1, stiffness: 0.2}
 request: {max_abs_m: 20.0, min_target_distance_m: 0.05}
 stiffness_rise_per_s: 2.0
-distance: {foot_speed_mps: 0.0, foot_lag_s: 0.035, cruise_before_contact_m: 0.01}
+distance: {foot_speed_mps: 0.0, foot_lag_s: 0.035, cruise_before_contact_m: 0.01, lift_slope: 1.2}
 gate: {enabled: true, calm_gyro_rad_s: 0.15, calm_s: 0.1, ball_window_s: 0.3, ball_still_m_s: 0.05, max_wait_s: 2.5}
 stable: {settle_s: 0.3, com_speed_m_s: 0.02, gyro_rad_s: 0.1}
 ball_filter: {enabled: true, window_s: 0.2, replan_sigmas: 3.0, move_sigmas: 5.0, freeze_swing_back: 0.5}
