@@ -42,7 +42,7 @@ def rolling_deceleration():
     return float(facts["spl_ball"]["rolling_deceleration_bhuman_m_s2"])
 
 
-def run(kick_sim, tmp, mode, bearing, ball, speed):
+def run(kick_sim, tmp, duration, mode, bearing, ball, speed):
     cfg = os.path.join(tmp, f"v{speed:.3f}.yaml")
     if not os.path.exists(cfg):
         with open(cfg, "w") as f:
@@ -51,7 +51,7 @@ def run(kick_sim, tmp, mode, bearing, ball, speed):
     target = (ball[0] + 2.0 * d[0], ball[1] + 2.0 * d[1])
     p = subprocess.run([kick_sim, "--config", cfg, "--distance-model", "none", "--kick", mode,
                         "--ball", f"{ball[0]:.4f},{ball[1]:.4f}", "--target", f"{target[0]:.4f},{target[1]:.4f}",
-                        "--json", "-"], capture_output=True, text=True)
+                        "--duration", f"{duration:g}", "--json", "-"], capture_output=True, text=True)
     try:
         s = json.loads(p.stdout)
     except json.JSONDecodeError:
@@ -125,6 +125,8 @@ def main():
     ap.add_argument("--jitter", type=float, default=0.02, help="balls drawn within this radius of the placement [m]")
     ap.add_argument("--samples", type=int, default=2, help="random balls per bearing, strength and speed")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--duration", type=float, default=15.0,
+                    help="simulated seconds per run [s]: long enough for the slowest ball to come to rest")
     ap.add_argument("--min-share", type=float, default=1.0,
                     help="a speed is a table point when at least this share of the face's runs at it are good")
     a = ap.parse_args()
@@ -143,7 +145,7 @@ def main():
                 continue
             jobs += [(mode, b, around(ball, a.jitter, rng), v) for v in speeds for _ in range(a.samples)]
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as ex:
-        runs = list(ex.map(lambda j: run(kick_sim, tmp, *j), jobs))
+        runs = list(ex.map(lambda j: run(kick_sim, tmp, a.duration, *j), jobs))
     runs = [r for r in runs if r is not None]
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     with open(os.path.join(ROOT, "models", "kick_scene.xml"), "rb") as f:
@@ -157,7 +159,7 @@ def main():
         "# measured spreads (median |direction error| [deg], median |D / D_model - 1|).",
         "provenance:",
         f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g} "
-        f"--min-share {a.min_share:g} --jitter {a.jitter:g} --samples {a.samples} --seed {a.seed}",
+        f"--min-share {a.min_share:g} --jitter {a.jitter:g} --samples {a.samples} --seed {a.seed} --duration {a.duration:g}",
         f"  date: {datetime.date.today().isoformat()}",
         f"  commit: {commit}",
         f"  scene_sha256_16: {scene_sha}",

@@ -53,6 +53,8 @@ def main():
     ap.add_argument("--min-share", type=float, default=0.0, help="exit 1 below this share of good kicks")
     ap.add_argument("--jitter", type=float, default=0.02, help="each ball drawn within this radius of the placement [m]")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--duration", type=float, default=15.0,
+                    help="simulated seconds per kick [s]: long enough for the ball to come to rest")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--json", help="write the rows here")
     ap.add_argument("--plot", help="write a PNG of requested vs reached distance here")
@@ -71,7 +73,8 @@ def main():
             continue
         jobs += [(around(ball, a.jitter, rng), b, dist) for dist in distances]
     with ThreadPoolExecutor(a.jobs) as ex:
-        rows = list(ex.map(lambda j: kick(kick_sim, *j, ["--distance-model", a.model] + a.kick_sim_args), jobs))
+        rows = list(ex.map(lambda j: kick(kick_sim, *j, ["--distance-model", a.model, "--duration", f"{a.duration:g}"]
+                                           + a.kick_sim_args), jobs))
     good = 0
     for r in rows:
         if "reached_m" not in r:
