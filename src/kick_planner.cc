@@ -295,6 +295,7 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
   plan->expected_distance_m = 0.0;
   // under distance control the toe rises past the contact plane (KickDistanceConfig::lift_slope)
   plan->lift_slope = 0.0;
+  plan->lift_max_m = 0.0;
   const Eigen::Vector2d offset = plan->planned_target - plan->planned_ball;
   if (v_c > 0.0 && offset.norm() > 0.0) {
     // from the last timing sample at or before the contact: the steps before it keep their
@@ -305,13 +306,20 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     while (i_l > 0 && (plan->curve.Evaluate(static_cast<double>(i_l) / KickPlan::kTimingSamples).head<2>() - c).dot(plan->lift_dir) > 0.0) --i_l;
     plan->lift_parameter = static_cast<double>(i_l) / KickPlan::kTimingSamples;
     plan->lift_from_m = plan->curve.Evaluate(plan->lift_parameter).head<2>();
-    plan->lift_slope = config_.distance.lift_slope;
-    // where the leg does not reach the raised path (within LegReaches' 5 mm), the path stays level
-    for (int i = 0; i <= KickPlan::kTimingSamples && plan->lift_slope > 0.0; ++i) {
-      const double t = static_cast<double>(i) / KickPlan::kTimingSamples;
-      if (t < plan->lift_parameter) continue;
-      if (!body_.LegReaches(s, torso, SoleAtStrike(*plan, StrikePoint(*plan, t)))) plan->lift_slope = 0.0;
+    // the rise up to the curve's end, else the highest of 3/4, 1/2, 1/4 of it that the leg
+    // reaches (LegReaches: within 5 mm) at every raised sample, else none: the path stays level
+    const double full = config_.distance.lift_slope *
+                        std::max(0.0, (plan->curve.Evaluate(1.0).head<2>() - plan->lift_from_m).dot(plan->lift_dir));
+    plan->lift_slope = 0.0;
+    for (int share = 4; share >= 1 && plan->lift_slope == 0.0 && full > 0.0; --share) {
+      plan->lift_slope = config_.distance.lift_slope;
+      plan->lift_max_m = full * share / 4.0;
+      for (int i = i_l; i <= KickPlan::kTimingSamples && plan->lift_slope > 0.0; ++i) {
+        const double t = static_cast<double>(i) / KickPlan::kTimingSamples;
+        if (!body_.LegReaches(s, torso, SoleAtStrike(*plan, StrikePoint(*plan, t)))) plan->lift_slope = 0.0;
+      }
     }
+    if (plan->lift_slope == 0.0) plan->lift_max_m = 0.0;
   }
   plan->time_s[0] = 0.0;
   constexpr int kSamples = KickPlan::kTimingSamples;
@@ -402,7 +410,9 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
 
 Eigen::Vector3d KickPlanner::StrikePoint(const KickPlan& plan, double t) noexcept {
   Eigen::Vector3d p = plan.curve.Evaluate(t);
-  if (plan.lift_slope > 0.0) p.z() += plan.lift_slope * std::max(0.0, (p.head<2>() - plan.lift_from_m).dot(plan.lift_dir));
+  if (plan.lift_slope > 0.0) {
+    p.z() += std::min(plan.lift_max_m, plan.lift_slope * std::max(0.0, (p.head<2>() - plan.lift_from_m).dot(plan.lift_dir)));
+  }
   return p;
 }
 

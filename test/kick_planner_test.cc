@@ -254,8 +254,8 @@ TEST_F(KickPlannerTest, TheTimeLawMeetsTheBallAtTheAskedSpeed) {
 // and where the rise starts (the last timing sample before the contact plane of the request's
 // own ball and direction), StrikePoint() is the curve before it and rises by slope × the
 // distance past it along the request's direction, and the leg reaches
-// every raised path (FK of the IK's answer within 5 mm; where it would not, Time() keeps the
-// path level); without distance control the path is the curve.
+// every raised path (FK of the IK's answer within 5 mm; where it would not, Time() ends the rise
+// lower or keeps the path level); without distance control the path is the curve.
 TEST_F(KickPlannerTest, DistanceControlRaisesTheToePastTheContact) {
   int checked = 0, raised_plans = 0, raised = 0, worst_count = 0;
   double worst = 0.0;
@@ -279,6 +279,7 @@ TEST_F(KickPlannerTest, DistanceControlRaisesTheToePastTheContact) {
     ++checked;
     if (plan.lift_slope == 0.0) return;  // the leg would not reach the raised path
     ASSERT_EQ(plan.lift_slope, config_.distance.lift_slope);
+    ASSERT_GT(plan.lift_max_m, 0.0);
     ++raised_plans;
     const Eigen::Vector2d d = (r.target_m - r.ball_m).normalized();
     const Eigen::Vector2d c = r.ball_m - config_.bezier.ball_radius_m * d;
@@ -290,7 +291,7 @@ TEST_F(KickPlannerTest, DistanceControlRaisesTheToePastTheContact) {
       const Eigen::Vector3d on_curve = plan.curve.Evaluate(k / 50.0), p = KickPlanner::StrikePoint(plan, k / 50.0);
       const double past = (on_curve.head<2>() - from).dot(d);
       EXPECT_EQ(p.head<2>(), on_curve.head<2>());
-      EXPECT_NEAR(p.z() - on_curve.z(), config_.distance.lift_slope * std::max(0.0, past), 1e-9);
+      EXPECT_NEAR(p.z() - on_curve.z(), std::min(plan.lift_max_m, config_.distance.lift_slope * std::max(0.0, past)), 1e-9);
       if (past > 0.0) ++raised;
       const Eigen::Isometry3d sole = body_.RelaxedKickSole(side, torso, KickPlanner::SoleAtStrike(plan, p));
       std::array<double, 6> leg{};

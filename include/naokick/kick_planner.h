@@ -66,6 +66,9 @@ struct KickPlan {
   /// distance.lift_slope under distance control (where the leg reaches the raised path), else
   /// 0. StrikePoint() applies it.
   double lift_slope = 0.0;
+  /// The rise ends this high [m]: at the curve's end, or lower where the leg reaches only
+  /// 3/4, 1/2 or 1/4 of that rise (Time()); 0 without a rise.
+  double lift_max_m = 0.0;
   /// Curve parameter where the rise starts: the last timing sample i/kTimingSamples at or
   /// before contact_parameter (at most one sample, 2-5 mm, before the contact plane).
   double lift_parameter = 1.0;
@@ -123,12 +126,12 @@ class KickPlanner {
   /// from the model for |target − ball| (KickDistanceModel::FootSpeedFor). Under distance
   /// control the strike point also rises from the contact on (distance.lift_slope, StrikePoint());
   /// the joints' Δτ_i are those of the raised path, the speed profile is along the planned curve;
-  /// where the leg does not reach a raised sample past t* (WholeBodyIK::LegReaches) the path
-  /// stays level.
+  /// where the leg does not reach every raised sample (WholeBodyIK::LegReaches) the rise ends
+  /// lower (KickPlan::lift_max_m), or the path stays level.
   void Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad, KickPlan* plan) const noexcept;
 
-  /// The strike point at curve parameter `t` [m]: C(t), raised by lift_slope·max(0, (C(t) −
-  /// lift_from_m)·d) (KickPlan::lift_slope; exactly C(t) when it is 0).
+  /// The strike point at curve parameter `t` [m]: C(t), raised by min(lift_max_m, lift_slope·
+  /// max(0, (C(t) − lift_from_m)·d)) (KickPlan::lift_slope; exactly C(t) when it is 0).
   static Eigen::Vector3d StrikePoint(const KickPlan& plan, double t) noexcept;
 
   /// Curve parameter t at the fraction `f` of the kick phase (the inverse of the time law).
