@@ -471,9 +471,11 @@ void KickPlanner::SetContactSpeed(KickPlan* plan) const noexcept {
   constexpr double h = 0.02;
   // a raised path turns upward at its lift parameter (and the joints may slow it there): the
   // speed it arrives with
+  // (its last timing step; the first one where the rise starts at the curve's start)
   const bool raised = plan->lift_slope > 0.0;
-  const double best_t = raised ? plan->lift_parameter : plan->contact_parameter;
-  const double t0 = std::max(0.0, best_t - (raised ? 1.0 / KickPlan::kTimingSamples : h)), t1 = raised ? best_t : std::min(1.0, best_t + h);
+  constexpr double step = 1.0 / KickPlan::kTimingSamples;
+  const double t1 = raised ? std::max(plan->lift_parameter, step) : std::min(1.0, plan->contact_parameter + h);
+  const double t0 = raised ? t1 - step : std::max(0.0, plan->contact_parameter - h);
   const double dtime = plan->kick_time_s * (PhaseFraction(*plan, t1) - PhaseFraction(*plan, t0));
   plan->contact_speed_mps = dtime > 0.0 ? (plan->curve.Evaluate(t1) - plan->curve.Evaluate(t0)).dot(d) / dtime : 0.0;
 }

@@ -58,7 +58,8 @@ struct KickPlan {
   /// Planned speed of the strike point along d at t* [m/s]: (C(t*+h) − C(t*−h))·d over the
   /// time the kick phase takes between the two, for its length and time law; on a raised path
   /// (lift_slope > 0), which turns upward at t_l = lift_parameter, the speed it arrives with:
-  /// along the last timing step, (C(t_l) − C(t_l − 1/kTimingSamples))·d over its time; h = 0.02.
+  /// along the last timing step, (C(t_l) − C(t_l − 1/kTimingSamples))·d over its time (the
+  /// first step where t_l = 0); h = 0.02.
   /// Set by Time().
   double contact_speed_mps = 0.0;
   /// Rise of the strike point per metre it travels along the kick direction d past the plane
