@@ -16,7 +16,7 @@ engine's CoM height, M the URDF's total mass.
 --min-ratio times smaller than --no-feedback -- or, where the bound itself rules that ratio out
 (no controller beats the bound, so the best ratio is no-fb / bound), at least --share-of-best of
 that best ratio. (The --no-feedback baseline swings with the hold's ringing, so the best ratio
-differs from push to push: 1.34-1.96 over seeds 1-3.)
+differs from push to push: 1.37-1.91 over seeds 1-5.)
 """
 import argparse
 import json
