@@ -53,6 +53,7 @@ BalanceOutput BalanceController::Step(std::int64_t tick, const EstimatedState& e
   }
   out.zmp_ref = zmp_.At(tick);
   out.com_plan = out.com_target;
+  out.capture_plan = out.com_plan + preview_.com_velocity() / omega_;
   if (config_.preview_enabled && config_.feedback_enabled && policy.stabilise) {
     const Eigen::Vector2d error = est.com.head<2>() - out.com_target;
     const Eigen::Vector2d rate = est.com_velocity.head<2>() - preview_.com_velocity();
@@ -74,10 +75,9 @@ void BalanceController::CaptureFeedback(const EstimatedState& est, const Balance
   const bool on = config_.preview_enabled && config_.feedback_enabled && policy.capture &&
                   config_.capture_point_gain > 0.0;
   if (on) {
-    const Eigen::Vector2d xi_plan = out->com_plan + preview_.com_velocity() / omega_;
     // a dead band: errors within it are the feet's own (the ankles' stiffness holds them); the
     // feedback, which acts one servo delay late, adds nothing there but a rocking limit cycle
-    const Eigen::Vector2d raw = est.capture_point - xi_plan;
+    const Eigen::Vector2d raw = est.capture_point - out->capture_plan;
     const double db = config_.capture_point_deadband_m;
     const Eigen::Vector2d dead = raw.unaryExpr([db](double x) { return x > db ? x - db : x < -db ? x + db : 0.0; });
     const Eigen::Vector2d e = config_.capture_point_gain * dead;
@@ -99,9 +99,8 @@ void BalanceController::Arms(const BalancePolicy& policy, const EstimatedState& 
     // move while the CoM is still running out (kick_sim, K_roll 10 rad/m: on ξ the CoM's largest
     // deviation was below --no-arms in 40 of 40 perturbed runs, on c in 37). Its offset goes on
     // after the IK (ReactArms), so the IK does not cancel its CoM shift.
-    const Eigen::Vector2d xi_plan = out.com_plan + preview_.com_velocity() / omega_;
     JointArray p = *q;
-    (void)arms_.Update(est.capture_point - xi_plan, &p);
+    (void)arms_.Update(est.capture_point - out.capture_plan, &p);
     for (std::size_t j = 0; j < p.size(); ++j) arm_p_delta_[j] = p[j] - (*q)[j];
   }
   (void)reaction_.Step(est.cop - out.zmp_model, on && policy.one_foot && est.cop_valid);

@@ -39,6 +39,9 @@ struct BalancePolicy {
 struct BalanceOutput {
   Eigen::Vector2d com_target = Eigen::Vector2d::Zero();  ///< the CoM the whole-body IK places
   Eigen::Vector2d com_plan = Eigen::Vector2d::Zero();    ///< the preview plan's CoM (before the stabiliser)
+  /// the plan's capture point ξ* = c* + ċ*/ω, ω = √(g/z_c), with c* = com_plan (what the
+  /// capture-point feedback and the arms' P law measure the estimate ξ̂ against)
+  Eigen::Vector2d capture_plan = Eigen::Vector2d::Zero();
   Eigen::Vector2d zmp_ref = Eigen::Vector2d::Zero();     ///< p_ref(k)
   Eigen::Vector2d zmp_model = Eigen::Vector2d::Zero();   ///< ZMP of the cart-table model
 };
