@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "kick_planner_world.h"
+
 #include "naokick/arm_p_controller.h"
 #include "naokick/easing.h"
 #include "naokick/kick_engine_config.h"
@@ -72,26 +74,8 @@ double QuadDistance(const Quad& a, const Quad& b) {
   return best;
 }
 
-class KickPlannerTest : public ::testing::Test {
+class KickPlannerTest : public KickPlannerWorld {
  protected:
-  KickEngineConfig config_ = [] {
-    KickEngineConfig c;
-    c.Validate();
-    return c;
-  }();
-  RobotModel model_{std::string(NAOKICK_MODEL_DIR) + "/nao.urdf"};
-  NaoLegIK ik_{model_};
-  ArmPController arms_{config_.arms, Limits()};
-  Stance stance_{config_.stance, model_, ik_, arms_};
-  WholeBodyIK body_{config_.body, model_, ik_, stance_};
-  KickPlanner planner_{config_, stance_, body_, Limits()};
-  KickStateMachine machine_{config_.phases};
-
-  std::array<JointLimits, kNumJoints> Limits() const {
-    std::array<JointLimits, kNumJoints> l{};
-    for (int j = 0; j < kNumJoints; ++j) l[static_cast<std::size_t>(j)] = model_.limits(j);
-    return l;
-  }
 
   // accepted plans for seeded random balls around the feet and random bearings
   template <typename Check>
