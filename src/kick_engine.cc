@@ -224,7 +224,7 @@ struct KickEngine::Impl {
 
   void StartAction(const KickRequest& request, const KickChoice& choice) noexcept {
     machine.Start(request.action, choice);
-    plan.replans = 0;
+    plan.replans = 0;  // a balance action makes no plan: no re-plans of the kick before it
     abort_reason = AbortReason::kNone;
     if (request.action == KickAction::kKick) {
       // the kick phase's length from the curve planned at acceptance (re-timed when it starts)

@@ -180,34 +180,68 @@ TEST_F(KickEngineTest, DefaultKickRunsAllPhasesAndTouchesTheBall) {
 }
 
 
+// KickDiagnostics::replans counts the plans made again for a ball (or target) that moved since
+// the plan before, the first plan not included: a still ball's kick has none; a ball that moves
+// once in the first half of the swing back (before ball_filter.freeze_swing_back) is re-planned
+// at least once, and at most once a tick from the move to the freeze; a ball that moves after the
+// freeze (the second half of the swing back, or during the kick) is not re-planned at all.
 TEST_F(KickEngineTest, BallMovedDuringSwingBackIsReplanned) {
-  KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
-  JointArray q = engine_.StandPose();
-  Eigen::Vector3d contact_kick = Eigen::Vector3d::Zero();
-  int replans = 0;
-  for (int k = 0; k < 600; ++k) {
-    const JointCommand cmd = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), r);
-    q = cmd.angles_rad;
-    if (cmd.phase == Phase::kSwingBack) r.ball_m = {0.19, -0.08};  // the ball rolled
-    if (cmd.phase == Phase::kKick) {
-      contact_kick = cmd.diag.contact_m;
-      replans = cmd.diag.replans;
+  ASSERT_GT(config_.ball_filter.freeze_swing_back, 0.2);  // room for a move before the freeze
+  ASSERT_LT(config_.ball_filter.freeze_swing_back, 1.0);  // and for one after it
+  const Eigen::Vector2d moved(0.19, -0.08);
+  struct Count {
+    int max_replans = -1;    // over every tick of the kick
+    int at_kick = -1;        // in the kick phase
+    int ticks_to_freeze = 0;  // planning steps from the move to the freeze
+    Eigen::Vector3d contact = Eigen::Vector3d::Zero();
+  };
+  // one kick of the ball at (0.17, -0.05); `move_at(cmd)` says whether the ball is at `moved` from
+  // the next tick on (once moved it stays)
+  auto kick = [&](auto move_at) {
+    KickEngine engine(config_, kUrdf);
+    KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
+    JointArray q = engine.StandPose();
+    Count c;
+    bool is_moved = false;
+    for (int k = 0; k < 600; ++k) {
+      const JointCommand cmd = engine.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), r);
+      q = cmd.angles_rad;
+      c.max_replans = std::max(c.max_replans, cmd.diag.replans);
+      if (is_moved && cmd.phase == Phase::kSwingBack && cmd.phase_progress < config_.ball_filter.freeze_swing_back) {
+        ++c.ticks_to_freeze;
+      }
+      if (!is_moved && move_at(cmd)) {
+        is_moved = true;
+        r.ball_m = moved;
+      }
+      if (cmd.phase == Phase::kKick) {
+        c.contact = cmd.diag.contact_m;
+        c.at_kick = cmd.diag.replans;
+      }
+      if (cmd.phase == Phase::kStand && k > 10) break;
     }
-    if (cmd.phase == Phase::kStand && k > 10) break;
-  }
-  EXPECT_GE(replans, 1);
+    return c;
+  };
   // a ball that stays where it was is planned once: nothing is counted as a re-plan
-  KickEngine still(config_, kUrdf);
-  const KickRequest unmoved = Kick(0.17, -0.05, 2.0, 0.0);
-  q = still.StandPose();
-  int still_replans = -1;
-  for (int k = 0; k < 600; ++k) {
-    const JointCommand cmd = still.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), unmoved);
-    q = cmd.angles_rad;
-    if (cmd.phase == Phase::kKick) still_replans = cmd.diag.replans;
-    if (cmd.phase == Phase::kStand && k > 10) break;
-  }
-  EXPECT_EQ(still_replans, 0);
+  const Count still = kick([](const JointCommand&) { return false; });
+  EXPECT_EQ(still.max_replans, 0);
+  EXPECT_EQ(still.at_kick, 0);
+  // moved early in the swing back
+  const Count early = kick([](const JointCommand& cmd) { return cmd.phase == Phase::kSwingBack; });
+  EXPECT_GE(early.at_kick, 1);
+  EXPECT_LE(early.at_kick, early.ticks_to_freeze + 1);  // one re-plan a planning step at most
+  EXPECT_EQ(early.max_replans, early.at_kick);           // none later
+  // moved after the freeze: in the swing back's second half, or during the kick
+  const double freeze = config_.ball_filter.freeze_swing_back;
+  const Count late = kick([freeze](const JointCommand& cmd) {
+    return cmd.phase == Phase::kSwingBack && cmd.phase_progress > freeze + 0.1;
+  });
+  EXPECT_EQ(late.max_replans, 0);
+  const Count in_kick = kick([](const JointCommand& cmd) { return cmd.phase == Phase::kKick; });
+  EXPECT_EQ(in_kick.max_replans, 0);
+  std::printf("re-plans: still %d, early %d (%d ticks to the freeze), late %d, in kick %d\n", still.max_replans, early.at_kick,
+              early.ticks_to_freeze, late.max_replans, in_kick.max_replans);
+  const Eigen::Vector3d contact_kick = early.contact;
   // the curve ends behind the moved ball on the line from the target through it.
   const Eigen::Vector2d dir = (Eigen::Vector2d(2.0, 0.0) - Eigen::Vector2d(0.19, -0.08)).normalized();
   const Eigen::Vector2d contact = Eigen::Vector2d(0.19, -0.08) - 0.05 * dir;

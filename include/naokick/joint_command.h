@@ -27,7 +27,10 @@ struct KickDiagnostics {
   Eigen::Vector3d control_points_m[4] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                                          Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   bool ik_clamped = false;  ///< a leg target was unreachable this tick and was clamped
-  int replans = 0;          ///< times the kick curve was (re)built in this kick
+  /// re-plans of this kick: the plans made again because the ball or target moved (more than
+  /// 0.1 mm) since the plan before (KickPlan::replans); the first plan is not one, 0 for a still
+  /// ball and after the plan is frozen (ball_filter.freeze_swing_back)
+  int replans = 0;
   double contact_speed_mps = 0.0;  ///< planned strike-point speed along the kick direction at the ball [m/s]
   int kick_ticks = 0;              ///< planned length of the kick phase [ticks]
   double face_normal_rad = 0.0;    ///< striking face's outward normal in the sole frame (0 toe, π heel)

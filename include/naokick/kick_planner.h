@@ -76,7 +76,9 @@ struct KickPlan {
   Eigen::Vector2d lift_from_m = Eigen::Vector2d::Zero();  ///< C(lift_parameter) on the ground [m]
   Eigen::Vector2d lift_dir = Eigen::Vector2d::UnitX();    ///< d, unit
   /// times the plan was made again for a ball or target that had moved (more than 0.1 mm) since
-  /// the plan before: swing-back points and the kick curve follow the latest ball
+  /// the plan before: swing-back points and the kick curve follow the latest ball. Plan() makes
+  /// the first plan, 0 re-plans; UpdateSwingBack() and StartCurve() count one each time they see
+  /// a moved ball or target, none for an unmoved one.
   int replans = 0;
   bool have_request = false;                                 ///< ball/target below are set
   Eigen::Vector2d planned_ball = Eigen::Vector2d::Zero();    ///< ball of the last planning step
@@ -104,11 +106,13 @@ class KickPlanner {
   KickPlan Plan(const KickRequest& request, const KickChoice& choice) const noexcept;
 
   /// The swing-back point for the latest ball (reused while ball and direction stay within
-  /// 0.1 mm); the face is kept. False (plan unchanged) for a non-finite request.
+  /// 0.1 mm; a moved one counts a re-plan, KickPlan::replans); the face is kept. False (plan
+  /// unchanged) for a non-finite request.
   bool UpdateSwingBack(const KickRequest& request, KickPlan* plan) const noexcept;
 
   /// The kick curve from the latest ball, starting where the strike point of the kicking sole
-  /// at `foot_sole` is now (for the latest ball's strike offset); counts a replan.
+  /// at `foot_sole` is now (for the latest ball's strike offset); counts a re-plan if the ball
+  /// or target moved since the plan before (KickPlan::replans).
   bool StartCurve(const KickRequest& request, const Eigen::Isometry3d& foot_sole, KickPlan* plan) const noexcept;
 
   /// The distance model Time() controls the kick's speed with (nullptr: none; not owned).
