@@ -9,8 +9,10 @@
 //    commanded sole pose;
 //  - the strike point at contact: the foot's extreme point along the kick direction, where the
 //    curve crosses the contact plane it lies on the line through the ball centre along d.
-// Each check counts the plans (or samples) that break it and prints the worst; the test asserts
-// the count is zero where the planner's claim holds (see the comments at each check).
+// Each check counts the plans (or samples) that break it and prints them and the worst. The
+// enabled tests assert the parts that hold; the claims found broken are asserted whole by
+// DISABLED_ twins, which document the violations (numbers at each test, below) until they are
+// fixed.
 #include "naokick/kick_planner.h"
 
 #include <algorithm>
