@@ -1,0 +1,151 @@
+#!/usr/bin/python3
+"""Checks the claimed placement regions (models/kick_regions.yaml through naokick_region) in kick_sim.
+
+For each strength, the 12 bearings at 30 deg steps and --random-bearings seeded random others:
+naokick_region's region for the bearing must contain the 2 cm disk around the placement and cover
+at least 16 cm^2; --balls ball positions drawn uniformly inside it (seeded) are kicked by kick_sim
+to a target 2 m from the ball along the bearing. Per strength: at least --min-share of the kicks
+go within --max-error of the target direction and none falls; at least --min-claimed of the 12
+main bearings carry a region. Bearings without a region are printed.
+
+    tools/region_suite.py BUILD_DIR --seed S [--modes precise,strong] [--balls 3] [--jobs N]
+
+Exits 1 when a check fails.
+"""
+import argparse
+import json
+import math
+import os
+import random
+import statistics
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+MAIN = list(range(-180, 180, 30))
+MIN_HALF_M = 0.02
+MIN_AREA_M2 = 16e-4
+
+
+def query(region_bin, bearing_deg, mode, regions):
+    cmd = [region_bin, "--bearing", f"{bearing_deg:.4f}", "--mode", mode, "--json", "-"]
+    if regions:
+        cmd += ["--regions", regions]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    return json.loads(p.stdout) if p.returncode == 0 else None
+
+
+def kick(kick_sim, mode, ball, bearing_deg):
+    d = (math.cos(math.radians(bearing_deg)), math.sin(math.radians(bearing_deg)))
+    target = (ball[0] + 2.0 * d[0], ball[1] + 2.0 * d[1])
+    p = subprocess.run([kick_sim, "--kick", mode, "--ball", f"{ball[0]:.5f},{ball[1]:.5f}",
+                        "--target", f"{target[0]:.5f},{target[1]:.5f}", "--json", "-"], capture_output=True, text=True)
+    try:
+        s = json.loads(p.stdout)
+    except json.JSONDecodeError:
+        return ("refused" if p.returncode == 2 else f"exit {p.returncode}"), None
+    return s["status"], s["ball"]["direction_error_deg"]
+
+
+def inside(poly, p):
+    """p inside the counter-clockwise convex polygon (or on its edge)."""
+    for i in range(len(poly)):
+        a, b = poly[i], poly[(i + 1) % len(poly)]
+        if (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]) < -1e-12:
+            return False
+    return True
+
+
+def area(poly):
+    return 0.5 * sum(poly[i][0] * poly[(i + 1) % len(poly)][1] - poly[(i + 1) % len(poly)][0] * poly[i][1]
+                     for i in range(len(poly)))
+
+
+def disk_inside(poly, c, r):
+    """The disk of radius r around c lies inside the convex counter-clockwise polygon."""
+    for i in range(len(poly)):
+        a, b = poly[i], poly[(i + 1) % len(poly)]
+        e = math.hypot(b[0] - a[0], b[1] - a[1])
+        if ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / e < r - 1e-5:  # naokick_region prints 1 um
+            return False
+    return True
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("build_dir")
+    ap.add_argument("--seed", type=int, required=True, help="seed of the random bearings and balls")
+    ap.add_argument("--modes", default="precise,strong")
+    ap.add_argument("--balls", type=int, default=3, help="balls per bearing and strength")
+    ap.add_argument("--random-bearings", type=int, default=6)
+    ap.add_argument("--max-error", type=float, default=10.0, help="[deg]")
+    ap.add_argument("--min-share", type=float, default=0.95, help="share of kicks within --max-error")
+    ap.add_argument("--min-claimed", type=int, default=9, help="main (30 deg) bearings that must carry a region")
+    ap.add_argument("--regions", help="region table (default: naokick_region's, models/kick_regions.yaml)")
+    ap.add_argument("--kick-sim", help="kick_sim (default BUILD_DIR/sim/kick_sim)")
+    ap.add_argument("--region", help="naokick_region (default BUILD_DIR/src/naokick_region)")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    a = ap.parse_args()
+    kick_sim = a.kick_sim or os.path.join(a.build_dir, "sim", "kick_sim")
+    region_bin = a.region or os.path.join(a.build_dir, "src", "naokick_region")
+    rng = random.Random(a.seed)
+    others = [round(rng.uniform(-180.0, 180.0), 2) for _ in range(a.random_bearings)]
+    failed = []
+    jobs = []  # (mode, bearing, ball)
+    claimed = {}
+    for mode in a.modes.split(","):
+        claimed[mode] = []
+        for b in MAIN + others:
+            q = query(region_bin, b, mode, a.regions)
+            if q is None:
+                print(f"{mode:7} {b:8.2f} deg: no placement")
+                failed.append(f"{mode} {b}: no placement")
+                continue
+            poly = [tuple(v) for v in q["region"]]
+            if not poly:
+                print(f"{mode:7} {b:8.2f} deg: no region claimed")
+                continue
+            c = tuple(q["placement"])
+            ar = area(poly)
+            if not (disk_inside(poly, c, MIN_HALF_M) and ar >= MIN_AREA_M2 - 1e-6):  # 0.01 cm^2: the printed 1 um
+                print(f"{mode:7} {b:8.2f} deg: region {ar * 1e4:.1f} cm^2 does not hold the 2 cm disk or 16 cm^2")
+                failed.append(f"{mode} {b}: region too small")
+                continue
+            if b in MAIN:
+                claimed[mode].append(b)
+            xs, ys = [p[0] for p in poly], [p[1] for p in poly]
+            for _ in range(a.balls):
+                while True:
+                    p = (rng.uniform(min(xs), max(xs)), rng.uniform(min(ys), max(ys)))
+                    if inside(poly, p):
+                        break
+                jobs.append((mode, b, p, ar))
+    with ThreadPoolExecutor(a.jobs) as ex:
+        results = list(ex.map(lambda j: kick(kick_sim, j[0], j[2], j[1]), jobs))
+    for mode in a.modes.split(","):
+        rows = [(j, r) for j, r in zip(jobs, results) if j[0] == mode]
+        for (m, b, p, ar), (status, e) in rows:
+            print(f"{m:7} {b:8.2f} deg: region {ar * 1e4:5.1f} cm^2, ball ({p[0]:.4f}, {p[1]:.4f}) {status}, "
+                  f"error {'-' if e is None else f'{e:.1f}'} deg")
+        errors = [e if e is not None else 180.0 for _, (s, e) in rows]
+        good = sum(1 for _, (s, e) in rows if s == "ok" and e is not None and e <= a.max_error)
+        falls = sum(1 for _, (s, e) in rows if s == "fell")
+        share = good / len(rows) if rows else 0.0
+        med = statistics.median(errors) if errors else float("nan")
+        worst = max(errors) if errors else float("nan")
+        none = [b for b in MAIN if b not in claimed[mode]]
+        print(f"{mode}: {len(claimed[mode])} of 12 main bearings claim a region (none at {none}); "
+              f"{good} of {len(rows)} kicks within {a.max_error:g} deg ({100 * share:.1f} %), median {med:.1f} deg, "
+              f"worst {worst:.1f} deg, {falls} fell")
+        if not rows or share < a.min_share:
+            failed.append(f"{mode}: {100 * share:.1f} % within {a.max_error:g} deg")
+        if falls:
+            failed.append(f"{mode}: {falls} fell")
+        if len(claimed[mode]) < a.min_claimed:
+            failed.append(f"{mode}: only {len(claimed[mode])} main bearings claim a region (< {a.min_claimed})")
+    print(f"seed {a.seed}, random bearings {others}: {'FAILED ' + '; '.join(failed) if failed else 'all checks passed'}")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
