@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """The full circle of kick directions: one precise kick per bearing (-180..150 deg, 30 deg
-steps), the ball placed around the feet where that bearing is kicked (in front, beside or behind
-a foot; the placement a behaviour layer would walk to), target 2 m from the ball.
+steps), the ball at naokick_region's placement for the bearing (in front, beside or behind a
+foot; the placement a behaviour layer walks to, KickEngine::Placement), target 2 m from the ball.
 
-    tools/direction_suite.py KICK_SIM [--max-median DEG] [--max-each DEG] [--jobs N]
+    tools/direction_suite.py KICK_SIM [--region NAOKICK_REGION] [--max-median DEG] [--max-each DEG] [--jobs N]
+
+NAOKICK_REGION defaults to src/naokick_region in KICK_SIM's build folder.
 
 Prints one line per bearing and the median direction error; exits 1 if a kick fails or an
 error bound is exceeded.
@@ -17,16 +19,14 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
-# bearing [deg] -> ball centre (x, y) [m]; measured with kick_sim (see README, results).
-PLACEMENT = {
-    -180: (-0.15, -0.05), -150: (-0.05, -0.16), -120: (0.07, -0.19), -90: (0.05, -0.16),
-    -60: (0.05, -0.16), -30: (0.10, -0.16), 0: (0.17, -0.05), 30: (0.10, 0.16),
-    60: (0.05, 0.16), 90: (0.05, 0.16), 120: (0.07, 0.19), 150: (-0.05, 0.16),
-}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from placements import region_placement  # noqa: E402
+
+BEARINGS = list(range(-180, 180, 30))
 
 
-def run(kick_sim, bearing):
-    bx, by = PLACEMENT[bearing]
+def run(kick_sim, bearing, ball):
+    bx, by = ball
     tx = bx + 2.0 * math.cos(math.radians(bearing))
     ty = by + 2.0 * math.sin(math.radians(bearing))
     p = subprocess.run([kick_sim, "--ball", f"{bx},{by}", "--target", f"{tx:.4f},{ty:.4f}",
@@ -43,10 +43,15 @@ def main():
     ap.add_argument("--max-median", type=float, default=10.0)
     ap.add_argument("--max-each", type=float, default=30.0)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel kick_sim runs (default: every core)")
+    ap.add_argument("--region", help="naokick_region (default: src/naokick_region beside KICK_SIM's sim/)")
     a = ap.parse_args()
+    region = a.region or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(a.kick_sim))), "src", "naokick_region")
+    placement = {b: region_placement(region, b) for b in BEARINGS}
+    errors, bad = [], [b for b in BEARINGS if placement[b] is None]
+    for b in bad:
+        print(f"{b:5d} deg: naokick_region names no placement")
     with ThreadPoolExecutor(a.jobs) as ex:
-        results = list(ex.map(lambda b: run(a.kick_sim, b), sorted(PLACEMENT)))
-    errors, bad = [], []
+        results = list(ex.map(lambda b: run(a.kick_sim, b, placement[b]), [b for b in BEARINGS if placement[b]]))
     for bearing, s, rc, err in results:
         if s is None:
             print(f"{bearing:5d} deg: no summary (exit {rc}): {err}")
@@ -54,7 +59,7 @@ def main():
             continue
         b = s["ball"]
         e = b["direction_error_deg"]
-        print(f"{bearing:5d} deg: ball {PLACEMENT[bearing]} {s['kick_leg']:>5} leg, status {s['status']}, "
+        print(f"{bearing:5d} deg: ball ({placement[bearing][0]:.4f}, {placement[bearing][1]:.4f}) {s['kick_leg']:>5} leg, status {s['status']}, "
               f"error {e if e is None else round(e, 1)} deg, distance {b['distance_m']:.2f} m, "
               f"launch {b['launch_speed_mps']:.2f} m/s")
         if s["status"] != "ok" or e is None or e > a.max_each:
@@ -62,7 +67,8 @@ def main():
         if e is not None:
             errors.append(e)
     median = statistics.median(errors) if errors else float("inf")
-    print(f"median direction error {median:.1f} deg over {len(errors)} bearings; failed: {bad}")
+    worst = max(errors) if errors else float("inf")
+    print(f"median direction error {median:.1f} deg, worst {worst:.1f} deg over {len(errors)} bearings; failed: {bad}")
     return 0 if not bad and median <= a.max_median else 1
 
 

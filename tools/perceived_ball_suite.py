@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Kicks with the ball as perception gives it (issue 13): late by --latency ticks and with
 Gaussian noise of --noise m per coordinate, over --seeds seeds, against the clean ball, for the
-default kick and the hand placements of tools/direction_suite.py (one precise kick per 30 deg
-bearing, target 2 m from the ball).
+default kick and hand placements (PLACEMENT below; one precise kick per 30 deg bearing, target
+2 m from the ball).
 
     tools/perceived_ball_suite.py KICK_SIM [--latency 2] [--noise 0.01] [--seeds 5]
                                   [--bearings 0,-90,90,...] [--config YAML] [--jobs N]
@@ -20,8 +20,13 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from direction_suite import PLACEMENT  # noqa: E402
+# bearing [deg] -> ball centre (x, y) [m]: the hand placements tools/direction_suite.py used
+# before it took naokick_region's (the README's perceived-ball figures were measured from these).
+PLACEMENT = {
+    -180: (-0.15, -0.05), -150: (-0.05, -0.16), -120: (0.07, -0.19), -90: (0.05, -0.16),
+    -60: (0.05, -0.16), -30: (0.10, -0.16), 0: (0.17, -0.05), 30: (0.10, 0.16),
+    60: (0.05, 0.16), 90: (0.05, 0.16), 120: (0.07, 0.19), 150: (-0.05, 0.16),
+}
 
 
 def run(kick_sim, bearing, extra):
