@@ -79,8 +79,8 @@ bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntrie
   const KickRegionEntry& lo = entries[static_cast<std::size_t>((after + count - 1) % count)];
   const double gap_lo = std::abs(std::remainder(b - lo.bearing_rad, 2.0 * M_PI));
   const double gap_hi = std::abs(std::remainder(hi.bearing_rad - b, 2.0 * M_PI));
-  if (gap_hi < 1e-9) {  // a calibrated bearing: its own entry
-    *out = hi;
+  if (gap_hi < 1e-9 || gap_lo < 1e-9) {  // a calibrated bearing (−180° is 180°): its own entry
+    *out = gap_hi < 1e-9 ? hi : lo;
     return true;
   }
   if (std::min(gap_lo, gap_hi) > max_gap_rad || gap_lo + gap_hi > 2.0 * max_gap_rad + 1e-9) return false;

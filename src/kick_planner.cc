@@ -581,7 +581,9 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   KickRegionEntry size;
   const bool calibrated = out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)
                                      : RegionSizeFor(table.precise, table.precise_count, b, kRegionGapRad, &size);
-  if (calibrated) {
+  // an entry with a zero size records a bearing measured to have no region (so does a bearing
+  // between it and a neighbour: the smaller size is zero)
+  if (calibrated && size.back_m > 0.0 && size.front_m > 0.0 && size.right_m > 0.0 && size.left_m > 0.0) {
     const Eigen::Vector2d n(-d.y(), d.x());
     out.region = {out.placement - size.back_m * d - size.right_m * n, out.placement + size.front_m * d - size.right_m * n,
                   out.placement + size.front_m * d + size.left_m * n, out.placement - size.back_m * d + size.left_m * n};

@@ -52,6 +52,15 @@ TEST(KickRegionTable, LoadsAndSizesABearingByTheSmallerNeighbour) {
   EXPECT_FALSE(RegionSizeFor(t.precise, t.precise_count, M_PI / 2, 0.27, &e));
   EXPECT_FALSE(RegionSizeFor(t.strong, t.strong_count, 0.0, 0.27, &e));
   EXPECT_FALSE(RegionSizeFor(t.precise, t.precise_count, std::nan(""), 0.27, &e));
+  // −180° is the calibrated 180°: its own entry, not the smaller of it and −165°
+  const KickRegionTable w = LoadKickRegionTable(Write("regions_wrap.yaml",
+      "precise:\n"
+      "  - {bearing_deg: -165, back_m: 0.01, front_m: 0.01, right_m: 0.01, left_m: 0.01}\n"
+      "  - {bearing_deg: 180, back_m: 0.03, front_m: 0.03, right_m: 0.03, left_m: 0.03}\n"));
+  ASSERT_TRUE(RegionSizeFor(w.precise, w.precise_count, -M_PI, 0.27, &e));
+  EXPECT_DOUBLE_EQ(e.back_m, 0.03);
+  ASSERT_TRUE(RegionSizeFor(w.precise, w.precise_count, M_PI, 0.27, &e));
+  EXPECT_DOUBLE_EQ(e.back_m, 0.03);
 }
 
 TEST(KickRegionTable, RefusesBadFilesNamingTheEntry) {
@@ -88,6 +97,22 @@ TEST(KickPlacementQuery, RegionIsACounterClockwiseRectangleAroundThePlacement) {
   EXPECT_EQ(engine.Placement(M_PI / 2).region_size, 0);
   EXPECT_EQ(engine.Placement(0.0, KickMode::kStrong).region_size, 0);
   EXPECT_EQ(engine.Placement(std::nan("")).status, PlacementStatus::kInvalidBearing);
+}
+
+TEST(KickPlacementQuery, AZeroSizedEntryIsABearingMeasuredWithoutRegion) {
+  // 15° measured without a region (tools/calibrate_regions.py writes zero sizes): no region at it
+  // nor between it and its neighbours; 0° itself keeps its own
+  const KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
+                          Write("regions_zero.yaml",
+                                "precise:\n"
+                                "  - {bearing_deg: 0, back_m: 0.02, front_m: 0.03, right_m: 0.02, left_m: 0.04}\n"
+                                "  - {bearing_deg: 15, back_m: 0, front_m: 0, right_m: 0, left_m: 0}\n"
+                                "  - {bearing_deg: 30, back_m: 0.04, front_m: 0.02, right_m: 0.02, left_m: 0.02}\n"));
+  EXPECT_EQ(engine.Placement(15.0 * M_PI / 180.0).region_size, 0);
+  EXPECT_EQ(engine.Placement(7.0 * M_PI / 180.0).region_size, 0);
+  EXPECT_EQ(engine.Placement(22.0 * M_PI / 180.0).region_size, 0);
+  EXPECT_EQ(engine.Placement(0.0).region_size, 4);
+  EXPECT_EQ(engine.Placement(30.0 * M_PI / 180.0).region_size, 4);
 }
 
 }  // namespace

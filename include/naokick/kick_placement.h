@@ -18,7 +18,8 @@ namespace naokick {
 
 /// The measured size of the region per calibrated bearing: a rectangle in the kick's own frame
 /// (u along the kick direction d, v = d turned +90°) around the placement, u ∈ [−back, front],
-/// v ∈ [−right, left] [m]. Written by tools/calibrate_regions.py from kick_sim runs.
+/// v ∈ [−right, left] [m]. Written by tools/calibrate_regions.py from kick_sim runs. All sizes 0:
+/// the bearing was measured and has no region (KickPlanner::Placement claims none there).
 struct KickRegionEntry {
   double bearing_rad = 0.0;
   double back_m = 0.0;
@@ -61,7 +62,7 @@ struct KickPlacement {
   double foot_yaw_rad = 0.0;     ///< how far the kicking foot turns for it
   Eigen::Vector2d placement = Eigen::Vector2d::Zero();  ///< preferred ball centre [m]
   /// The region (counter-clockwise, simple), empty (0 vertices) where no calibration covers the
-  /// bearing: then only the placement itself is claimed.
+  /// bearing or it was measured to have none: then only the placement itself is claimed.
   std::array<Eigen::Vector2d, kMaxRegionVertices> region{};
   int region_size = 0;
   /// What the behaviour can expect of the kick from the placement (issue 13):

@@ -155,7 +155,8 @@ class KickPlanner {
   /// radius (the contact lies approach_m ahead of the neutral strike point, so the foot meets the
   /// ball at speed). If Plan() refuses a kick from there, the nearest accepted position on rings
   /// of kPlacementStepM up to kPlacementSearchM around it. The region: the table's rectangle for
-  /// the bearing (RegionSizeFor, at most kRegionGapRad from a calibrated bearing), else none.
+  /// the bearing (RegionSizeFor, at most kRegionGapRad from a calibrated bearing) where all its
+  /// sizes are positive, else none.
   KickPlacement Placement(double bearing_rad, KickMode mode, KickLeg leg, const KickRegionTable& table) const noexcept;
 
   /// The ball position nearest `request.ball_m` (rings of kPlacementStepM up to
