@@ -201,7 +201,11 @@ def main():
     wall = time.time() - start
 
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True).stdout.strip()
+    # local changes to what the runs depend on (not the table being written, not the docs)
+    out_rel = os.path.relpath(os.path.abspath(a.out), ROOT)
+    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no", "--",
+                            "src", "include", "sim", "models", "config", "tools", "CMakeLists.txt", f":!{out_rel}"],
+                           capture_output=True, text=True).stdout.strip()
     with open(os.path.join(ROOT, "models", "kick_scene.xml"), "rb") as f:
         scene_sha = hashlib.sha256(f.read()).hexdigest()[:16]
     args = (f"--modes {a.modes} --step {a.step:g} --max-error {a.max_error:g} --levels {a.levels} --random {a.random} "
