@@ -4,7 +4,7 @@ if(TARGET naokick_region)
   set(_region $<TARGET_FILE:naokick_region>)
 
   # every 30° bearing: a placement the planner accepts, on the kick's side of the robot, not on a
-  # foot, with the kicking leg on the side of the bearing; no region without a calibration
+  # foot, with the kicking leg on the side of the bearing; a region, where claimed, around the placement
   add_test(NAME naokick_region_json
     COMMAND /bin/sh -c [=[
 for b in -180 -150 -120 -90 -60 -30 0 30 60 90 120 150; do "$0" --bearing $b --json - || exit 1; done | /usr/bin/python3 -c '
@@ -19,7 +19,11 @@ for d in rows:
     b = d["bearing_deg"]
     if 0 < b < 180: assert d["leg"] == "left", d
     if -180 < b < 0: assert d["leg"] == "right", d
-    assert d["region"] == [], d
+    r = d["region"]                                    # none, or a rectangle around the placement
+    assert len(r) in (0, 4), d
+    for i in range(len(r)):
+        (ax, ay), (bx, by) = r[i], r[(i + 1) % len(r)]
+        assert (bx - ax) * (y - ay) - (by - ay) * (x - ax) > 0, d   # counter-clockwise, placement inside
     assert d["mode"] == "precise"
 print("ok", [tuple(round(v, 3) for v in d["placement"]) for d in rows])
 ']=] ${_region})
