@@ -3,8 +3,8 @@
 and writes models/kick_regions.yaml.
 
 For each strength and each bearing (every --step degrees over the full circle) the ball is put at
-naokick_region's placement and around it, and kicked by kick_sim to a target 2 m from the ball
-along the bearing. A probe passes when the robot stays up (status ok) and the ball goes within
+naokick_region's placement and around it, and kicked by kick_sim with the placement's leg to a
+target 2 m from the ball along the bearing. A probe passes when the robot stays up (status ok) and the ball goes within
 --max-error of the target direction. In the kick's own frame (u along the kick direction, v to its
 left) the tool finds the largest rectangle u in [-back, front], v in [-right, left] around the
 placement inside which every probe passed:
@@ -36,7 +36,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from placements import region_placement  # noqa: E402
+from placements import region_query  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MIN_HALF_M = 0.02     # the claim contains the 2 cm disk around the placement
@@ -45,11 +45,11 @@ SIDES = ("back", "front", "right", "left")
 AXES = {"back": (-1.0, 0.0), "front": (1.0, 0.0), "right": (0.0, -1.0), "left": (0.0, 1.0)}
 
 
-def kick(kick_sim, mode, ball, bearing_deg, duration, extra):
-    """One kick_sim run: (status, direction error [deg] or None)."""
+def kick(kick_sim, mode, leg, ball, bearing_deg, duration, extra):
+    """One kick_sim run with the placement's leg: (status, direction error [deg] or None)."""
     d = (math.cos(math.radians(bearing_deg)), math.sin(math.radians(bearing_deg)))
     target = (ball[0] + 2.0 * d[0], ball[1] + 2.0 * d[1])
-    cmd = [kick_sim, "--kick", mode, "--ball", f"{ball[0]:.5f},{ball[1]:.5f}",
+    cmd = [kick_sim, "--kick", mode, "--leg", leg, "--ball", f"{ball[0]:.5f},{ball[1]:.5f}",
            "--target", f"{target[0]:.5f},{target[1]:.5f}", "--json", "-"] + extra
     if duration:
         cmd += ["--duration", f"{duration:g}"]
@@ -64,8 +64,8 @@ def kick(kick_sim, mode, ball, bearing_deg, duration, extra):
 class Case:
     """One strength and bearing: its probes (cached by their kick-frame offset) and the search."""
 
-    def __init__(self, tool, mode, bearing_deg, placement):
-        self.tool, self.mode, self.bearing, self.placement = tool, mode, bearing_deg, placement
+    def __init__(self, tool, mode, bearing_deg, placement, leg):
+        self.tool, self.mode, self.bearing, self.placement, self.leg = tool, mode, bearing_deg, placement, leg
         b = math.radians(bearing_deg)
         self.d = (math.cos(b), math.sin(b))
         self.n = (-self.d[1], self.d[0])
@@ -86,7 +86,7 @@ class Case:
             k = (round(u, 4), round(v, 4))
             if k not in self.probes and k not in keys:
                 keys.append(k)
-        for k, r in zip(keys, self.tool.map(lambda k: self.tool.kick(self.mode, self.ball(*k), self.bearing), keys)):
+        for k, r in zip(keys, self.tool.map(lambda k: self.tool.kick(self.mode, self.leg, self.ball(*k), self.bearing), keys)):
             self.probes[k] = r
 
     def failing_inside(self, h):
@@ -147,9 +147,9 @@ class Tool:
         self.runs = 0
         self.lock = threading.Lock()
 
-    def kick(self, mode, ball, bearing):
+    def kick(self, mode, leg, ball, bearing):
         with self.slots:
-            r = kick(self.kick_sim, mode, ball, bearing, self.duration, self.extra)
+            r = kick(self.kick_sim, mode, leg, ball, bearing, self.duration, self.extra)
         with self.lock:
             self.runs += 1
         return r
@@ -191,11 +191,11 @@ def main():
     cases = []
     for mode in a.modes.split(","):
         for b in bearings:
-            p = region_placement(tool.region, f"{b:g}", mode)
-            if p is None:
+            q = region_query(tool.region, f"{b:g}", mode)
+            if q is None:
                 print(f"{mode} {b:g} deg: naokick_region names no placement", file=sys.stderr)
                 continue
-            cases.append(Case(tool, mode, b, p))
+            cases.append(Case(tool, mode, b, q["placement"], q["leg"]))
     with ThreadPoolExecutor(len(cases)) as ex:
         found = list(ex.map(lambda c: c.search(), cases))
     wall = time.time() - start

@@ -5,11 +5,18 @@ import math
 import subprocess
 
 
-def region_placement(region_bin, bearing_deg, mode="precise"):
-    """naokick_region's placement [x, y] for the bearing and strength, or None where it names none."""
+def region_query(region_bin, bearing_deg, mode="precise"):
+    """naokick_region's answer (placement, leg, region, ...) for the bearing and strength, or None
+    where it names no placement."""
     p = subprocess.run([region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--json", "-"],
                        capture_output=True, text=True)
-    return json.loads(p.stdout)["placement"] if p.returncode == 0 else None
+    return json.loads(p.stdout) if p.returncode == 0 else None
+
+
+def region_placement(region_bin, bearing_deg, mode="precise"):
+    """naokick_region's placement [x, y] for the bearing and strength, or None where it names none."""
+    q = region_query(region_bin, bearing_deg, mode)
+    return q["placement"] if q else None
 
 
 def around(ball, radius_m, rng):

@@ -4,9 +4,9 @@
 For each strength, the 12 bearings at 30 deg steps and --random-bearings seeded random others:
 naokick_region's region for the bearing must contain the 2 cm disk around the placement and cover
 at least 16 cm^2; --balls ball positions drawn uniformly inside it (seeded) are kicked by kick_sim
-to a target 2 m from the ball along the bearing. Per strength: at least --min-share of the kicks
-go within --max-error of the target direction and none falls; at least --min-claimed of the 12
-main bearings carry a region. Bearings without a region are printed.
+with the placement's leg to a target 2 m from the ball along the bearing. Per strength: at least
+--min-share of the kicks go within --max-error of the target direction and none falls; at least
+--min-claimed of the 12 main bearings carry a region. Bearings without a region are printed.
 
     tools/region_suite.py BUILD_DIR --seed S [--modes precise,strong] [--balls 3] [--jobs N]
 
@@ -35,10 +35,10 @@ def query(region_bin, bearing_deg, mode, regions):
     return json.loads(p.stdout) if p.returncode == 0 else None
 
 
-def kick(kick_sim, mode, ball, bearing_deg):
+def kick(kick_sim, mode, leg, ball, bearing_deg):
     d = (math.cos(math.radians(bearing_deg)), math.sin(math.radians(bearing_deg)))
     target = (ball[0] + 2.0 * d[0], ball[1] + 2.0 * d[1])
-    p = subprocess.run([kick_sim, "--kick", mode, "--ball", f"{ball[0]:.5f},{ball[1]:.5f}",
+    p = subprocess.run([kick_sim, "--kick", mode, "--leg", leg, "--ball", f"{ball[0]:.5f},{ball[1]:.5f}",
                         "--target", f"{target[0]:.5f},{target[1]:.5f}", "--json", "-"], capture_output=True, text=True)
     try:
         s = json.loads(p.stdout)
@@ -119,12 +119,12 @@ def main():
                     p = (rng.uniform(min(xs), max(xs)), rng.uniform(min(ys), max(ys)))
                     if inside(poly, p):
                         break
-                jobs.append((mode, b, p, ar))
+                jobs.append((mode, b, p, ar, q["leg"]))
     with ThreadPoolExecutor(a.jobs) as ex:
-        results = list(ex.map(lambda j: kick(kick_sim, j[0], j[2], j[1]), jobs))
+        results = list(ex.map(lambda j: kick(kick_sim, j[0], j[4], j[2], j[1]), jobs))
     for mode in a.modes.split(","):
         rows = [(j, r) for j, r in zip(jobs, results) if j[0] == mode]
-        for (m, b, p, ar), (status, e) in rows:
+        for (m, b, p, ar, _), (status, e) in rows:
             print(f"{m:7} {b:8.2f} deg: region {ar * 1e4:5.1f} cm^2, ball ({p[0]:.4f}, {p[1]:.4f}) {status}, "
                   f"error {'-' if e is None else f'{e:.1f}'} deg")
         errors = [e if e is not None else 180.0 for _, (s, e) in rows]
