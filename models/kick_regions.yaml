@@ -7,13 +7,13 @@
 provenance:
   tool: tools/calibrate_regions.py BUILD --modes precise,strong --step 15 --max-error 10 --levels 0.01,0.015,0.02,0.025,0.03,0.04,0.055,0.07 --random 8 --rounds 4 --cut 0.005 --margin 0.8 --min-half 0.02 --min-area 16 --seed 1 --jobs 2
   date: 2026-12-22
-  commit: 0974ff2
+  commit: 71ad68a
   scene_sha256_16: 241a8ca2ece8a26f
   runs: 1584
-  wall_time_s: 154
+  wall_time_s: 107
 precise:
-  - {bearing_deg: -165, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: the placement itself fails (refused); 33 probes, 27 failed
-  - {bearing_deg: -150, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.03 right 0.02 left 0.07 m; 33 probes, 16 failed
+  - {bearing_deg: -165, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: the placement itself fails (ok, 14.2 deg); 33 probes, 18 failed
+  - {bearing_deg: -150, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.03 right 0.04 left 0.07 m; 33 probes, 13 failed
   - {bearing_deg: -135, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.02 right 0 left 0.02 m; 33 probes, 23 failed
   - {bearing_deg: -120, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0.015 front 0 right 0.03 left 0.01 m; 33 probes, 20 failed
   - {bearing_deg: -105, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: the placement itself fails (aborted, 0.9 deg); 33 probes, 26 failed
@@ -33,12 +33,12 @@ precise:
   - {bearing_deg: 105, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: the placement itself fails (aborted, 0.2 deg); 33 probes, 26 failed
   - {bearing_deg: 120, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0.01 front 0 right 0.01 left 0 m; 33 probes, 23 failed
   - {bearing_deg: 135, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.02 right 0.02 left 0 m; 33 probes, 23 failed
-  - {bearing_deg: 150, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.03 right 0.07 left 0.02 m; 33 probes, 16 failed
-  - {bearing_deg: 165, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: the placement itself fails (refused); 33 probes, 27 failed
+  - {bearing_deg: 150, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.03 right 0.07 left 0.04 m; 33 probes, 13 failed
+  - {bearing_deg: 165, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: the placement itself fails (ok, 14.6 deg); 33 probes, 18 failed
   - {bearing_deg: 180, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.07 right 0.01 left 0 m; 33 probes, 18 failed
 strong:
-  - {bearing_deg: -165, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: the placement itself fails (refused); 33 probes, 28 failed
-  - {bearing_deg: -150, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.015 right 0.02 left 0.025 m; 33 probes, 22 failed
+  - {bearing_deg: -165, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0.01 front 0.025 right 0.01 left 0.04 m; 33 probes, 20 failed
+  - {bearing_deg: -150, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.015 right 0.03 left 0.025 m; 33 probes, 20 failed
   - {bearing_deg: -135, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0 right 0 left 0.055 m; 33 probes, 25 failed
   - {bearing_deg: -120, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0.015 front 0 right 0 left 0.01 m; 33 probes, 26 failed
   - {bearing_deg: -105, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: the placement itself fails (ok, 13.2 deg); 33 probes, 26 failed
@@ -58,6 +58,6 @@ strong:
   - {bearing_deg: 105, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: the placement itself fails (ok, 14.7 deg); 33 probes, 26 failed
   - {bearing_deg: 120, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0.015 front 0 right 0.01 left 0.015 m; 33 probes, 24 failed
   - {bearing_deg: 135, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.01 right 0.055 left 0 m; 33 probes, 24 failed
-  - {bearing_deg: 150, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.015 right 0.02 left 0.02 m; 33 probes, 23 failed
-  - {bearing_deg: 165, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: the placement itself fails (refused); 33 probes, 28 failed
+  - {bearing_deg: 150, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0 front 0.015 right 0.02 left 0.03 m; 33 probes, 21 failed
+  - {bearing_deg: 165, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0.01 front 0.025 right 0.04 left 0.01 m; 33 probes, 20 failed
   - {bearing_deg: 180, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: passing half-axes back 0.015 front 0.055 right 0.01 left 0.07 m; 33 probes, 14 failed
