@@ -84,7 +84,7 @@ endif()
 # ---- install and export: find_package(naokick) + naokick::naokick --------------------------
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/naokick DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES models/nao.urdf models/kick_regions.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/naokick/models)
+install(FILES models/nao.urdf models/kick_regions.yaml models/kick_distance.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/naokick/models)
 install(TARGETS naokick EXPORT naokickTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

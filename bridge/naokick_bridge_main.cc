@@ -43,12 +43,12 @@ int Run(int argc, char** argv) {
   std::string url = "udpm://239.255.76.67:7667?ttl=0";
   std::string config_path, stats_path;
   std::string urdf_path = std::string(NAOKICK_MODEL_DIR) + "/nao.urdf";
-  std::string distance_path = "none";
+  std::string distance_path = std::string(NAOKICK_MODEL_DIR) + "/kick_distance.yaml";
   double state_timeout_s = 0.1, exit_after_s = 0.0;
   app.add_option("--lcm", url, "LCM URL (default udpm://239.255.76.67:7667?ttl=0: this host only)");
   app.add_option("--config", config_path, "engine parameters (YAML, KickEngineConfig fields)");
   app.add_option("--urdf", urdf_path, "robot model (default models/nao.urdf)");
-  app.add_option("--distance-model", distance_path, "distance control from this calibration (default 'none')");
+  app.add_option("--distance-model", distance_path, "distance control from this calibration (default models/kick_distance.yaml; 'none': off)");
   app.add_option("--state-timeout", state_timeout_s, "no state for this long → hold command [s] (default 0.1)");
   app.add_option("--exit-after", exit_after_s, "exit after this long without any message [s] (default 0: never)");
   app.add_option("--stats", stats_path, "write counters and latency JSON to PATH at exit");

@@ -103,4 +103,5 @@ stable: {settle_s: 0.3, com_speed_m_s: 0.02, gyro_rad_s: 0.1}
 ball_filter: {enabled: true, window_s: 0.2, replan_sigmas: 3.0, move_sigmas: 5.0, freeze_swing_back: 0.5}
 # distance control (models/kick_distance.yaml holds the calibration): foot_speed_mps 0 = the
 # speed the model gives for the requested distance; > 0 fixes it (calibration sweeps)
-distance: {foot_speed_mps: 0.0, foot_lag_s: 0.035, cruise_before_contact_m: 0.01, lift_slope: 1.2}
+distance: {foot_speed_mps: 0.0, foot_lag_s: 0.035, cruise_before_contact_m: 0.01, lift_slope: 1.2,
+           strong_lift_slope: 0.0}

@@ -54,7 +54,7 @@ struct Options {
   std::string socket_path = "/tmp/robocup";
   std::string config_path = std::string(NAOKICK_CONFIG_DIR) + "/lola.yaml";
   std::string urdf_path = std::string(NAOKICK_MODEL_DIR) + "/nao.urdf";
-  std::string distance_path = "none";  // --distance-model
+  std::string distance_path = std::string(NAOKICK_MODEL_DIR) + "/kick_distance.yaml";  // --distance-model
   std::string lcm_url;
   double request_timeout_s = 0.5;
   bool kick = false;
@@ -94,7 +94,7 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   app.add_option("--config", o.config_path, "engine parameters (YAML) with dt_s: 0.012 (default config/lola.yaml "
                                             "of the source tree)");
   app.add_option("--urdf", o.urdf_path, "robot model (default models/nao.urdf of the source tree)");
-  app.add_option("--distance-model", o.distance_path, "distance control from this calibration (default 'none')");
+  app.add_option("--distance-model", o.distance_path, "distance control from this calibration (default models/kick_distance.yaml; 'none': off)");
 #ifdef NAOKICK_HAVE_LCM
   app.add_option("--lcm", o.lcm_url, "requests over NAOKICK_REQUEST, command/status out, on this LCM URL");
   app.add_option("--request-timeout", o.request_timeout_s, "with --lcm: no request for this long -> stand [s] (0.5)");

@@ -233,7 +233,8 @@ struct Options {
   std::string lola_path;       // --lola: the plant serves LoLA on this Unix socket to naokick_lola
   std::string model_path = ModelPath("kick_scene.xml");
   std::string urdf_path = ModelPath("nao.urdf");
-  std::string distance_path = "none";  // --distance-model ("none": no distance control)
+  std::string distance_path = ModelPath("kick_distance.yaml");  // --distance-model ("none": no distance control)
+  bool distance_path_given = false;  // --distance-model on the command line (remote engines take their own)
   int delay_ticks = 1;
   std::uint32_t noise_seed = 0;
   double joint_noise_rad = 0.0;
@@ -310,7 +311,8 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   app.add_option("--model", o.model_path, "MuJoCo scene (default models/kick_scene.xml)");
   app.add_option("--urdf", o.urdf_path, "robot model for the engine (default models/nao.urdf)");
   app.add_option("--distance-model", o.distance_path,
-                 "distance control from this calibration (tools/calibrate_distance.py; default 'none': fixed kick speeds)");
+                 "distance control from this calibration (tools/calibrate_distance.py; default "
+                 "models/kick_distance.yaml; 'none': no distance control, the kick's full speed)");
   app.add_option("--delay-ticks", delay, "command of tick k acts during tick k+N, 0..10 (default 1)");
   app.add_option("--noise-seed", seed, "seed of the sensor noise (default 0)");
   app.add_option("--joint-noise", joint_noise, "encoder noise sigma [rad] (default 0)");
@@ -338,6 +340,7 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     throw UsageError("command line", OneLine(e.what()), "the flags listed by kick_sim --help");
   }
+  o.distance_path_given = app.count("--distance-model") > 0;
 
   const std::string field = "X,Y finite with |X|, |Y| <= 10 m";
   o.ball_m = FieldPoint("--ball", ball, field);
@@ -423,9 +426,9 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
                          std::string(key) + ": false in the file given to " + engine_flag);
       }
     }
-    if (o.distance_path != "none") {
+    if (o.distance_path_given) {
       throw UsageError("--distance-model", std::string("configures the engine, which runs in ") + remote,
-                       std::string("'none' here; give it to the engine: ") +
+                       std::string("no --distance-model here; give it to the engine: ") +
                            (o.lcm_url.empty() ? "naokick_lola --distance-model F" : "naokick_bridge --distance-model F"));
     }
   }

@@ -44,7 +44,6 @@ std::vector<double> Numbers(const YAML::Node& n, const std::string& source, cons
 }
 
 void ReadTable(const YAML::Node& n, const std::string& source, const std::string& name, KickDistanceTable* t) {
-  if (!n) return;  // a strength without calibration
   if (!n.IsMap()) Bad(source, name, "is not a map");
   const std::vector<double> foot = Numbers(n["foot_speed_mps"], source, name + ".foot_speed_mps");
   const std::vector<double> launch = Numbers(n["launch_speed_mps"], source, name + ".launch_speed_mps");
@@ -62,7 +61,11 @@ void ReadTable(const YAML::Node& n, const std::string& source, const std::string
   t->roll_fraction = Number(n["roll_fraction"], source, name + ".roll_fraction", 0.05, 1.5);
   t->direction_spread_deg = n["direction_spread_deg"] ? Number(n["direction_spread_deg"], source, name + ".direction_spread_deg", 0.0, 180.0) : 0.0;
   t->distance_spread = n["distance_spread"] ? Number(n["distance_spread"], source, name + ".distance_spread", 0.0, 10.0) : 0.0;
+  t->any_bearing = !n["bearing_deg"];
+  if (!t->any_bearing) t->bearing_rad = Number(n["bearing_deg"], source, name + ".bearing_deg", -180.0, 180.0) * M_PI / 180.0;
 }
+
+double Lerp(double a, double b, double w) noexcept { return a + w * (b - a); }
 
 }  // namespace
 
@@ -74,6 +77,8 @@ void KickDistanceConfig::Validate() const {
           "distance.cruise_before_contact_m", cruise_before_contact_m, "[0, 0.1] m");
   detail::Require(std::isfinite(lift_slope) && (lift_slope == 0.0 || (lift_slope >= 1.0 && lift_slope <= 4.0)),
                   "distance.lift_slope", lift_slope, "0 (level) or [1, 4] m/m");
+  detail::Require(std::isfinite(strong_lift_slope) && (strong_lift_slope == 0.0 || (strong_lift_slope >= 1.0 && strong_lift_slope <= 4.0)),
+                  "distance.strong_lift_slope", strong_lift_slope, "0 (level) or [1, 4] m/m");
 }
 
 KickDistanceModel KickDistanceModel::Load(const std::string& path) {
@@ -102,27 +107,78 @@ KickDistanceModel KickDistanceModel::Parse(const std::string& yaml_text, const s
   for (int strong = 0; strong < 2; ++strong) {
     const char* mode = strong ? "strong" : "precise";
     const YAML::Node n = root[mode];
-    if (!n) continue;
+    if (!n) continue;  // a strength without calibration
     if (!n.IsMap()) Bad(source_name, mode, "is not a map");
     for (const auto& kv : n) {
       const std::string face = kv.first.as<std::string>();
+      const std::string name = std::string(mode) + "." + face;
       int f = 0;
       while (f < kNumStrikeFaces && face != StrikeFaceName(static_cast<StrikeFace>(f))) ++f;
-      if (f == kNumStrikeFaces) Bad(source_name, std::string(mode) + "." + face, "is not a face (toe, inside, outside, heel)");
-      ReadTable(kv.second, source_name, std::string(mode) + "." + face,
-                &m.tables_[static_cast<std::size_t>(strong)][static_cast<std::size_t>(f)]);
+      if (f == kNumStrikeFaces) Bad(source_name, name, "is not a face (toe, inside, outside, heel)");
+      // a map: one table for every bearing; a list: one table per calibrated bearing
+      const bool list = kv.second.IsSequence();
+      const std::size_t entries = list ? kv.second.size() : 1;
+      for (std::size_t i = 0; i < entries; ++i) {
+        const std::string entry = list ? name + "[" + std::to_string(i) + "]" : name;
+        if (m.count_ >= kMaxTables) Bad(source_name, entry, "exceeds " + std::to_string(kMaxTables) + " tables");
+        KickDistanceTable& t = m.tables_[static_cast<std::size_t>(m.count_)];
+        ReadTable(list ? kv.second[i] : kv.second, source_name, entry, &t);
+        if (list && t.any_bearing) Bad(source_name, entry + ".bearing_deg", "is missing (a list holds one table per bearing)");
+        t.strong = strong != 0;
+        t.face = static_cast<StrikeFace>(f);
+        ++m.count_;
+      }
     }
   }
   return m;
 }
 
-double KickDistanceModel::RestDistance(double launch_speed_mps, bool strong, StrikeFace face) const noexcept {
-  const double v = table(strong, face).roll_fraction * std::max(0.0, launch_speed_mps);
+KickDistanceBlend KickDistanceModel::Select(bool strong, StrikeFace face, double bearing_rad) const noexcept {
+  KickDistanceBlend out;
+  if (!std::isfinite(bearing_rad)) return out;
+  const KickDistanceTable* below = nullptr;  // nearest calibrated bearing at or clockwise of the kick's
+  const KickDistanceTable* above = nullptr;  // nearest counter-clockwise of it
+  const KickDistanceTable* any = nullptr;
+  double d_below = -1e9, d_above = 1e9;
+  for (int i = 0; i < count_; ++i) {
+    const KickDistanceTable& t = tables_[static_cast<std::size_t>(i)];
+    if (t.strong != strong || t.face != face) continue;
+    if (t.any_bearing) {
+      any = &t;
+      continue;
+    }
+    const double d = std::remainder(t.bearing_rad - bearing_rad, 2.0 * M_PI);  // (−π, π]
+    if (d <= 0.0 && d > d_below) {
+      d_below = d;
+      below = &t;
+    }
+    if (d > 0.0 && d < d_above) {
+      d_above = d;
+      above = &t;
+    }
+  }
+  if (below != nullptr && above != nullptr && d_above - d_below <= kMaxBlendSpanRad) {
+    out.lo = below;
+    out.hi = above;
+    out.w_hi = -d_below / (d_above - d_below);
+    return out;
+  }
+  const KickDistanceTable* nearest = -d_below <= d_above ? below : above;
+  if (nearest == nullptr) nearest = below != nullptr ? below : above;
+  if (nearest != nullptr && std::abs(std::remainder(nearest->bearing_rad - bearing_rad, 2.0 * M_PI)) <= kMaxNearestRad) {
+    out.lo = nearest;
+    return out;
+  }
+  out.lo = any;
+  return out;
+}
+
+double KickDistanceModel::RestDistance(const KickDistanceTable& t, double launch_speed_mps) const noexcept {
+  const double v = t.roll_fraction * std::max(0.0, launch_speed_mps);
   return v * v / (2.0 * rolling_deceleration_);
 }
 
-double KickDistanceModel::LaunchSpeed(double foot_speed_mps, bool strong, StrikeFace face) const noexcept {
-  const KickDistanceTable& t = table(strong, face);
+double KickDistanceModel::LaunchSpeed(const KickDistanceTable& t, double foot_speed_mps) noexcept {
   if (t.count < 2 || !std::isfinite(foot_speed_mps)) return 0.0;
   const auto n = static_cast<std::size_t>(t.count);
   if (foot_speed_mps <= t.foot_speed_mps[0]) return t.launch_speed_mps[0];
@@ -130,36 +186,74 @@ double KickDistanceModel::LaunchSpeed(double foot_speed_mps, bool strong, Strike
   std::size_t i = 1;
   while (t.foot_speed_mps[i] < foot_speed_mps) ++i;
   const double w = (foot_speed_mps - t.foot_speed_mps[i - 1]) / (t.foot_speed_mps[i] - t.foot_speed_mps[i - 1]);
-  return t.launch_speed_mps[i - 1] + w * (t.launch_speed_mps[i] - t.launch_speed_mps[i - 1]);
+  return Lerp(t.launch_speed_mps[i - 1], t.launch_speed_mps[i], w);
 }
 
-double KickDistanceModel::Distance(double foot_speed_mps, bool strong, StrikeFace face) const noexcept {
-  return RestDistance(LaunchSpeed(foot_speed_mps, strong, face), strong, face);
+double KickDistanceModel::TableDistance(const KickDistanceTable& t, double foot_speed_mps) const noexcept {
+  return RestDistance(t, LaunchSpeed(t, foot_speed_mps));
 }
 
-double KickDistanceModel::MinDistance(bool strong, StrikeFace face) const noexcept {
-  const KickDistanceTable& t = table(strong, face);
-  return t.count < 2 ? 0.0 : Distance(t.foot_speed_mps[0], strong, face);
+double KickDistanceModel::TableFootSpeed(const KickDistanceTable& t, double distance_m) const noexcept {
+  // the launch speed whose rolling distance is D, then the table inverted (launch speeds may
+  // repeat: the slowest foot speed that gives it), clamped to the table's ends
+  const double vb = std::sqrt(2.0 * rolling_deceleration_ * std::max(0.0, distance_m)) / t.roll_fraction;
+  const auto n = static_cast<std::size_t>(t.count);
+  if (vb <= t.launch_speed_mps[0]) return t.foot_speed_mps[0];
+  if (vb >= t.launch_speed_mps[n - 1]) return t.foot_speed_mps[n - 1];
+  std::size_t i = 1;
+  while (t.launch_speed_mps[i] < vb) ++i;
+  const double span = t.launch_speed_mps[i] - t.launch_speed_mps[i - 1];
+  const double w = span > 0.0 ? (vb - t.launch_speed_mps[i - 1]) / span : 0.0;
+  return Lerp(t.foot_speed_mps[i - 1], t.foot_speed_mps[i], w);
 }
 
-double KickDistanceModel::MaxDistance(bool strong, StrikeFace face) const noexcept {
-  const KickDistanceTable& t = table(strong, face);
-  return t.count < 2 ? 0.0 : Distance(t.foot_speed_mps[static_cast<std::size_t>(t.count - 1)], strong, face);
+double KickDistanceModel::Distance(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept {
+  const KickDistanceBlend b = Select(strong, face, bearing_rad);
+  if (!b.valid()) return 0.0;
+  const double lo = TableDistance(*b.lo, foot_speed_mps);
+  return b.hi == nullptr ? lo : Lerp(lo, TableDistance(*b.hi, foot_speed_mps), b.w_hi);
 }
 
-double KickDistanceModel::LongestDistance(bool strong) const noexcept {
+double KickDistanceModel::MinDistance(bool strong, StrikeFace face, double bearing_rad) const noexcept {
+  const KickDistanceBlend b = Select(strong, face, bearing_rad);
+  if (!b.valid()) return 0.0;
+  const double lo = TableDistance(*b.lo, b.lo->foot_speed_mps[0]);
+  return b.hi == nullptr ? lo : Lerp(lo, TableDistance(*b.hi, b.hi->foot_speed_mps[0]), b.w_hi);
+}
+
+double KickDistanceModel::MaxDistance(bool strong, StrikeFace face, double bearing_rad) const noexcept {
+  const KickDistanceBlend b = Select(strong, face, bearing_rad);
+  if (!b.valid()) return 0.0;
+  const auto last = [](const KickDistanceTable& t) { return t.foot_speed_mps[static_cast<std::size_t>(t.count - 1)]; };
+  const double lo = TableDistance(*b.lo, last(*b.lo));
+  return b.hi == nullptr ? lo : Lerp(lo, TableDistance(*b.hi, last(*b.hi)), b.w_hi);
+}
+
+double KickDistanceModel::DirectionSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept {
+  const KickDistanceBlend b = Select(strong, face, bearing_rad);
+  if (!b.valid()) return 0.0;
+  return b.hi == nullptr ? b.lo->direction_spread_deg : Lerp(b.lo->direction_spread_deg, b.hi->direction_spread_deg, b.w_hi);
+}
+
+double KickDistanceModel::DistanceSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept {
+  const KickDistanceBlend b = Select(strong, face, bearing_rad);
+  if (!b.valid()) return 0.0;
+  return b.hi == nullptr ? b.lo->distance_spread : Lerp(b.lo->distance_spread, b.hi->distance_spread, b.w_hi);
+}
+
+double KickDistanceModel::LongestDistance(bool strong, double bearing_rad) const noexcept {
   double d = 0.0;
-  for (int f = 0; f < kNumStrikeFaces; ++f) d = std::max(d, MaxDistance(strong, static_cast<StrikeFace>(f)));
+  for (int f = 0; f < kNumStrikeFaces; ++f) d = std::max(d, MaxDistance(strong, static_cast<StrikeFace>(f), bearing_rad));
   return d;
 }
 
-bool KickDistanceModel::empty() const noexcept {
-  for (const auto& mode : tables_) {
-    for (const KickDistanceTable& t : mode) {
-      if (t.count > 0) return false;
-    }
+double KickDistanceModel::ShortestDistance(bool strong, double bearing_rad) const noexcept {
+  double d = 0.0;
+  for (int f = 0; f < kNumStrikeFaces; ++f) {
+    const auto face = static_cast<StrikeFace>(f);
+    if (has(strong, face, bearing_rad)) d = d > 0.0 ? std::min(d, MinDistance(strong, face, bearing_rad)) : MinDistance(strong, face, bearing_rad);
   }
-  return true;
+  return d;
 }
 
 StrikeFace StrikeFaceFor(double face_normal_rad, bool kick_left) noexcept {
@@ -170,29 +264,20 @@ StrikeFace StrikeFaceFor(double face_normal_rad, bool kick_left) noexcept {
   return left_side == kick_left ? StrikeFace::kOutside : StrikeFace::kInside;
 }
 
-double KickDistanceModel::FootSpeedFor(double distance_m, bool strong, StrikeFace face, DistanceLimit* limit) const noexcept {
-  const KickDistanceTable& t = table(strong, face);
+double KickDistanceModel::FootSpeedFor(double distance_m, bool strong, StrikeFace face, double bearing_rad,
+                                       DistanceLimit* limit) const noexcept {
+  const KickDistanceBlend b = Select(strong, face, bearing_rad);
   DistanceLimit l = DistanceLimit::kNone;
   double v = 0.0;
-  if (t.count < 2 || !std::isfinite(distance_m)) {
+  if (!b.valid() || !std::isfinite(distance_m)) {
     l = DistanceLimit::kUncontrolled;
   } else {
-    // the launch speed whose rolling distance is D, then the table inverted (launch speeds
-    // may repeat: the slowest foot speed that gives it)
-    const double vb = std::sqrt(2.0 * rolling_deceleration_ * std::max(0.0, distance_m)) / t.roll_fraction;
-    const auto n = static_cast<std::size_t>(t.count);
-    if (vb <= t.launch_speed_mps[0]) {
-      v = t.foot_speed_mps[0];
-      if (vb < t.launch_speed_mps[0] * (1.0 - 1e-9)) l = DistanceLimit::kShortest;
-    } else if (vb >= t.launch_speed_mps[n - 1]) {
-      v = t.foot_speed_mps[n - 1];
-      if (vb > t.launch_speed_mps[n - 1] * (1.0 + 1e-9)) l = DistanceLimit::kLongest;
-    } else {
-      std::size_t i = 1;
-      while (t.launch_speed_mps[i] < vb) ++i;
-      const double span = t.launch_speed_mps[i] - t.launch_speed_mps[i - 1];
-      const double w = span > 0.0 ? (vb - t.launch_speed_mps[i - 1]) / span : 0.0;
-      v = t.foot_speed_mps[i - 1] + w * (t.foot_speed_mps[i] - t.foot_speed_mps[i - 1]);
+    const double lo = TableFootSpeed(*b.lo, distance_m);
+    v = b.hi == nullptr ? lo : Lerp(lo, TableFootSpeed(*b.hi, distance_m), b.w_hi);
+    if (distance_m > MaxDistance(strong, face, bearing_rad) * (1.0 + 1e-9)) {
+      l = DistanceLimit::kLongest;
+    } else if (distance_m < MinDistance(strong, face, bearing_rad) * (1.0 - 1e-9)) {
+      l = DistanceLimit::kShortest;
     }
   }
   if (limit != nullptr) *limit = l;

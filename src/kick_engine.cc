@@ -334,11 +334,23 @@ struct KickEngine::Impl {
   }
 
   // A new request in kStand: plan it (a kick may be refused) and start it.
-  // leg and strength; kAuto kicks strong only beyond the longest precise kick the distance model knows
+  // leg and strength. With a distance model kAuto kicks precise up to the longest precise kick
+  // the model knows in the request's direction; further, strong where the strong kick reaches the
+  // request (or further than precise), except where the request lies in a gap between the two
+  // ranges nearer (by ratio) to the precise kick's longest. Without one, by
+  // config.strong_distance_m.
   KickChoice Choose(const KickRequest& request) const noexcept {
-    const double precise_longest = distance.LongestDistance(false);
-    return precise_longest > 0.0 && distance.LongestDistance(true) > 0.0 ? machine.Choose(request, precise_longest)
-                                                                         : machine.Choose(request);
+    if (distance.empty()) return machine.Choose(request);
+    const Eigen::Vector2d d = request.target_m - request.ball_m;
+    const double bearing = std::atan2(d.y(), d.x()), want = d.norm();
+    const double precise_longest = distance.LongestDistance(false, bearing);
+    const double strong_longest = distance.LongestDistance(true, bearing);
+    const double strong_shortest = distance.ShortestDistance(true, bearing);
+    constexpr double kNever = std::numeric_limits<double>::infinity();
+    if (precise_longest <= 0.0) return strong_longest > 0.0 ? machine.Choose(request, 0.0) : machine.Choose(request);
+    if (strong_longest <= precise_longest || want <= precise_longest) return machine.Choose(request, kNever);
+    const bool strong = want >= strong_shortest || want / precise_longest > strong_shortest / want;
+    return machine.Choose(request, strong ? 0.0 : kNever);
   }
 
   KickStatus Accept(const KickRequest& request) noexcept {

@@ -50,6 +50,7 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "distance.foot_lag_s", &c->distance.foot_lag_s);
   AddDouble(&t, "distance.cruise_before_contact_m", &c->distance.cruise_before_contact_m);
   AddDouble(&t, "distance.lift_slope", &c->distance.lift_slope);
+  AddDouble(&t, "distance.strong_lift_slope", &c->distance.strong_lift_slope);
   AddDouble(&t, "stance.torso_height_m", &c->stance.torso_height_m);
   AddDouble(&t, "stance.foot_y_m", &c->stance.foot_y_m);
   AddDouble(&t, "stance.torso_pitch_rad", &c->stance.torso_pitch_rad);

@@ -21,6 +21,12 @@ constexpr int kSwingBackAngles = 36;
 constexpr int kSwingBackSamples = 8;
 constexpr double kSwingBackMaxTurnRad = 0.5 * M_PI;
 
+// The kick's direction, atan2 of target − ball in the robot frame [rad] (the distance model's bearing).
+double Bearing(const KickPlan& plan) noexcept {
+  const Eigen::Vector2d d = plan.planned_target - plan.planned_ball;
+  return std::atan2(d.y(), d.x());
+}
+
 }  // namespace
 
 KickPlanner::KickPlanner(const KickEngineConfig& config, const Stance& stance, const WholeBodyIK& body,
@@ -308,11 +314,12 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     plan->lift_from_m = plan->curve.Evaluate(plan->lift_parameter).head<2>();
     // the rise up to the curve's end, else the highest of 3/4, 1/2, 1/4 of it that the leg
     // reaches (LegReaches: within 5 mm) at every raised sample, else none: the path stays level
-    const double full = config_.distance.lift_slope *
+    const double slope = config_.distance.LiftSlope(plan->choice.strong);
+    const double full = slope *
                         std::max(0.0, (plan->curve.Evaluate(1.0).head<2>() - plan->lift_from_m).dot(plan->lift_dir));
     plan->lift_slope = 0.0;
     for (int share = 4; share >= 1 && plan->lift_slope == 0.0 && full > 0.0; --share) {
-      plan->lift_slope = config_.distance.lift_slope;
+      plan->lift_slope = slope;
       plan->lift_max_m = full * share / 4.0;
       for (int i = i_l; i <= KickPlan::kTimingSamples && plan->lift_slope > 0.0; ++i) {
         const double t = static_cast<double>(i) / KickPlan::kTimingSamples;
@@ -379,12 +386,11 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     plan->choice.num_points = TicksFor(plan->kick_time_s);
     SetContactSpeed(plan);
     const StrikeFace face = StrikeFaceFor(plan->face_normal_rad, plan->choice.kick_side == Side::kLeft);
-    if (distance_ != nullptr && distance_->has(plan->choice.strong, face)) {
-      plan->expected_distance_m = distance_->Distance(plan->contact_speed_mps, plan->choice.strong, face);
-      // the joints could not drive the foot as fast as asked: this is the longest kick
-      if (plan->distance_limit == DistanceLimit::kNone && plan->contact_speed_mps < 0.97 * v_c) {
-        plan->distance_limit = DistanceLimit::kLongest;
-      }
+    const double bearing = Bearing(*plan);
+    if (distance_ != nullptr && distance_->has(plan->choice.strong, face, bearing)) {
+      // the table's foot speed is the time law's command v_c (the joints cap it sample by sample,
+      // and the calibration measured the launch over the command)
+      plan->expected_distance_m = distance_->Distance(v_c, plan->choice.strong, face, bearing);
       if (plan->distance_limit == DistanceLimit::kNone && compressed) plan->distance_limit = DistanceLimit::kShortest;
     }
     return;
@@ -457,8 +463,9 @@ double KickPlanner::TargetContactSpeed(KickPlan* plan) const noexcept {
   plan->distance_limit = DistanceLimit::kUncontrolled;
   if (config_.distance.foot_speed_mps > 0.0) return config_.distance.foot_speed_mps;
   const StrikeFace face = StrikeFaceFor(plan->face_normal_rad, plan->choice.kick_side == Side::kLeft);
-  if (distance_ == nullptr || !distance_->has(plan->choice.strong, face)) return 0.0;
-  return distance_->FootSpeedFor(plan->requested_distance_m, plan->choice.strong, face, &plan->distance_limit);
+  const double bearing = Bearing(*plan);
+  if (distance_ == nullptr || !distance_->has(plan->choice.strong, face, bearing)) return 0.0;
+  return distance_->FootSpeedFor(plan->requested_distance_m, plan->choice.strong, face, bearing, &plan->distance_limit);
 }
 
 void KickPlanner::SetContactSpeed(KickPlan* plan) const noexcept {
@@ -571,12 +578,11 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
        &plan);
   out.kick_ticks = plan.choice.num_points;
   const StrikeFace face = StrikeFaceFor(plan.face_normal_rad, side == Side::kLeft);
-  if (distance_ != nullptr && distance_->has(out.strong, face)) {
-    const KickDistanceTable& t = distance_->table(out.strong, face);
-    out.min_distance_m = distance_->MinDistance(out.strong, face);
-    out.max_distance_m = distance_->MaxDistance(out.strong, face);
-    out.direction_spread_deg = t.direction_spread_deg;
-    out.distance_spread = t.distance_spread;
+  if (distance_ != nullptr && distance_->has(out.strong, face, b)) {
+    out.min_distance_m = distance_->MinDistance(out.strong, face, b);
+    out.max_distance_m = distance_->MaxDistance(out.strong, face, b);
+    out.direction_spread_deg = distance_->DirectionSpread(out.strong, face, b);
+    out.distance_spread = distance_->DistanceSpread(out.strong, face, b);
   }
   KickRegionEntry size;
   const bool calibrated = out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)

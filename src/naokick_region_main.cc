@@ -40,14 +40,14 @@ int main(int argc, char** argv) {
   std::string mode = "precise", leg = "auto", json_path, config_path;
   std::string urdf = NAOKICK_DEFAULT_MODEL_DIR "/nao.urdf";
   std::string regions = NAOKICK_DEFAULT_MODEL_DIR "/kick_regions.yaml";
-  std::string distance_model = "none";
+  std::string distance_model = NAOKICK_DEFAULT_MODEL_DIR "/kick_distance.yaml";
   app.add_option("--bearing", bearing_deg, "kick direction atan2(y, x) [deg], [-180, 180]")->required();
   app.add_option("--mode", mode, "precise|strong (default precise)");
   app.add_option("--leg", leg, "auto|left|right (default auto)");
   app.add_option("--config", config_path, "engine parameters (YAML)");
   app.add_option("--urdf", urdf, "robot model (default models/nao.urdf)");
   app.add_option("--regions", regions, "region calibration (default models/kick_regions.yaml)");
-  app.add_option("--distance-model", distance_model, "distance calibration for the distance range (default none)");
+  app.add_option("--distance-model", distance_model, "distance calibration for the distance range (default models/kick_distance.yaml; 'none': no range)");
   app.add_option("--json", json_path, "write the JSON to PATH, or '-' for stdout")->required();
   try {
     app.parse(argc, argv);

@@ -99,6 +99,7 @@ const Key kKeys[] = {
     {"distance.foot_lag_s", 'd'},
     {"distance.cruise_before_contact_m", 'd'},
     {"distance.lift_slope", 'd'},
+    {"distance.strong_lift_slope", 'd'},
 };
 
 // "a.b.c" = value as nested YAML flow mappings: {a: {b: {c: value}}}

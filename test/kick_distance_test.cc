@@ -41,38 +41,53 @@ std::string ErrorOf(const std::string& yaml) {
   return "";
 }
 
+// the first table of a strength and face (the bearing-free ones of kModel)
+const KickDistanceTable& TableOf(const KickDistanceModel& m, bool strong, StrikeFace face) {
+  for (int i = 0; i < m.size(); ++i) {
+    if (m.table(i).strong == strong && m.table(i).face == face) return m.table(i);
+  }
+  ADD_FAILURE() << "no table";
+  return m.table(0);
+}
+
 TEST(KickDistanceModelTest, RestDistanceIsTheRollingBallsClosedForm) {
   const KickDistanceModel m = KickDistanceModel::Parse(kModel, "m.yaml");
   EXPECT_DOUBLE_EQ(m.rolling_deceleration_m_s2(), 0.13);
+  EXPECT_EQ(m.size(), 3);
   for (double v : {0.1, 0.5, 1.3}) {
-    EXPECT_NEAR(m.RestDistance(v, false, StrikeFace::kToe), (0.9 * v) * (0.9 * v) / 0.26, 1e-12);
-    EXPECT_NEAR(m.RestDistance(v, true, StrikeFace::kToe), v * v / 0.26, 1e-12);
+    EXPECT_NEAR(m.RestDistance(TableOf(m, false, StrikeFace::kToe), v), (0.9 * v) * (0.9 * v) / 0.26, 1e-12);
+    EXPECT_NEAR(m.RestDistance(TableOf(m, true, StrikeFace::kToe), v), v * v / 0.26, 1e-12);
   }
 }
 
 TEST(KickDistanceModelTest, LaunchSpeedInterpolatesAndClampsToTheTable) {
   const KickDistanceModel m = KickDistanceModel::Parse(kModel, "m.yaml");
-  EXPECT_NEAR(m.LaunchSpeed(0.3, false, StrikeFace::kToe), 0.375, 1e-12);
-  EXPECT_NEAR(m.LaunchSpeed(0.6, false, StrikeFace::kToe), 0.85, 1e-12);
-  EXPECT_DOUBLE_EQ(m.LaunchSpeed(0.05, false, StrikeFace::kToe), 0.25);
-  EXPECT_DOUBLE_EQ(m.LaunchSpeed(3.0, false, StrikeFace::kToe), 1.2);
-  EXPECT_FALSE(m.has(false, StrikeFace::kHeel));
-  EXPECT_DOUBLE_EQ(m.LaunchSpeed(0.5, false, StrikeFace::kHeel), 0.0);
+  const KickDistanceTable& toe = TableOf(m, false, StrikeFace::kToe);
+  EXPECT_NEAR(KickDistanceModel::LaunchSpeed(toe, 0.3), 0.375, 1e-12);
+  EXPECT_NEAR(KickDistanceModel::LaunchSpeed(toe, 0.6), 0.85, 1e-12);
+  EXPECT_DOUBLE_EQ(KickDistanceModel::LaunchSpeed(toe, 0.05), 0.25);
+  EXPECT_DOUBLE_EQ(KickDistanceModel::LaunchSpeed(toe, 3.0), 1.2);
+  // a bearing-free table holds for every direction; no heel table at all
+  for (const double b : {0.0, 1.0, -3.0}) {
+    EXPECT_TRUE(m.has(false, StrikeFace::kToe, b));
+    EXPECT_FALSE(m.has(false, StrikeFace::kHeel, b));
+    EXPECT_DOUBLE_EQ(m.Distance(0.5, false, StrikeFace::kHeel, b), 0.0);
+  }
 }
 
 TEST(KickDistanceModelTest, FootSpeedForInvertsDistanceWithinTheRange) {
   const KickDistanceModel m = KickDistanceModel::Parse(kModel, "m.yaml");
   std::mt19937 rng(5);
   for (const StrikeFace face : {StrikeFace::kToe, StrikeFace::kOutside}) {
-    const double lo = m.MinDistance(false, face), hi = m.MaxDistance(false, face);
+    const double lo = m.MinDistance(false, face, 0.0), hi = m.MaxDistance(false, face, 0.0);
     ASSERT_LT(lo, hi);
     std::uniform_real_distribution<double> d(lo, hi);
     for (int i = 0; i < 200; ++i) {
       const double want = d(rng);
       DistanceLimit limit = DistanceLimit::kUncontrolled;
-      const double v = m.FootSpeedFor(want, false, face, &limit);
+      const double v = m.FootSpeedFor(want, false, face, 0.0, &limit);
       EXPECT_EQ(limit, DistanceLimit::kNone);
-      EXPECT_NEAR(m.Distance(v, false, face), want, 1e-9 * (1.0 + want));
+      EXPECT_NEAR(m.Distance(v, false, face, 0.0), want, 1e-9 * (1.0 + want));
     }
   }
 }
@@ -80,22 +95,70 @@ TEST(KickDistanceModelTest, FootSpeedForInvertsDistanceWithinTheRange) {
 TEST(KickDistanceModelTest, OutOfRangeDistancesGiveTheNearestEndAndSaySo) {
   const KickDistanceModel m = KickDistanceModel::Parse(kModel, "m.yaml");
   DistanceLimit limit = DistanceLimit::kNone;
-  EXPECT_DOUBLE_EQ(m.FootSpeedFor(100.0, false, StrikeFace::kToe, &limit), 0.8);
+  EXPECT_DOUBLE_EQ(m.FootSpeedFor(100.0, false, StrikeFace::kToe, 0.0, &limit), 0.8);
   EXPECT_EQ(limit, DistanceLimit::kLongest);
-  EXPECT_DOUBLE_EQ(m.FootSpeedFor(0.01, false, StrikeFace::kToe, &limit), 0.2);
+  EXPECT_DOUBLE_EQ(m.FootSpeedFor(0.01, false, StrikeFace::kToe, 0.0, &limit), 0.2);
   EXPECT_EQ(limit, DistanceLimit::kShortest);
-  EXPECT_DOUBLE_EQ(m.FootSpeedFor(1.0, false, StrikeFace::kHeel, &limit), 0.0);
+  EXPECT_DOUBLE_EQ(m.FootSpeedFor(1.0, false, StrikeFace::kHeel, 0.0, &limit), 0.0);
   EXPECT_EQ(limit, DistanceLimit::kUncontrolled);
-  EXPECT_DOUBLE_EQ(m.FootSpeedFor(std::nan(""), false, StrikeFace::kToe, &limit), 0.0);
+  EXPECT_DOUBLE_EQ(m.FootSpeedFor(std::nan(""), false, StrikeFace::kToe, 0.0, &limit), 0.0);
   EXPECT_EQ(limit, DistanceLimit::kUncontrolled);
-  EXPECT_NEAR(m.LongestDistance(false), m.MaxDistance(false, StrikeFace::kToe), 1e-12);
+  EXPECT_NEAR(m.LongestDistance(false, 0.0), m.MaxDistance(false, StrikeFace::kToe, 0.0), 1e-12);
 }
 
 TEST(KickDistanceModelTest, AnEmptyModelControlsNothing) {
   const KickDistanceModel m;
   EXPECT_TRUE(m.empty());
-  EXPECT_DOUBLE_EQ(m.LongestDistance(false), 0.0);
+  EXPECT_DOUBLE_EQ(m.LongestDistance(false, 0.0), 0.0);
   EXPECT_FALSE(KickDistanceModel::Parse(kModel, "m.yaml").empty());
+}
+
+// Tables per calibrated bearing: at 0° and 30° (toe), a kick at 10° blends them 2:1; the blend
+// of the two inverses meets the blended distance law at its range's ends; far from every
+// calibrated bearing (and with no bearing-free table) there is no control.
+const char* kBearingModel = R"(
+ball: {rolling_deceleration_m_s2: 0.13}
+precise:
+  toe:
+    - {bearing_deg: 0, foot_speed_mps: [0.2, 1.0], launch_speed_mps: [0.3, 1.5], roll_fraction: 1.0, direction_spread_deg: 1}
+    - {bearing_deg: 30, foot_speed_mps: [0.2, 1.0], launch_speed_mps: [0.2, 1.0], roll_fraction: 1.0, direction_spread_deg: 4}
+    - {bearing_deg: 180, foot_speed_mps: [0.3, 0.6], launch_speed_mps: [0.2, 0.4], roll_fraction: 1.0}
+)";
+
+TEST(KickDistanceModelTest, BearingTablesBlendBetweenTheCalibratedDirections) {
+  const KickDistanceModel m = KickDistanceModel::Parse(kBearingModel, "m.yaml");
+  ASSERT_EQ(m.size(), 3);
+  const double deg = M_PI / 180.0;
+  const KickDistanceBlend at10 = m.Select(false, StrikeFace::kToe, 10.0 * deg);
+  ASSERT_TRUE(at10.valid());
+  ASSERT_NE(at10.hi, nullptr);
+  EXPECT_NEAR(at10.lo->bearing_rad, 0.0, 1e-12);
+  EXPECT_NEAR(at10.hi->bearing_rad, 30.0 * deg, 1e-12);
+  EXPECT_NEAR(at10.w_hi, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(m.DirectionSpread(false, StrikeFace::kToe, 10.0 * deg), 2.0, 1e-12);
+  // D(v) is the blend of each table's D(v)
+  const double d0 = 0.9 * 0.9 / 0.26, d30 = 0.6 * 0.6 / 0.26;  // v_f 0.6: launch 0.9 and 0.6
+  EXPECT_NEAR(m.Distance(0.6, false, StrikeFace::kToe, 10.0 * deg), d0 + (d30 - d0) / 3.0, 1e-12);
+  // exactly at a calibrated bearing, that table alone
+  EXPECT_NEAR(m.Distance(0.6, false, StrikeFace::kToe, 0.0), d0, 1e-12);
+  // the ends of the blended range come out as its limits
+  DistanceLimit limit = DistanceLimit::kNone;
+  const double longest = m.MaxDistance(false, StrikeFace::kToe, 10.0 * deg);
+  EXPECT_DOUBLE_EQ(m.FootSpeedFor(longest * 1.5, false, StrikeFace::kToe, 10.0 * deg, &limit), 1.0);
+  EXPECT_EQ(limit, DistanceLimit::kLongest);
+  (void)m.FootSpeedFor(longest * 0.99, false, StrikeFace::kToe, 10.0 * deg, &limit);
+  EXPECT_EQ(limit, DistanceLimit::kNone);
+  // across ±180°: 170° and −170° both use the 180° table alone (within 20°)
+  for (const double b : {170.0, -170.0, 180.0}) {
+    const KickDistanceBlend blend = m.Select(false, StrikeFace::kToe, b * deg);
+    ASSERT_TRUE(blend.valid()) << b;
+    EXPECT_EQ(blend.hi, nullptr) << b;
+    EXPECT_NEAR(std::abs(blend.lo->bearing_rad), M_PI, 1e-12) << b;
+  }
+  // 90°: 60° from 30° and 90° from 180° — too far from both to be blended or used
+  EXPECT_FALSE(m.has(false, StrikeFace::kToe, 90.0 * deg));
+  EXPECT_FALSE(m.has(true, StrikeFace::kToe, 0.0));
+  EXPECT_FALSE(m.has(false, StrikeFace::kToe, std::nan("")));
 }
 
 TEST(KickDistanceModelTest, BadFilesAreRefusedWithOneLineNamingTheKey) {
@@ -119,6 +182,10 @@ TEST(KickDistanceModelTest, BadFilesAreRefusedWithOneLineNamingTheKey) {
       {ball + "precise: {toe: {foot_speed_mps: [0.1, .nan], launch_speed_mps: [0.1, 0.2], roll_fraction: 1}}\n",
        "precise.toe.foot_speed_mps[1]"},
       {ball + "fast: {}\n", "fast"},
+      {ball + "precise: {toe: [{foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1}]}\n",
+       "precise.toe[0].bearing_deg"},
+      {ball + "precise: {toe: [{bearing_deg: 200, foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1}]}\n",
+       "precise.toe[0].bearing_deg"},
       {"[1, 2]\n", "not a YAML map"},
   };
   for (const Case& c : cases) {
@@ -168,6 +235,22 @@ TEST(KickDistanceConfigTest, ValidateNamesTheField) {
   c = KickDistanceConfig{};
   c.lift_slope = 0.0;
   EXPECT_NO_THROW(c.Validate());
+  for (const double slope : {0.5, 4.5, -1.0, std::nan("")}) {
+    c = KickDistanceConfig{};
+    c.strong_lift_slope = slope;
+    try {
+      c.Validate();
+      FAIL() << slope;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("distance.strong_lift_slope"), std::string::npos);
+    }
+  }
+  // the strong kick's toe is level unless asked, the precise one's rises
+  c = KickDistanceConfig{};
+  EXPECT_EQ(c.LiftSlope(true), 0.0);
+  EXPECT_EQ(c.LiftSlope(false), c.lift_slope);
+  c.strong_lift_slope = 2.0;
+  EXPECT_EQ(c.LiftSlope(true), 2.0);
 }
 
 }  // namespace

@@ -167,8 +167,8 @@ TEST(KickPlacementQuery, DistanceRangeIsTheModelsForTheFace) {
   const KickPlacement side = engine.Placement(M_PI / 2);
   ASSERT_EQ(side.status, PlacementStatus::kOk);
   EXPECT_EQ(StrikeFaceFor(side.face_normal_rad, side.leg == Side::kLeft), StrikeFace::kOutside);
-  EXPECT_DOUBLE_EQ(side.min_distance_m, model.MinDistance(false, StrikeFace::kOutside));
-  EXPECT_DOUBLE_EQ(side.max_distance_m, model.MaxDistance(false, StrikeFace::kOutside));
+  EXPECT_DOUBLE_EQ(side.min_distance_m, model.MinDistance(false, StrikeFace::kOutside, M_PI / 2));
+  EXPECT_DOUBLE_EQ(side.max_distance_m, model.MaxDistance(false, StrikeFace::kOutside, M_PI / 2));
   EXPECT_DOUBLE_EQ(side.direction_spread_deg, 2.5);
   EXPECT_DOUBLE_EQ(side.distance_spread, 0.1);
   const KickPlacement ahead = engine.Placement(0.0);  // the toe: no table

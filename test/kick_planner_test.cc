@@ -234,14 +234,15 @@ TEST_F(KickPlannerTest, TheTimeLawMeetsTheBallAtTheAskedSpeed) {
   EXPECT_LT(joint_limited, checked / 4);
 }
 
-// Distance control raises the toe from the contact on (distance.lift_slope): Time() sets the slope
+// Distance control raises the precise kick's toe from the contact on (distance.lift_slope; the
+// strong kick's stays level, distance.strong_lift_slope 0): Time() sets the slope
 // and where the rise starts (the last timing sample before the contact plane of the request's
 // own ball and direction), StrikePoint() is the curve before it and rises by slope × the
 // distance past it along the request's direction, and the leg reaches
 // every raised path (FK of the IK's answer within 5 mm; where it would not, Time() ends the rise
 // lower or keeps the path level); without distance control the path is the curve.
 TEST_F(KickPlannerTest, DistanceControlRaisesTheToePastTheContact) {
-  int checked = 0, raised_plans = 0, raised = 0, worst_count = 0;
+  int checked = 0, raised_plans = 0, raised = 0, worst_count = 0, level_strong = 0;
   double worst = 0.0;
   ForAcceptedPlans(31u, 300, [&](const KickRequest& r, const KickPlan& accepted) {
     const Side side = accepted.choice.kick_side;
@@ -260,6 +261,11 @@ TEST_F(KickPlannerTest, DistanceControlRaisesTheToePastTheContact) {
     config_.distance.foot_speed_mps = 0.4;
     planner_.Time(torso, hyp, &plan);
     config_.distance.foot_speed_mps = 0.0;
+    if (plan.choice.strong) {  // the strong kick keeps its toe level by default (distance.strong_lift_slope)
+      EXPECT_EQ(plan.lift_slope, config_.distance.strong_lift_slope);
+      ++level_strong;
+      return;
+    }
     ++checked;
     if (plan.lift_slope == 0.0) return;  // the leg would not reach the raised path
     ASSERT_EQ(plan.lift_slope, config_.distance.lift_slope);
@@ -287,9 +293,10 @@ TEST_F(KickPlannerTest, DistanceControlRaisesTheToePastTheContact) {
       if (miss > 0.005) ++worst_count;
     }
   });
-  std::printf("%d plans, %d raised (%d raised samples); largest miss of the leg along the raised paths %.4f m, %d beyond 5 mm\n",
-              checked, raised_plans, raised, worst, worst_count);
+  std::printf("%d precise plans, %d raised (%d raised samples); largest miss of the leg along the raised paths %.4f m, "
+              "%d beyond 5 mm; %d strong plans, level\n", checked, raised_plans, raised, worst, worst_count, level_strong);
   EXPECT_GT(checked, 50);
+  EXPECT_GT(level_strong, 0);
   EXPECT_GT(raised_plans, checked * 3 / 4);
   EXPECT_GT(raised, raised_plans);  // every raised curve's follow-through rises
   EXPECT_EQ(worst_count, 0);

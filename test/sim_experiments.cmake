@@ -36,10 +36,11 @@ add_test(NAME experiment_one_foot_push_feedback
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/one_foot_push.py $<TARGET_FILE:kick_sim>
                  --times 1.5 --random 6 --seed 11 --check)
 set_tests_properties(experiment_one_foot_push_feedback PROPERTIES LABELS "experiments;sim" TIMEOUT 300)
-# 4. precise kicks over the full circle (ball in front of, beside or behind a foot).
+# 4. precise full-speed kicks over the full circle (ball in front of, beside or behind a foot;
+#    without distance control: the distance-controlled ones are experiment_distance_control's).
 add_test(NAME experiment_directions_full_circle
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/direction_suite.py $<TARGET_FILE:kick_sim>
-                 --max-median 10 --max-each 10)
+                 --max-median 10 --max-each 10 --distance-model none)
 set_tests_properties(experiment_directions_full_circle PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
 # 4b. the placement regions (models/kick_regions.yaml, tools/calibrate_regions.py): for the 12
 #     30° bearings and 6 seeded random ones, precise and strong, every claimed region holds the
@@ -58,12 +59,13 @@ endif()
 # 5. cross kick: ball in front of the left foot, target far to the left → the right foot.
 naokick_experiment(cross_kick CHECKS --status ok --leg right --max-error 15 --min-distance 0.5
                    ARGS --ball 0.17,0.05 --target 1.0,1.8)
-# 6. strong kick: farther than the thesis' 1.6 m, and farther than the precise kick (2.8 m).
+# 6. strong kick at full speed (no distance control): farther than the thesis' 1.6 m, and farther than the precise kick (2.8 m).
 naokick_experiment(strong_kick CHECKS --status ok --min-distance 3.2 --max-error 10
-                   ARGS --kick strong)
-# 7. the ball moved during swing back: re-planned, still goes to the target.
+                   ARGS --kick strong --distance-model none)
+# 7. the ball moved during swing back: re-planned, still goes to the target (the full-speed
+#    kick; under distance control the re-planned kick falls short, README "What is not there yet").
 naokick_experiment(ball_moved_during_swing_back CHECKS --status ok --max-error 10 --min-distance 1.0
-                   ARGS --move-ball 0.8:0.19,-0.06)
+                   ARGS --move-ball 0.8:0.19,-0.06 --distance-model none)
 # 8. the whole 7-phase kick lasts the sum of its phases, with the default phase durations and
 #    with longer and shorter ones (test/config/phases_*.yaml; the kick phase lasts at least its
 #    points, the engine stretches it for the joints' velocity limits); default kick accurate.
@@ -73,15 +75,16 @@ foreach(_speed slow fast)
   set(_conf ${PROJECT_SOURCE_DIR}/test/config/phases_${_speed}.yaml)
   naokick_experiment(kick_duration_${_speed}_phases CHECKS --status ok --phases-of ${_conf} ARGS --config ${_conf})
 endforeach()
-# 8b. the whole kick at most 1.6 s (the default timing), precise and strong, with the default and
+# 8b. the whole full-speed kick (no distance control: a slower foot takes longer) at most 1.6 s
+#     (the default timing), precise and strong, with the default and
 #     strong kicks' aim, and the robot calm after the put-down (true ZMP near a toe/heel edge in at
 #     most 2 % of the post-kick ticks); the same calm with the earlier 2.2 s timing
 #     (config/slow_kick.yaml)
 naokick_experiment(kick_at_most_1_6s_precise CHECKS --status ok --max-duration 1.6 --max-error 5 --min-distance 1.5
-                   --max-edge-share 0.02)
+                   --max-edge-share 0.02 ARGS --distance-model none)
 naokick_experiment(kick_at_most_1_6s_strong CHECKS --status ok --max-duration 1.6 --max-error 10 --min-distance 3.2
-                   --max-edge-share 0.02 ARGS --kick strong)
-set(_slow_kick --config ${PROJECT_SOURCE_DIR}/config/slow_kick.yaml)
+                   --max-edge-share 0.02 ARGS --kick strong --distance-model none)
+set(_slow_kick --config ${PROJECT_SOURCE_DIR}/config/slow_kick.yaml --distance-model none)
 naokick_experiment(slow_kick_precise CHECKS --status ok --max-error 5 --min-distance 1.5
                    --max-edge-share 0.02 --phases-of ${PROJECT_SOURCE_DIR}/config/slow_kick.yaml ARGS ${_slow_kick})
 naokick_experiment(slow_kick_strong CHECKS --status ok --max-error 10 --min-distance 3.2
@@ -94,10 +97,34 @@ naokick_experiment(fast_lean_no_preview_falls CHECKS --status fell ARGS ${_fast_
 # ... and the default 0.3 s lean is such a lean too: without preview the default kick falls.
 naokick_experiment(default_kick_no_preview_falls CHECKS --status fell ARGS --no-preview)
 
-# kick_sim --kick auto picks the strength by distance (phases.strong_distance_m 2.5 m without a
-# distance model): 1.5 m precise, 4 m strong.
-naokick_experiment(auto_near_is_precise CHECKS --status ok --mode precise ARGS --kick auto --target 1.67,-0.05)
-naokick_experiment(auto_far_is_strong CHECKS --status ok --mode strong ARGS --kick auto --target 4.17,-0.05)
+# kick_sim --kick auto picks the strength by distance: without a distance model by
+# phases.strong_distance_m (2.5 m): 1.5 m precise, 4 m strong; with the shipped one precise up to
+# the longest precise kick it knows in the request's direction (straight ahead about 5 m),
+# strong beyond: 1.5 m precise, 8 m strong.
+naokick_experiment(auto_near_is_precise CHECKS --status ok --mode precise
+                   ARGS --kick auto --target 1.67,-0.05 --distance-model none)
+naokick_experiment(auto_far_is_strong CHECKS --status ok --mode strong
+                   ARGS --kick auto --target 4.17,-0.05 --distance-model none)
+naokick_experiment(auto_model_near_is_precise CHECKS --status ok --mode precise --distance-limit none
+                   ARGS --kick auto --target 1.67,-0.05)
+naokick_experiment(auto_model_far_is_strong CHECKS --status ok --mode strong --distance-limit none
+                   ARGS --kick auto --target 8.17,-0.05)
+# distance control with the shipped calibration (models/kick_distance.yaml; issue 13):
+# - requests of 0.5-3 m straight ahead and at +-45 / +-90 deg and of 4-6 m straight ahead, the
+#   ball within 1 cm of naokick_region's placement (seeded): at least 90 % straight ahead and 70 %
+#   of all within +-20 % (sides +-30 %, at least 0.15 m) of the request and 10 deg of its direction
+#   (measured over seeds 1-3: straight 9/10 each, all 29-32 of 38);
+# - a target beyond the longest kick gives the longest one and says so; one closer than the
+#   shortest, the shortest one, and says so.
+add_test(NAME experiment_distance_control
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/distance_suite.py ${CMAKE_BINARY_DIR}
+                 --jitter 0.01 --seed 1 --min-share 0.7 --min-share-straight 0.9 --jobs 2)
+set_tests_properties(experiment_distance_control PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
+# (towards -45 deg the longest kick is the precise toe's, about 2.8 m; 9.9 m asked)
+naokick_experiment(distance_beyond_longest_kick CHECKS --status ok --mode precise --distance-limit longest --max-error 10
+                   ARGS --kick auto --ball 0.117,-0.177 --target 7.1,-7.16)
+naokick_experiment(distance_below_shortest_kick CHECKS --status ok --mode precise --distance-limit shortest
+                   ARGS --kick auto --target 0.27,-0.05)
 # distance control end to end with a hand-written (uncalibrated) model: the side kick's speed is
 # chosen for 1 m and the request lies inside the model's range; 20 m is beyond it: the longest kick.
 naokick_experiment(distance_model_in_range CHECKS --status ok --distance-limit none

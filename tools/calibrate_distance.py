@@ -4,11 +4,14 @@ models/kick_distance.yaml.
 
 For each strength and each bearing (balls drawn within --jitter of naokick_region's placement) kick_sim kicks
 with the foot speed at contact fixed (config distance.foot_speed_mps) at every speed of the
-grid. The runs are grouped by the striking face (toe, inside, outside, heel). Per face and
-speed, the runs that stayed up and went within --max-error of the target direction give the
-median planned foot speed and the median launch speed (one table point); a speed where fewer
-than --min-share of the face's runs are good (they aim badly or fall) ends a run of points, and
-the table is the longest run. The rolling fraction kappa is the median of sqrt(2 a D) / v_launch over the good
+grid. The runs are grouped by bearing and striking face (toe, inside, outside, heel): one table
+per strength, face and bearing, which the library blends between calibrated bearings
+(KickDistanceModel::Select). Per table and speed, the runs that stayed up and went within
+--max-error of the target direction give the median planned foot speed and the median launch
+speed (one table point; the table's foot speed is the time law's command,
+distance.foot_speed_mps, which the joints' velocity limits cap sample by sample, so a faster
+command still drives more of the curve at the joints' limit until the launch saturates); a speed where fewer than --min-share of the runs are good (they aim
+badly or fall) ends a run of points, and the table is the longest run. The rolling fraction kappa is the median of sqrt(2 a D) / v_launch over the good
 runs, with a the carpet's rolling deceleration (models/nao_facts.yaml, checked against the
 scene by test/sim_ball_roll_test.cc).
 
@@ -32,6 +35,9 @@ from placements import around, region_placement  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FACES = ("toe", "inside", "outside", "heel")
+# a (fitted) launch speed not 2 % faster than the last point's is no point: the time law caps
+# every sample at the joints' speed, so the launch rises in steps and plateaus
+SATURATION = 1.02
 
 
 def rolling_deceleration():
@@ -67,10 +73,32 @@ def good(r, max_error):
             and r["error"] <= max_error)
 
 
+def monotone(points):
+    """The launch speeds made non-decreasing in the speed command (pool-adjacent-violators,
+    weighted by the runs per point: the least-squares non-decreasing fit of the medians), cut
+    after the first point that reaches the fit's top (beyond it the joints cap the kick, and a
+    faster command launches the ball no faster), and without repeated launch speeds."""
+    blocks = []  # [sum of w*launch, sum of w, first index, last index]
+    for i, (_, launch, ok) in enumerate(points):
+        blocks.append([launch * len(ok), float(len(ok)), i, i])
+        while len(blocks) > 1 and blocks[-2][0] / blocks[-2][1] > blocks[-1][0] / blocks[-1][1]:
+            b = blocks.pop()
+            blocks[-1][0] += b[0]
+            blocks[-1][1] += b[1]
+            blocks[-1][3] = b[3]
+    out = []
+    for total, weight, first, last in blocks:
+        fit = total / weight
+        if not out or fit > out[-1][1] * SATURATION:
+            # a pooled block: its slowest command with the pooled runs
+            out.append((points[first][0], fit, [r for p in points[first:last + 1] for r in p[2]]))
+    return out
+
+
 def table(runs, speeds, a, max_error, min_share):
-    """One face's table from its runs, or None when it has fewer than 2 points. The table is the
-    longest run of consecutive good speeds (most points; ties: the faster): interpolating across a
-    speed whose kicks aim badly would plan such kicks."""
+    """One face's table from its runs, or None when it has fewer than 2 points. The table comes
+    from a run of consecutive good speeds (the one whose monotone fit spans the widest range of
+    launch speeds): interpolating across a speed whose kicks aim badly would plan such kicks."""
     segments, current = [], []
     for v in speeds:
         at = [r for r in runs if abs(r["speed"] - v) < 1e-9]
@@ -78,16 +106,14 @@ def table(runs, speeds, a, max_error, min_share):
             continue
         ok = [r for r in at if good(r, max_error)]
         if len(ok) < min_share * len(at):
-            segments.append(current)  # kicks of this face at this speed aim badly or fall
+            segments.append(current)  # kicks at this speed aim badly or fall
             current = []
             continue
-        vf = statistics.median(r["vf"] for r in ok)
-        launch = statistics.median(r["launch"] for r in ok)
-        if current and vf <= current[-1][0] + 1e-3:
-            continue  # the joints capped the foot speed: no faster kick of this face
-        current.append((vf, max(launch, current[-1][1] if current else 0.0), ok))
+        current.append((v, statistics.median(r["launch"] for r in ok), ok))
     segments.append(current)
-    points = max(segments, key=lambda seg: (len(seg), seg[-1][0] if seg else 0.0))
+    # the segment whose fitted table spans the widest range of launch speeds (ratio top / bottom)
+    fits = [monotone(seg) for seg in segments if seg]
+    points = max(fits, key=lambda f: f[-1][1] / max(f[0][1], 1e-6)) if fits else []
     if len(points) < 2:
         return None
     used = [r for p in points for r in p[2]]
@@ -109,7 +135,7 @@ def table(runs, speeds, a, max_error, min_share):
         "launch_speed_mps": [round(p[1], 4) for p in points],
         "roll_fraction": round(kappa, 4),
         "direction_spread_deg": round(statistics.median(r["error"] for r in used), 2),
-        "distance_spread": round(statistics.median(abs(r["distance"] / model(r["vf"]) - 1.0) for r in used), 3),
+        "distance_spread": round(statistics.median(abs(r["distance"] / model(r["speed"]) - 1.0) for r in used), 3),
         "runs": len(used),
     }
 
@@ -119,15 +145,20 @@ def main():
     ap.add_argument("build_dir")
     ap.add_argument("--out", default=os.path.join(ROOT, "models", "kick_distance.yaml"))
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
-    ap.add_argument("--bearings", default="0,30,60,90,120,150,180,-150,-120,-90,-60,-30")
-    ap.add_argument("--speeds", default="0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.2")
+    ap.add_argument("--bearings", default=",".join(str(b) for b in range(-165, 181, 15)),
+                    help="calibrated kick directions [deg] (default: every 15 deg)")
+    ap.add_argument("--speeds", default="0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0",
+                    help="foot speed commands [m/s], increasing")
     ap.add_argument("--max-error", type=float, default=10.0, help="largest direction error of a good run [deg]")
     ap.add_argument("--jitter", type=float, default=0.02, help="balls drawn within this radius of the placement [m]")
     ap.add_argument("--samples", type=int, default=2, help="random balls per bearing, strength and speed")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--duration", type=float, default=15.0,
                     help="simulated seconds per run [s]: long enough for the slowest ball to come to rest")
-    ap.add_argument("--min-share", type=float, default=1.0,
+    ap.add_argument("--runs", help="read the runs from this JSONL file if it exists (else run them and write it there)")
+    ap.add_argument("--no-mirror", dest="mirror", action="store_false",
+                    help="one table per bearing from its own runs only (default: b and -b pooled)")
+    ap.add_argument("--min-share", type=float, default=0.75,
                     help="a speed is a table point when at least this share of the face's runs at it are good")
     a = ap.parse_args()
     kick_sim = os.path.join(a.build_dir, "sim", "kick_sim")
@@ -144,21 +175,29 @@ def main():
                 print(f"{mode} {b} deg: no placement", file=sys.stderr)
                 continue
             jobs += [(mode, b, around(ball, a.jitter, rng), v) for v in speeds for _ in range(a.samples)]
-    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as ex:
-        runs = list(ex.map(lambda j: run(kick_sim, tmp, a.duration, *j), jobs))
-    runs = [r for r in runs if r is not None]
+    if a.runs and os.path.exists(a.runs):
+        with open(a.runs) as f:
+            runs = [json.loads(line) for line in f if line.strip()]
+    else:
+        with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as ex:
+            runs = list(ex.map(lambda j: run(kick_sim, tmp, a.duration, *j), jobs))
+        runs = [r for r in runs if r is not None]
+        if a.runs:
+            with open(a.runs, "w") as f:
+                f.writelines(json.dumps(r) + "\n" for r in runs)
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     with open(os.path.join(ROOT, "models", "kick_scene.xml"), "rb") as f:
         scene_sha = hashlib.sha256(f.read()).hexdigest()[:16]
     lines = [
         "# Kick distance model of naokick (include/naokick/kick_distance.h), measured in kick_sim.",
         "# Generated by tools/calibrate_distance.py; do not edit by hand: re-run it after a change",
-        "# to the kick, the plant or the scene. Per strength and striking face: the planned foot",
+        "# to the kick, the plant or the scene. Per strength, striking face and kick bearing: the planned foot",
         "# speed at contact [m/s] -> the ball's measured launch speed [m/s] (medians of the runs",
         f"# within {a.max_error:g} deg of the target direction), the rolling fraction kappa, and the",
         "# measured spreads (median |direction error| [deg], median |D / D_model - 1|).",
         "provenance:",
-        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g} "
+        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g}"
+        f"{'' if a.mirror else ' --no-mirror'} "
         f"--min-share {a.min_share:g} --jitter {a.jitter:g} --samples {a.samples} --seed {a.seed} --duration {a.duration:g}",
         f"  date: {datetime.date.today().isoformat()}",
         f"  commit: {commit}",
@@ -170,18 +209,26 @@ def main():
     for mode in ("precise", "strong"):
         faces = {}
         for face in FACES:
-            t = table([r for r in runs if r["mode"] == mode and r["face"] == face], speeds, decel, a.max_error, a.min_share)
-            if t is not None:
-                faces[face] = t
+            for b in bearings:
+                # the robot and the scene are mirror images about the robot's x-z plane: a kick
+                # towards -b is the mirror of one towards b (a face keeps its name), so both
+                # directions' runs make the table of each (twice the runs per point)
+                same = (lambda r: abs(r["bearing"]) == abs(b)) if a.mirror else (lambda r: r["bearing"] == b)
+                t = table([r for r in runs if r["mode"] == mode and r["face"] == face and same(r)],
+                          speeds, decel, a.max_error, a.min_share)
+                if t is not None:
+                    faces.setdefault(face, []).append((b, t))
         if not faces:
             continue
         lines.append(f"{mode}:")
-        for face, t in faces.items():
-            lines.append(f"  {face}:  # {t['runs']} runs")
-            for k in ("foot_speed_mps", "launch_speed_mps"):
-                lines.append(f"    {k}: [{', '.join(f'{x:g}' for x in t[k])}]")
-            for k in ("roll_fraction", "direction_spread_deg", "distance_spread"):
-                lines.append(f"    {k}: {t[k]:g}")
+        for face, entries in faces.items():
+            lines.append(f"  {face}:")
+            for b, t in entries:
+                lines.append(f"    - bearing_deg: {b}  # {t['runs']} runs")
+                for k in ("foot_speed_mps", "launch_speed_mps"):
+                    lines.append(f"      {k}: [{', '.join(f'{x:g}' for x in t[k])}]")
+                for k in ("roll_fraction", "direction_spread_deg", "distance_spread"):
+                    lines.append(f"      {k}: {t[k]:g}")
     with open(a.out, "w") as f:
         f.write("\n".join(lines) + "\n")
     print(f"wrote {a.out} from {len(runs)} runs")

@@ -3,7 +3,7 @@
 
     tools/check_run.py KICK_SIM [checks...] -- [kick_sim args...]
 
-Checks: --status S, --leg L, --max-error DEG, --min-distance M, --max-duration S,
+Checks: --status S, --leg L, --max-error DEG, --min-distance M, --distance-within REL, --max-duration S,
 --max-com-deviation M (the true CoM from where it was when the push or kick began),
 --max-com-tracking-error M (from the engine's own CoM reference), --min-launch-speed MPS,
 --outcome O and --kick-id N (the done signal), --min-wait S, --max-wait S and --wait-reason R
@@ -78,6 +78,8 @@ def main():
     ap.add_argument("--distance-limit", choices=["none", "longest", "shortest", "uncontrolled"])
     ap.add_argument("--max-error", type=float)
     ap.add_argument("--min-distance", type=float)
+    ap.add_argument("--distance-within", type=float, metavar="REL",
+                    help="the ball came to rest within REL x the requested distance of it (at least 0.15 m)")
     ap.add_argument("--max-duration", type=float)
     ap.add_argument("--max-com-deviation", type=float)
     ap.add_argument("--max-com-tracking-error", type=float)
@@ -126,6 +128,12 @@ def main():
         check(e is not None and e <= a.max_error, f"direction error {e} > {a.max_error}")
     if a.min_distance is not None:
         check(b["distance_m"] >= a.min_distance, f"distance {b['distance_m']} < {a.min_distance}")
+    if a.distance_within is not None:
+        want = b["requested_distance_m"]
+        tol = max(a.distance_within * want, 0.15)
+        check(b["at_rest"], "the ball is still rolling at the run's end (give kick_sim a longer --duration)")
+        check(abs(b["distance_m"] - want) <= tol,
+              f"rest distance {b['distance_m']:.3f} m is not within {tol:.3f} m of the requested {want:.3f} m")
     if a.max_duration is not None:
         d = s["kick_duration_s"]
         check(d is not None and d <= a.max_duration, f"kick duration {d} > {a.max_duration}")

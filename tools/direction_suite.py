@@ -25,12 +25,12 @@ from placements import region_placement  # noqa: E402
 BEARINGS = list(range(-180, 180, 30))
 
 
-def run(kick_sim, bearing, ball):
+def run(kick_sim, bearing, ball, extra=()):
     bx, by = ball
     tx = bx + 2.0 * math.cos(math.radians(bearing))
     ty = by + 2.0 * math.sin(math.radians(bearing))
     p = subprocess.run([kick_sim, "--ball", f"{bx},{by}", "--target", f"{tx:.4f},{ty:.4f}",
-                        "--kick", "precise", "--json", "-"], capture_output=True, text=True)
+                        "--kick", "precise", "--json", "-", *extra], capture_output=True, text=True)
     try:
         return bearing, json.loads(p.stdout), p.returncode, p.stderr.strip()
     except json.JSONDecodeError:
@@ -43,6 +43,8 @@ def main():
     ap.add_argument("--max-median", type=float, default=10.0)
     ap.add_argument("--max-each", type=float, default=30.0)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel kick_sim runs (default: every core)")
+    ap.add_argument("--distance-model", help="passed to kick_sim (default: kick_sim's, models/kick_distance.yaml; "
+                                             "'none': the full-speed kick)")
     ap.add_argument("--region", help="naokick_region (default: src/naokick_region beside KICK_SIM's sim/)")
     a = ap.parse_args()
     region = a.region or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(a.kick_sim))), "src", "naokick_region")
@@ -51,7 +53,8 @@ def main():
     for b in bad:
         print(f"{b:5d} deg: naokick_region names no placement")
     with ThreadPoolExecutor(a.jobs) as ex:
-        results = list(ex.map(lambda b: run(a.kick_sim, b, placement[b]), [b for b in BEARINGS if placement[b]]))
+        extra = ["--distance-model", a.distance_model] if a.distance_model else []
+        results = list(ex.map(lambda b: run(a.kick_sim, b, placement[b], extra), [b for b in BEARINGS if placement[b]]))
     for bearing, s, rc, err in results:
         if s is None:
             print(f"{bearing:5d} deg: no summary (exit {rc}): {err}")

@@ -15,13 +15,14 @@ import json
 import math
 import os
 import random
+import statistics
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 MODEL = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "models", "kick_distance.yaml")
-from placements import around, region_placement  # noqa: E402
+from placements import around, region_placement, region_range  # noqa: E402
 
 
 def kick(kick_sim, ball, bearing, distance, extra):
@@ -46,11 +47,15 @@ def main():
     ap.add_argument("--model", default=MODEL, help="the distance calibration (default models/kick_distance.yaml)")
     ap.add_argument("--bearings", default="0,45,-45,90,-90")
     ap.add_argument("--distances", default="0.5,0.75,1,1.5,2,2.5,3")
+    ap.add_argument("--far-distances", default="4,5,6",
+                    help="requests beyond --distances, straight ahead only (the strong kick's range)")
     ap.add_argument("--tolerance", type=float, default=0.2)
     ap.add_argument("--side-tolerance", type=float, default=0.3)
     ap.add_argument("--min-tolerance-m", type=float, default=0.15)
     ap.add_argument("--max-error", type=float, default=10.0)
     ap.add_argument("--min-share", type=float, default=0.0, help="exit 1 below this share of good kicks")
+    ap.add_argument("--min-share-straight", type=float, default=0.0,
+                    help="exit 1 below this share of good kicks straight ahead (bearing 0)")
     ap.add_argument("--jitter", type=float, default=0.02, help="each ball drawn within this radius of the placement [m]")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--duration", type=float, default=15.0,
@@ -65,13 +70,19 @@ def main():
     bearings = [int(b) for b in a.bearings.split(",")]
     distances = [float(x) for x in a.distances.split(",")]
     rng = random.Random(a.seed)
+    far = [float(x) for x in a.far_distances.split(",")] if a.far_distances else []
     jobs = []
     for b in bearings:
-        ball = region_placement(region, b)
-        if ball is None:
-            print(f"{b} deg: no placement")
-            continue
-        jobs += [(around(ball, a.jitter, rng), b, dist) for dist in distances]
+        # the ball where the behaviour would put it: the precise kick's placement, or the strong
+        # kick's for a request beyond the precise kick's range there (what --kick auto kicks)
+        precise_top = region_range(region, b, "precise", a.model)[1]
+        for dist in distances + (far if b == 0 else []):
+            mode = "strong" if precise_top > 0.0 and dist > precise_top else "precise"
+            ball = region_placement(region, b, mode)
+            if ball is None:
+                print(f"{b} deg {mode}: no placement")
+                continue
+            jobs.append((around(ball, a.jitter, rng), b, dist))
     with ThreadPoolExecutor(a.jobs) as ex:
         rows = list(ex.map(lambda j: kick(kick_sim, *j, ["--distance-model", a.model, "--duration", f"{a.duration:g}"]
                                            + a.kick_sim_args), jobs))
@@ -90,6 +101,14 @@ def main():
         print(f"{r['bearing']:5d} deg {r['requested_m']:.2f} m: {r['status']:7} {r['mode']:7} {r['face']:7} "
               f"reached {r['reached_m']:.2f} m (model {r['expected_m']:.2f}, limit {r['limit']}), "
               f"error {e if e is None else round(e, 1)} deg {'ok' if r['ok'] else 'MISS'}")
+    print("per bearing: kicks, within tolerance, median |reached / requested - 1|, median direction error [deg]")
+    for b in bearings:
+        at = [r for r in rows if r["bearing"] == b and "reached_m" in r]
+        if at:
+            rel = statistics.median(abs(r["reached_m"] / r["requested_m"] - 1.0) for r in at)
+            errs = [r["direction_error_deg"] for r in at if r["direction_error_deg"] is not None]
+            print(f"{b:5d} deg: {len(at)} kicks, {sum(r['ok'] for r in at)} ok, distance spread {100 * rel:.1f} %, "
+                  f"direction {statistics.median(errs) if errs else float('nan'):.1f} deg")
     share = good / len(rows) if rows else 0.0
     print(f"{good} of {len(rows)} kicks within the distance tolerance and {a.max_error:g} deg ({100 * share:.0f} %)")
     if a.json:
@@ -116,7 +135,11 @@ def main():
         ax.set_title("naokick: distance control (kick_sim)")
         fig.tight_layout()
         fig.savefig(a.plot, dpi=110)
-    return 0 if share >= a.min_share else 1
+    straight = [r for r in rows if r["bearing"] == 0]
+    straight_share = sum(r["ok"] for r in straight) / len(straight) if straight else 1.0
+    if straight_share < a.min_share_straight:
+        print(f"straight ahead: {100 * straight_share:.0f} % good, below {100 * a.min_share_straight:.0f} %")
+    return 0 if share >= a.min_share and straight_share >= a.min_share_straight else 1
 
 
 if __name__ == "__main__":

@@ -8,7 +8,8 @@ import subprocess
 def region_query(region_bin, bearing_deg, mode="precise"):
     """naokick_region's answer (placement, leg, region, ...) for the bearing and strength, or None
     where it names no placement."""
-    p = subprocess.run([region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--json", "-"],
+    # (the placement does not depend on the distance calibration, which may not exist yet)
+    p = subprocess.run([region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--distance-model", "none", "--json", "-"],
                        capture_output=True, text=True)
     return json.loads(p.stdout) if p.returncode == 0 else None
 
@@ -17,6 +18,14 @@ def region_placement(region_bin, bearing_deg, mode="precise"):
     """naokick_region's placement [x, y] for the bearing and strength, or None where it names none."""
     q = region_query(region_bin, bearing_deg, mode)
     return q["placement"] if q else None
+
+
+def region_range(region_bin, bearing_deg, mode, distance_model):
+    """naokick_region's distance range [min, max] [m] for the bearing and strength with this
+    distance calibration ([0, 0] where it has none)."""
+    p = subprocess.run([region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--distance-model", distance_model,
+                        "--json", "-"], capture_output=True, text=True)
+    return json.loads(p.stdout)["distance_range_m"] if p.returncode == 0 else [0.0, 0.0]
 
 
 def around(ball, radius_m, rng):

@@ -27,7 +27,7 @@ struct KickDistanceConfig {
   double foot_lag_s = 0.035;
   /// The strike point reaches the contact speed this far before the contact [m], [0, 0.1].
   double cruise_before_contact_m = 0.01;
-  /// With distance control, the strike point rises this much per metre it travels along the
+  /// With distance control, the precise kick's strike point rises this much per metre it travels along the
   /// kick direction past the contact plane [m/m], 0 (level, as the curve is planned) or [1, 4]
   /// (KickPlan::lift_slope). A level toe meets the rolling ball's back, which moves up at the
   /// ball's speed: the toe's friction (μ 1) pulls it down, and the ball, wedged between toe and
@@ -36,6 +36,14 @@ struct KickDistanceConfig {
   /// faster than that point (slope > 1; 1.2 leaves a margin) turns the friction upward: a mean
   /// 0.9-3.1 N, and the ball leaves along the face (0.5-2.9 deg).
   double lift_slope = 1.2;
+  /// The same for the strong kick [m/m], 0 or [1, 4]: level by default. The rise costs launch
+  /// speed (straight ahead, the speed command 0.85 m/s: rising, launch 0.81 m/s; level, 1.33
+  /// m/s), and the strong kick serves the long kicks, whose fast toe wedges the ball only briefly
+  /// (level, strong: 8.5-9.7° off at 0.7 m/s, 2.4-3.9° at 1.2 m/s), while the precise kick serves
+  /// the short ones, which the level toe sends 15° off at 0.5 m/s.
+  double strong_lift_slope = 0.0;
+  /// The slope for a kick of this strength [m/m].
+  double LiftSlope(bool strong) const noexcept { return strong ? strong_lift_slope : lift_slope; }
   void Validate() const;
 };
 
@@ -58,15 +66,32 @@ constexpr const char* StrikeFaceName(StrikeFace f) noexcept {
 /// +π/2 the sole's left side): the left side is the left foot's outside and the right foot's inside.
 StrikeFace StrikeFaceFor(double face_normal_rad, bool kick_left) noexcept;
 
-/// One strength's and face's calibration: launch speed over foot speed, and the rolling fraction κ.
+/// One calibrated kick: a strength, a face and (usually) the kick direction it was measured at,
+/// with its launch speed over foot speed and the rolling fraction κ. How a foot meets the ball
+/// differs with the direction even for one face (the toe straight ahead and at 30°, the inside at
+/// 45° and at 90°), so tools/calibrate_distance.py measures one table per calibrated bearing.
 struct KickDistanceTable {
   static constexpr int kMaxPoints = 24;
+  bool strong = false;                  ///< the strong kick's table (else the precise one's)
+  StrikeFace face = StrikeFace::kToe;
+  bool any_bearing = true;              ///< measured over all bearings: used where no bearing's table is near
+  double bearing_rad = 0.0;             ///< the kick direction it was measured at (robot frame), when !any_bearing
   int count = 0;  ///< points in use, 0 (none) or [2, kMaxPoints]
   std::array<double, kMaxPoints> foot_speed_mps{};    ///< increasing
   std::array<double, kMaxPoints> launch_speed_mps{};  ///< non-decreasing
   double roll_fraction = 1.0;           ///< κ, rolling speed / launch speed, (0, 1.5]
   double direction_spread_deg = 0.0;    ///< measured, for the behaviour (median |error|)
   double distance_spread = 0.0;         ///< measured relative rest-distance spread (median |D/D_model − 1|)
+};
+
+/// The tables a kick of one strength, face and direction uses: the calibrated bearings of that
+/// strength and face on either side of it, weighted linearly in angle (w_hi on `hi`), or the
+/// nearest one alone, or the bearing-free table (lo only, w_hi 0); lo == nullptr: none.
+struct KickDistanceBlend {
+  const KickDistanceTable* lo = nullptr;
+  const KickDistanceTable* hi = nullptr;
+  double w_hi = 0.0;
+  bool valid() const noexcept { return lo != nullptr; }
 };
 
 /// The limit a requested distance ran into (JointCommand, kick_sim's summary).
@@ -88,39 +113,59 @@ constexpr const char* DistanceLimitName(DistanceLimit l) noexcept {
 }
 
 /// The calibrated model (empty: no distance control). Queries are noexcept and allocation-free.
+/// Every query takes the kick direction `bearing_rad` (atan2 of target − ball in the robot frame)
+/// and blends the tables of the calibrated bearings around it (Select).
 class KickDistanceModel {
  public:
+  static constexpr int kMaxTables = 128;
+  /// Two calibrated bearings further apart than this are not blended: the nearer alone is used [rad].
+  static constexpr double kMaxBlendSpanRad = 0.79;   // 45°: calibrations every 15° or 30°, one missing
+  /// The nearest calibrated bearing is used alone only this close [rad]; further away, no table.
+  static constexpr double kMaxNearestRad = 0.35;     // 20°
+
   KickDistanceModel() = default;
   /// Reads models/kick_distance.yaml (std::runtime_error naming the file and the bad key).
   static KickDistanceModel Load(const std::string& path);
   /// The same from YAML text; `source_name` appears in error messages.
   static KickDistanceModel Parse(const std::string& yaml_text, const std::string& source_name);
 
-  bool empty() const noexcept;
-  bool has(bool strong, StrikeFace face) const noexcept { return table(strong, face).count >= 2; }
-  const KickDistanceTable& table(bool strong, StrikeFace face) const noexcept {
-    return tables_[strong ? 1 : 0][static_cast<std::size_t>(face)];
-  }
+  bool empty() const noexcept { return count_ == 0; }
+  int size() const noexcept { return count_; }
+  const KickDistanceTable& table(int i) const noexcept { return tables_[static_cast<std::size_t>(i)]; }
   /// The carpet's rolling deceleration a [m/s²].
   double rolling_deceleration_m_s2() const noexcept { return rolling_deceleration_; }
 
-  /// D = (κ·v_b)² / (2a) [m] for launch speed v_b [m/s].
-  double RestDistance(double launch_speed_mps, bool strong, StrikeFace face) const noexcept;
+  /// The tables for a kick of this strength and face towards `bearing_rad` (see KickDistanceBlend).
+  KickDistanceBlend Select(bool strong, StrikeFace face, double bearing_rad) const noexcept;
+  bool has(bool strong, StrikeFace face, double bearing_rad) const noexcept { return Select(strong, face, bearing_rad).valid(); }
+
+  /// D = (κ·v_b)² / (2a) [m] for launch speed v_b [m/s] and one table's κ.
+  double RestDistance(const KickDistanceTable& t, double launch_speed_mps) const noexcept;
   /// v_b = L(v_f), linear between the table's points, clamped to its ends [m/s].
-  double LaunchSpeed(double foot_speed_mps, bool strong, StrikeFace face) const noexcept;
-  /// The expected rest distance for foot speed v_f [m].
-  double Distance(double foot_speed_mps, bool strong, StrikeFace face) const noexcept;
-  /// The foot speed whose expected rest distance is `distance_m`, within the table's range;
-  /// `limit` says when the distance lay outside it (and the nearest end was taken).
-  double FootSpeedFor(double distance_m, bool strong, StrikeFace face, DistanceLimit* limit) const noexcept;
-  /// The distances of the table's slowest and fastest foot speed [m].
-  double MinDistance(bool strong, StrikeFace face) const noexcept;
-  double MaxDistance(bool strong, StrikeFace face) const noexcept;
-  /// The longest expected rest distance of any face of a strength [m] (0 without tables).
-  double LongestDistance(bool strong) const noexcept;
+  static double LaunchSpeed(const KickDistanceTable& t, double foot_speed_mps) noexcept;
+  /// The expected rest distance for foot speed v_f [m]: the blend of the tables' D(v_f).
+  double Distance(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept;
+  /// The foot speed whose expected rest distance is `distance_m`: the blend of each table's
+  /// inverse, clamped to its range. `limit` says when the distance lay outside the blended range
+  /// [MinDistance, MaxDistance] (and the nearest end was taken); kUncontrolled without a table.
+  double FootSpeedFor(double distance_m, bool strong, StrikeFace face, double bearing_rad,
+                      DistanceLimit* limit) const noexcept;
+  /// The blended distances of the tables' slowest and fastest foot speeds [m] (0 without a table).
+  double MinDistance(bool strong, StrikeFace face, double bearing_rad) const noexcept;
+  double MaxDistance(bool strong, StrikeFace face, double bearing_rad) const noexcept;
+  /// The blended measured spreads (median |direction error| [deg], median |D/D_model − 1|).
+  double DirectionSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept;
+  double DistanceSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept;
+  /// The longest expected rest distance of any face of a strength towards `bearing_rad` [m] (0 without tables).
+  double LongestDistance(bool strong, double bearing_rad) const noexcept;
+  /// The shortest expected rest distance of any face of a strength towards `bearing_rad` [m] (0 without tables).
+  double ShortestDistance(bool strong, double bearing_rad) const noexcept;
 
  private:
-  std::array<std::array<KickDistanceTable, kNumStrikeFaces>, 2> tables_{};  ///< [strong][face]
+  double TableDistance(const KickDistanceTable& t, double foot_speed_mps) const noexcept;
+  double TableFootSpeed(const KickDistanceTable& t, double distance_m) const noexcept;
+  std::array<KickDistanceTable, kMaxTables> tables_{};
+  int count_ = 0;
   double rolling_deceleration_ = 0.13;
 };
 

@@ -64,7 +64,7 @@ struct KickPlan {
   double contact_speed_mps = 0.0;
   /// Rise of the strike point per metre it travels along the kick direction d past the plane
   /// through `lift_from_m` normal to d [m/m]; 0: the curve as planned. Set by Time():
-  /// distance.lift_slope under distance control (where the leg reaches the raised path), else
+  /// distance.LiftSlope(strong) under distance control (where the leg reaches the raised path), else
   /// 0. StrikePoint() applies it.
   double lift_slope = 0.0;
   /// The rise ends this high [m]: at the curve's end, or lower where the leg reaches only
