@@ -119,7 +119,7 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(6, 5))
-        top = max(distances) * 1.3
+        top = max(r["requested_m"] for r in rows) * 1.15
         ax.fill_between([0, top], [0, top * (1 - a.tolerance)], [0, top * (1 + a.tolerance)], color="0.9",
                         label=f"±{100 * a.tolerance:.0f} %")
         ax.plot([0, top], [0, top], "k--", lw=0.8)

@@ -55,12 +55,14 @@ def main():
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--bearings", default="default," + ",".join(str(b) for b in sorted(PLACEMENT)))
     ap.add_argument("--config", help="engine configuration for every run (e.g. ball_filter: {enabled: false})")
+    ap.add_argument("--distance-model", help="passed to kick_sim ('none': the full-speed kick; default kick_sim's)")
     ap.add_argument("--request-at", type=float, default=0.0,
                     help="the kick request from this time on [s] (kick_sim --request-at), clean runs too")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = ap.parse_args()
     bearings = [b if b == "default" else int(b) for b in a.bearings.split(",")]
     common = (["--config", a.config] if a.config else []) + (["--request-at", str(a.request_at)] if a.request_at else [])
+    common += ["--distance-model", a.distance_model] if a.distance_model else []
     jobs = []
     for b in bearings:
         jobs.append((b, None, common))
