@@ -62,10 +62,12 @@ naokick_experiment(cross_kick CHECKS --status ok --leg right --max-error 15 --mi
 # 6. strong kick at full speed (no distance control): farther than the thesis' 1.6 m, and farther than the precise kick (2.8 m).
 naokick_experiment(strong_kick CHECKS --status ok --min-distance 3.2 --max-error 10
                    ARGS --kick strong --distance-model none)
-# 7. the ball moved during swing back: re-planned, still goes to the target (the full-speed
-#    kick; under distance control the re-planned kick falls short, README "What is not there yet").
-naokick_experiment(ball_moved_during_swing_back CHECKS --status ok --max-error 10 --min-distance 1.0
-                   ARGS --move-ball 0.8:0.19,-0.06 --distance-model none)
+# 7. the ball moved 2 cm during the swing back (0.50-0.75 s), at 0.55 s, before the plan freezes
+#    at half of it (ball_filter.freeze_swing_back): re-planned for the moved ball, the
+#    distance-controlled kick rests within 20 % of the moved ball's distance. (A ball moved later,
+#    e.g. at 0.8 s in the kick phase, is not re-planned: README "What is not there yet".)
+naokick_experiment(ball_moved_during_swing_back CHECKS --status ok --max-error 10 --distance-within 0.2
+                   ARGS --move-ball 0.55:0.19,-0.06 --duration 15)
 # 8. the whole 7-phase kick lasts the sum of its phases, with the default phase durations and
 #    with longer and shorter ones (test/config/phases_*.yaml; the kick phase lasts at least its
 #    points, the engine stretches it for the joints' velocity limits); default kick accurate.
