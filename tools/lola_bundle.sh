@@ -21,7 +21,7 @@ trap 'rm -rf "$stage"' EXIT
 root="$stage/naokick_lola"
 mkdir -p "$root/bin" "$root/lib" "$root/share"
 cp "$bin" "$root/bin/"
-cp models/nao.urdf config/lola.yaml "$root/share/"
+cp models/nao.urdf models/kick_distance.yaml config/lola.yaml "$root/share/"
 # everything ldd resolves except glibc itself (libc, libm, libpthread, libdl, librt, the loader)
 ldd "$bin" | awk '$3 ~ /^\// {print $3}' | while read -r lib; do
   case "$(basename "$lib")" in
@@ -31,8 +31,14 @@ ldd "$bin" | awk '$3 ~ /^\// {print $3}' | while read -r lib; do
 done
 cat >"$root/run.sh" <<'RUN'
 #!/bin/sh
-# naokick_lola with its bundled libraries, model and LoLA configuration; extra flags pass through.
+# naokick_lola with its bundled libraries, model, distance calibration (measured in kick_sim, not on
+# a real NAO; give --distance-model F or none to replace it) and LoLA configuration; extra flags
+# pass through.
 here=$(cd "$(dirname "$0")" && pwd)
+case " $* " in
+  *" --distance-model"*) ;;
+  *) set -- --distance-model "$here/share/kick_distance.yaml" "$@" ;;
+esac
 LD_LIBRARY_PATH="$here/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" exec "$here/bin/naokick_lola" \
   --urdf "$here/share/nao.urdf" --config "$here/share/lola.yaml" "$@"
 RUN
