@@ -208,37 +208,23 @@ double KickDistanceModel::TableFootSpeed(const KickDistanceTable& t, double dist
 }
 
 double KickDistanceModel::Distance(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept {
-  const KickDistanceBlend b = Select(strong, face, bearing_rad);
-  if (!b.valid()) return 0.0;
-  const double lo = TableDistance(*b.lo, foot_speed_mps);
-  return b.hi == nullptr ? lo : Lerp(lo, TableDistance(*b.hi, foot_speed_mps), b.w_hi);
+  return Blended(Select(strong, face, bearing_rad), [&](const KickDistanceTable& t) { return TableDistance(t, foot_speed_mps); });
 }
 
 double KickDistanceModel::MinDistance(bool strong, StrikeFace face, double bearing_rad) const noexcept {
-  const KickDistanceBlend b = Select(strong, face, bearing_rad);
-  if (!b.valid()) return 0.0;
-  const double lo = TableDistance(*b.lo, b.lo->foot_speed_mps[0]);
-  return b.hi == nullptr ? lo : Lerp(lo, TableDistance(*b.hi, b.hi->foot_speed_mps[0]), b.w_hi);
+  return Blended(Select(strong, face, bearing_rad), [this](const KickDistanceTable& t) { return TableMinDistance(t); });
 }
 
 double KickDistanceModel::MaxDistance(bool strong, StrikeFace face, double bearing_rad) const noexcept {
-  const KickDistanceBlend b = Select(strong, face, bearing_rad);
-  if (!b.valid()) return 0.0;
-  const auto last = [](const KickDistanceTable& t) { return t.foot_speed_mps[static_cast<std::size_t>(t.count - 1)]; };
-  const double lo = TableDistance(*b.lo, last(*b.lo));
-  return b.hi == nullptr ? lo : Lerp(lo, TableDistance(*b.hi, last(*b.hi)), b.w_hi);
+  return Blended(Select(strong, face, bearing_rad), [this](const KickDistanceTable& t) { return TableMaxDistance(t); });
 }
 
 double KickDistanceModel::DirectionSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept {
-  const KickDistanceBlend b = Select(strong, face, bearing_rad);
-  if (!b.valid()) return 0.0;
-  return b.hi == nullptr ? b.lo->direction_spread_deg : Lerp(b.lo->direction_spread_deg, b.hi->direction_spread_deg, b.w_hi);
+  return Blended(Select(strong, face, bearing_rad), [](const KickDistanceTable& t) { return t.direction_spread_deg; });
 }
 
 double KickDistanceModel::DistanceSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept {
-  const KickDistanceBlend b = Select(strong, face, bearing_rad);
-  if (!b.valid()) return 0.0;
-  return b.hi == nullptr ? b.lo->distance_spread : Lerp(b.lo->distance_spread, b.hi->distance_spread, b.w_hi);
+  return Blended(Select(strong, face, bearing_rad), [](const KickDistanceTable& t) { return t.distance_spread; });
 }
 
 double KickDistanceModel::LongestDistance(bool strong, double bearing_rad) const noexcept {
@@ -250,8 +236,8 @@ double KickDistanceModel::LongestDistance(bool strong, double bearing_rad) const
 double KickDistanceModel::ShortestDistance(bool strong, double bearing_rad) const noexcept {
   double d = 0.0;
   for (int f = 0; f < kNumStrikeFaces; ++f) {
-    const auto face = static_cast<StrikeFace>(f);
-    if (has(strong, face, bearing_rad)) d = d > 0.0 ? std::min(d, MinDistance(strong, face, bearing_rad)) : MinDistance(strong, face, bearing_rad);
+    const double face_min = MinDistance(strong, static_cast<StrikeFace>(f), bearing_rad);  // 0: no table
+    if (face_min > 0.0 && (d == 0.0 || face_min < d)) d = face_min;
   }
   return d;
 }
@@ -272,11 +258,11 @@ double KickDistanceModel::FootSpeedFor(double distance_m, bool strong, StrikeFac
   if (!b.valid() || !std::isfinite(distance_m)) {
     l = DistanceLimit::kUncontrolled;
   } else {
-    const double lo = TableFootSpeed(*b.lo, distance_m);
-    v = b.hi == nullptr ? lo : Lerp(lo, TableFootSpeed(*b.hi, distance_m), b.w_hi);
-    if (distance_m > MaxDistance(strong, face, bearing_rad) * (1.0 + 1e-9)) {
+    v = Blended(b, [&](const KickDistanceTable& t) { return TableFootSpeed(t, distance_m); });
+    // outside the blended range [MinDistance, MaxDistance]
+    if (distance_m > Blended(b, [this](const KickDistanceTable& t) { return TableMaxDistance(t); }) * (1.0 + 1e-9)) {
       l = DistanceLimit::kLongest;
-    } else if (distance_m < MinDistance(strong, face, bearing_rad) * (1.0 - 1e-9)) {
+    } else if (distance_m < Blended(b, [this](const KickDistanceTable& t) { return TableMinDistance(t); }) * (1.0 - 1e-9)) {
       l = DistanceLimit::kShortest;
     }
   }

@@ -3,9 +3,10 @@
 /// How far a kick sends the ball, and how fast the foot must meet it for a requested distance.
 ///
 /// The model has two stages (docs/method.md, "Distance control"):
-///   1. kick: the planned strike-point speed along the kick direction at contact, v_f, gives
-///      the ball's launch speed v_b = L(v_f), a monotone table measured in kick_sim per strength
-///      (tools/calibrate_distance.py writes it to models/kick_distance.yaml with its provenance);
+///   1. kick: the time law's speed command along the kick direction, v_f (the joints cap it
+///      sample by sample), gives the ball's launch speed v_b = L(v_f), a monotone table measured
+///      in kick_sim per strength, face and kick bearing (tools/calibrate_distance.py writes it to
+///      models/kick_distance.yaml with its provenance);
 ///   2. ball: a ball launched at v_b rolls, once its slip has ended, at κ·v_b and slows at the
 ///      carpet's constant rolling deceleration a, so it rests after D = (κ·v_b)² / (2a).
 /// The inverse, D → v_b → v_f, sets the speed the kick's time law drives the foot through the
@@ -18,8 +19,9 @@ namespace naokick {
 
 /// Parameters of the distance control that are not calibration data.
 struct KickDistanceConfig {
-  /// Fixed foot speed at contact for every kick [m/s], 0 (by the model and the requested
-  /// distance) or [0.05, 3]: what tools/calibrate_distance.py sweeps.
+  /// Fixed speed command of the time law for every kick [m/s] (the joints cap it sample by
+  /// sample), 0 (by the model and the requested distance) or [0.05, 3]: what
+  /// tools/calibrate_distance.py sweeps.
   double foot_speed_mps = 0.0;
   /// How long the kicking foot lags its command at kick speed [s], [0, 0.2]: the time law keeps
   /// the commanded speed for this long past the contact (plus 5 mm) before it slows down, so the
@@ -162,7 +164,19 @@ class KickDistanceModel {
   double ShortestDistance(bool strong, double bearing_rad) const noexcept;
 
  private:
+  /// f of the blend's tables, weighted as the blend says (0 for an empty blend).
+  template <typename F>
+  static double Blended(const KickDistanceBlend& b, F f) noexcept {
+    if (!b.valid()) return 0.0;
+    const double lo = f(*b.lo);
+    return b.hi == nullptr ? lo : lo + b.w_hi * (f(*b.hi) - lo);
+  }
   double TableDistance(const KickDistanceTable& t, double foot_speed_mps) const noexcept;
+  /// The distances of a table's slowest and fastest foot speed [m].
+  double TableMinDistance(const KickDistanceTable& t) const noexcept { return TableDistance(t, t.foot_speed_mps[0]); }
+  double TableMaxDistance(const KickDistanceTable& t) const noexcept {
+    return TableDistance(t, t.foot_speed_mps[static_cast<std::size_t>(t.count - 1)]);
+  }
   double TableFootSpeed(const KickDistanceTable& t, double distance_m) const noexcept;
   std::array<KickDistanceTable, kMaxTables> tables_{};
   int count_ = 0;
