@@ -582,6 +582,8 @@ void KickEngine::SetDistanceModel(const KickDistanceModel& model) noexcept {
 
 const KickDistanceModel& KickEngine::distance_model() const noexcept { return impl_->distance; }
 
+void KickEngine::SetRegionTable(const KickRegionTable& table) noexcept { impl_->regions = table; }
+
 KickPlacement KickEngine::Placement(double bearing_rad, KickMode mode, KickLeg leg) const noexcept {
   KickPlacement p = impl_->planner.Placement(bearing_rad, mode, leg, impl_->regions);
   if (p.status == PlacementStatus::kOk) p.duration_s = impl_->machine.KickDuration(p.kick_ticks + FootLagTicks(impl_->config));

@@ -11,6 +11,8 @@ namespace naokick {
 namespace {
 
 constexpr double kMaxSizeM = 0.2;
+constexpr double kMaxShiftM = 0.1;
+constexpr double kInnerM = 0.02;
 
 void ReadEntries(const YAML::Node& list, const std::string& path, const char* key,
                  std::array<KickRegionEntry, KickRegionTable::kMaxEntries>* out, int* count) {
@@ -44,6 +46,9 @@ void ReadEntries(const YAML::Node& list, const std::string& path, const char* ke
     if (deg <= last) throw std::runtime_error(where + ".bearing_deg is not above the one before (sorted, no repeats)");
     last = deg;
     r.bearing_rad = deg * M_PI / 180.0;
+    const auto optional = [&](const char* name) { return e[name] ? number(name, -kMaxShiftM, kMaxShiftM) : 0.0; };
+    r.shift_u_m = optional("shift_u_m");
+    r.shift_v_m = optional("shift_v_m");
     r.back_m = number("back_m", 0.0, kMaxSizeM);
     r.front_m = number("front_m", 0.0, kMaxSizeM);
     r.right_m = number("right_m", 0.0, kMaxSizeM);
@@ -84,11 +89,30 @@ bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntrie
     return true;
   }
   if (std::min(gap_lo, gap_hi) > max_gap_rad || gap_lo + gap_hi > 2.0 * max_gap_rad + 1e-9) return false;
+  const double w = gap_lo / (gap_lo + gap_hi);  // 0 at lo, 1 at hi
   out->bearing_rad = b;
-  out->back_m = std::min(lo.back_m, hi.back_m);
-  out->front_m = std::min(lo.front_m, hi.front_m);
-  out->right_m = std::min(lo.right_m, hi.right_m);
-  out->left_m = std::min(lo.left_m, hi.left_m);
+  out->shift_u_m = (1.0 - w) * lo.shift_u_m + w * hi.shift_u_m;
+  out->shift_v_m = (1.0 - w) * lo.shift_v_m + w * hi.shift_v_m;
+  const auto none = [](const KickRegionEntry& e) {
+    return !(e.back_m > 0.0 && e.front_m > 0.0 && e.right_m > 0.0 && e.left_m > 0.0);
+  };
+  // the intersection of the two rectangles, u in [u0, u1], v in [v0, v1]
+  const double u0 = std::max(lo.shift_u_m - lo.back_m, hi.shift_u_m - hi.back_m);
+  const double u1 = std::min(lo.shift_u_m + lo.front_m, hi.shift_u_m + hi.front_m);
+  const double v0 = std::max(lo.shift_v_m - lo.right_m, hi.shift_v_m - hi.right_m);
+  const double v1 = std::min(lo.shift_v_m + lo.left_m, hi.shift_v_m + hi.left_m);
+  if (none(lo) || none(hi) || !(u1 > u0) || !(v1 > v0)) {
+    out->back_m = out->front_m = out->right_m = out->left_m = 0.0;
+    return true;
+  }
+  // inside the intersection, kInnerM (2 cm: a ball placed that well) from its sides where it is large enough
+  const double iu = std::min(kInnerM, 0.5 * (u1 - u0)), iv = std::min(kInnerM, 0.5 * (v1 - v0));
+  out->shift_u_m = std::clamp(out->shift_u_m, u0 + iu, u1 - iu);
+  out->shift_v_m = std::clamp(out->shift_v_m, v0 + iv, v1 - iv);
+  out->back_m = out->shift_u_m - u0;
+  out->front_m = u1 - out->shift_u_m;
+  out->right_m = out->shift_v_m - v0;
+  out->left_m = v1 - out->shift_v_m;
   return true;
 }
 

@@ -556,17 +556,24 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   const Eigen::Vector3d offset = bezier_.StrikeOffset(side, turn.transpose() * d);
   const Eigen::Vector2d strike = stance_.LiftedNeutral(side).translation().head<2>() + turn * offset.head<2>();
   const Eigen::Vector2d ideal = strike + (kPlacementApproachM + config_.bezier.ball_radius_m) * d;
+  out.geometric = ideal;
+  // the calibrated placement: shifted from the geometric one to the middle of the measured region
+  const Eigen::Vector2d n(-d.y(), d.x());
+  KickRegionEntry size;
+  const bool calibrated = out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)
+                                     : RegionSizeFor(table.precise, table.precise_count, b, kRegionGapRad, &size);
+  const Eigen::Vector2d start = calibrated ? Eigen::Vector2d(ideal + size.shift_u_m * d + size.shift_v_m * n) : ideal;
   // the nearest position from which the planner accepts the kick
   KickRequest request;
   request.action = KickAction::kKick;
   request.mode = out.strong ? KickMode::kStrong : KickMode::kPrecise;
   KickPlan plan;
-  request.ball_m = ideal;
-  request.target_m = ideal + 2.0 * d;
+  request.ball_m = start;
+  request.target_m = start + 2.0 * d;
   const bool found = SearchRings(choice, &request, &plan);
   if (!found) {
     out.status = PlacementStatus::kNoKick;
-    out.placement = ideal;
+    out.placement = start;
     return out;
   }
   out.placement = request.ball_m;
@@ -584,13 +591,14 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
     out.direction_spread_deg = distance_->DirectionSpread(out.strong, face, b);
     out.distance_spread = distance_->DistanceSpread(out.strong, face, b);
   }
-  KickRegionEntry size;
-  const bool calibrated = out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)
-                                     : RegionSizeFor(table.precise, table.precise_count, b, kRegionGapRad, &size);
   // an entry with a zero size records a bearing measured to have no region (so does a bearing
-  // between it and a neighbour: the smaller size is zero)
-  if (calibrated && size.back_m > 0.0 && size.front_m > 0.0 && size.right_m > 0.0 && size.left_m > 0.0) {
-    const Eigen::Vector2d n(-d.y(), d.x());
+  // between it and a neighbour without one); a placement the ring search moved off the calibrated
+  // one claims none either (the region was measured around the calibrated one)
+  // one too small for a ball placed within 2 cm (the 2 cm disk, 16 cm^2) claims none either
+  const bool moved = (request.ball_m - start).norm() > 1e-9;
+  const bool large = std::min({size.back_m, size.front_m, size.right_m, size.left_m}) >= kMinRegionHalfM - 1e-9 &&
+                     (size.back_m + size.front_m) * (size.right_m + size.left_m) >= kMinRegionAreaM2 - 1e-12;
+  if (calibrated && !moved && large) {
     out.region = {out.placement - size.back_m * d - size.right_m * n, out.placement + size.front_m * d - size.right_m * n,
                   out.placement + size.front_m * d + size.left_m * n, out.placement - size.back_m * d + size.left_m * n};
     out.region_size = 4;

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   app.add_option("--leg", leg, "auto|left|right (default auto)");
   app.add_option("--config", config_path, "engine parameters (YAML)");
   app.add_option("--urdf", urdf, "robot model (default models/nao.urdf)");
-  app.add_option("--regions", regions, "region calibration (default models/kick_regions.yaml)");
+  app.add_option("--regions", regions, "region calibration (default models/kick_regions.yaml; 'none': the geometric placement, no region)");
   app.add_option("--distance-model", distance_model, "distance calibration for the distance range (default models/kick_distance.yaml; 'none': no range)");
   app.add_option("--json", json_path, "write the JSON to PATH, or '-' for stdout")->required();
   try {
@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
   try {
     const naokick::KickEngineConfig config =
         config_path.empty() ? naokick::KickEngineConfig{} : naokick::LoadKickEngineConfig(config_path);
-    naokick::KickEngine engine(config, urdf, regions);
+    naokick::KickEngine engine(config, urdf);
+    if (regions != "none") engine.SetRegionTable(naokick::LoadKickRegionTable(regions));
     if (distance_model != "none") {
       try {
         engine.SetDistanceModel(naokick::KickDistanceModel::Load(distance_model));
@@ -89,7 +90,8 @@ int main(int argc, char** argv) {
     out = "{\"bearing_deg\": " + Number(bearing_deg) + ", \"mode\": \"" + mode + "\", \"leg\": \"" +
           (p.leg == naokick::Side::kLeft ? "left" : "right") + "\", \"face_normal_deg\": " +
           Number(p.face_normal_rad * 180.0 / M_PI) + ", \"foot_yaw_deg\": " + Number(p.foot_yaw_rad * 180.0 / M_PI) +
-          ", \"placement\": " + Point(p.placement) + ", \"region\": [";
+          ", \"placement\": " + Point(p.placement) + ", \"geometric_placement\": " + Point(p.geometric) +
+          ", \"region\": [";
     for (int i = 0; i < p.region_size; ++i) out += (i ? ", " : "") + Point(p.region[static_cast<std::size_t>(i)]);
     out += "], \"duration_s\": " + Number(p.duration_s) + ", \"distance_range_m\": " +
            Point(Eigen::Vector2d(p.min_distance_m, p.max_distance_m)) + ", \"direction_spread_deg\": " +

@@ -1,6 +1,7 @@
 // The placement query's region calibration: loading (and refusing bad files), the size for a
-// bearing between calibrated ones (never larger than either), and KickEngine::Placement's region
-// polygon (counter-clockwise, around the placement, allocation-free answer).
+// bearing between calibrated ones (inside both), and KickEngine::Placement's region
+// polygon (counter-clockwise, around the placement, allocation-free answer), and the calibrated
+// shift of the placement.
 #include "naokick/kick_placement.h"
 
 #include <cmath>
@@ -35,17 +36,24 @@ const char* kTwo =
     "precise:\n"
     "  - {bearing_deg: 0, back_m: 0.02, front_m: 0.03, right_m: 0.01, left_m: 0.04}\n"
     "  - {bearing_deg: 30, back_m: 0.04, front_m: 0.01, right_m: 0.02, left_m: 0.02}\n";
+// the same large enough to be claimed (the 2 cm disk, 16 cm^2)
+const char* kTwoLarge =
+    "precise:\n"
+    "  - {bearing_deg: 0, back_m: 0.03, front_m: 0.03, right_m: 0.02, left_m: 0.05}\n"
+    "  - {bearing_deg: 30, back_m: 0.05, front_m: 0.02, right_m: 0.03, left_m: 0.03}\n";
 
-TEST(KickRegionTable, LoadsAndSizesABearingByTheSmallerNeighbour) {
+TEST(KickRegionTable, LoadsAndClaimsTheIntersectionOfTheNeighbours) {
   const KickRegionTable t = LoadKickRegionTable(Write("regions_two.yaml", kTwo));
   ASSERT_EQ(t.precise_count, 2);
   EXPECT_EQ(t.strong_count, 0);
   KickRegionEntry e;
   ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 15.0 * M_PI / 180.0, 0.27, &e));
-  EXPECT_DOUBLE_EQ(e.back_m, 0.02);
-  EXPECT_DOUBLE_EQ(e.front_m, 0.01);
-  EXPECT_DOUBLE_EQ(e.right_m, 0.01);
-  EXPECT_DOUBLE_EQ(e.left_m, 0.02);
+  // unshifted: the intersection u in [-0.02, 0.01], v in [-0.01, 0.02], the placement in its middle
+  EXPECT_NEAR(e.shift_u_m - e.back_m, -0.02, 1e-12);
+  EXPECT_NEAR(e.shift_u_m + e.front_m, 0.01, 1e-12);
+  EXPECT_NEAR(e.shift_v_m - e.right_m, -0.01, 1e-12);
+  EXPECT_NEAR(e.shift_v_m + e.left_m, 0.02, 1e-12);
+  EXPECT_NEAR(e.shift_u_m, -0.005, 1e-12);
   ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 30.0 * M_PI / 180.0, 0.27, &e));  // its own
   EXPECT_DOUBLE_EQ(e.back_m, 0.04);
   // 90° lies 60° from the nearest calibrated bearing: no claim
@@ -61,6 +69,60 @@ TEST(KickRegionTable, LoadsAndSizesABearingByTheSmallerNeighbour) {
   EXPECT_DOUBLE_EQ(e.back_m, 0.03);
   ASSERT_TRUE(RegionSizeFor(w.precise, w.precise_count, M_PI, 0.27, &e));
   EXPECT_DOUBLE_EQ(e.back_m, 0.03);
+}
+
+// Shifted entries: between two calibrated bearings the shift is interpolated and the claim is the
+// intersection of the two measured rectangles (each about its own shift), checked here against the
+// rectangles written out by hand.
+TEST(KickRegionTable, ShiftsInterpolateAndTheClaimLiesInsideBothRectangles) {
+  const KickRegionTable t = LoadKickRegionTable(Write("regions_shift.yaml",
+      "precise:\n"
+      "  - {bearing_deg: 0, shift_u_m: 0.02, shift_v_m: -0.01, back_m: 0.03, front_m: 0.03, right_m: 0.03, left_m: 0.03}\n"
+      "  - {bearing_deg: 30, shift_u_m: 0.04, shift_v_m: 0.01, back_m: 0.03, front_m: 0.03, right_m: 0.02, left_m: 0.04}\n"));
+  KickRegionEntry e;
+  ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 0.0, 0.27, &e));  // its own
+  EXPECT_DOUBLE_EQ(e.shift_u_m, 0.02);
+  EXPECT_DOUBLE_EQ(e.shift_v_m, -0.01);
+  ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 15.0 * M_PI / 180.0, 0.27, &e));
+  // rectangles: u [-0.01, 0.05] and [0.01, 0.07] -> [0.01, 0.05]; v [-0.04, 0.02] and [-0.01, 0.05] -> [-0.01, 0.02]
+  EXPECT_NEAR(e.shift_u_m - e.back_m, 0.01, 1e-12);
+  EXPECT_NEAR(e.shift_u_m + e.front_m, 0.05, 1e-12);
+  EXPECT_NEAR(e.shift_v_m - e.right_m, -0.01, 1e-12);
+  EXPECT_NEAR(e.shift_v_m + e.left_m, 0.02, 1e-12);
+  // the interpolated shift (0.03, 0) lies 2 cm inside along u; across, the 3 cm band's middle
+  EXPECT_NEAR(e.shift_u_m, 0.03, 1e-12);
+  EXPECT_NEAR(e.shift_v_m, 0.005, 1e-12);
+  // rectangles that do not overlap: no region, the shift still interpolated
+  const KickRegionTable apart = LoadKickRegionTable(Write("regions_apart.yaml",
+      "precise:\n"
+      "  - {bearing_deg: 0, shift_u_m: -0.05, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}\n"
+      "  - {bearing_deg: 30, shift_u_m: 0.05, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}\n"));
+  ASSERT_TRUE(RegionSizeFor(apart.precise, apart.precise_count, 15.0 * M_PI / 180.0, 0.27, &e));
+  EXPECT_DOUBLE_EQ(e.back_m + e.front_m + e.right_m + e.left_m, 0.0);
+  EXPECT_NEAR(e.shift_u_m, 0.0, 1e-12);
+  EXPECT_NE(Refusal("precise: [{bearing_deg: 0, shift_u_m: 0.3, back_m: 0, front_m: 0, right_m: 0, left_m: 0}]\n")
+                .find("precise[0].shift_u_m"), std::string::npos);
+}
+
+// The calibrated shift moves the placement from the geometric one (in the kick frame) and the
+// region is claimed about the moved placement.
+TEST(KickPlacementQuery, TheCalibratedShiftMovesThePlacementInTheKickFrame) {
+  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  const KickPlacement plain = engine.Placement(0.0);
+  ASSERT_EQ(plain.status, PlacementStatus::kOk);
+  EXPECT_LT((plain.placement - plain.geometric).norm(), 1e-12) << "no table: the geometric placement";
+  engine.SetRegionTable(LoadKickRegionTable(Write("regions_shift_engine.yaml",
+      "precise:\n"
+      "  - {bearing_deg: -15, shift_u_m: 0.02, shift_v_m: -0.01, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}\n"
+      "  - {bearing_deg: 0, shift_u_m: 0.02, shift_v_m: -0.01, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}\n")));
+  const KickPlacement p = engine.Placement(0.0);
+  ASSERT_EQ(p.status, PlacementStatus::kOk);
+  EXPECT_LT((p.geometric - plain.geometric).norm(), 1e-12);
+  EXPECT_NEAR(p.placement.x() - p.geometric.x(), 0.02, 1e-9);  // along the kick direction (+x)
+  EXPECT_NEAR(p.placement.y() - p.geometric.y(), -0.01, 1e-9);  // to its right
+  ASSERT_EQ(p.region_size, 4);
+  EXPECT_NEAR(p.region[0].x(), p.placement.x() - 0.02, 1e-9);
+  EXPECT_NEAR(p.region[2].y(), p.placement.y() + 0.02, 1e-9);
 }
 
 TEST(KickRegionTable, RefusesBadFilesNamingTheEntry) {
@@ -80,7 +142,7 @@ TEST(KickRegionTable, RefusesBadFilesNamingTheEntry) {
 
 TEST(KickPlacementQuery, RegionIsACounterClockwiseRectangleAroundThePlacement) {
   const KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
-                          Write("regions_two_engine.yaml", kTwo));
+                          Write("regions_two_engine.yaml", kTwoLarge));
   const KickPlacement p = engine.Placement(10.0 * M_PI / 180.0);
   ASSERT_EQ(p.status, PlacementStatus::kOk);
   ASSERT_EQ(p.region_size, 4);
@@ -92,7 +154,11 @@ TEST(KickPlacementQuery, RegionIsACounterClockwiseRectangleAroundThePlacement) {
     // the placement lies left of every edge (inside)
     EXPECT_GT((b - a).x() * (p.placement - a).y() - (b - a).y() * (p.placement - a).x(), 0.0);
   }
-  EXPECT_NEAR(area, (0.02 + 0.01) * (0.01 + 0.02), 1e-12);  // the smaller neighbour's sizes
+  EXPECT_NEAR(area, (0.03 + 0.02) * (0.02 + 0.03), 1e-12);  // the neighbours' intersection
+  // a claim under the 2 cm disk is none: the small table's intersection at 10° is 3 x 3 cm
+  const KickEngine small(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
+                         Write("regions_two_small.yaml", kTwo));
+  EXPECT_EQ(small.Placement(10.0 * M_PI / 180.0).region_size, 0);
   // outside the calibrated bearings, and for strong kicks (none calibrated): no region
   EXPECT_EQ(engine.Placement(M_PI / 2).region_size, 0);
   EXPECT_EQ(engine.Placement(0.0, KickMode::kStrong).region_size, 0);

@@ -5,12 +5,14 @@ import math
 import subprocess
 
 
-def region_query(region_bin, bearing_deg, mode="precise"):
+def region_query(region_bin, bearing_deg, mode="precise", regions=None):
     """naokick_region's answer (placement, leg, region, ...) for the bearing and strength, or None
-    where it names no placement."""
+    where it names no placement; regions: its --regions (None: the default calibration)."""
     # (the placement does not depend on the distance calibration, which may not exist yet)
-    p = subprocess.run([region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--distance-model", "none", "--json", "-"],
-                       capture_output=True, text=True)
+    cmd = [region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--distance-model", "none", "--json", "-"]
+    if regions:
+        cmd += ["--regions", regions]
+    p = subprocess.run(cmd, capture_output=True, text=True)
     return json.loads(p.stdout) if p.returncode == 0 else None
 
 

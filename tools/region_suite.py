@@ -4,7 +4,7 @@
 For each strength, the 12 bearings at 30 deg steps and --random-bearings seeded random others:
 naokick_region's region for the bearing must contain the 2 cm disk around the placement and cover
 at least 16 cm^2; --balls ball positions drawn uniformly inside it (seeded) are kicked by kick_sim
-with the placement's leg to a target 2 m from the ball along the bearing. Per strength: at least
+with the placement's leg to a target --distance from the ball along the bearing (2 m precise, 6 m strong). Per strength: at least
 --min-share of the kicks go within --max-error of the target direction and none falls; at least
 --min-claimed of the 12 main bearings carry a region. Bearings without a region are printed.
 
@@ -35,16 +35,16 @@ def query(region_bin, bearing_deg, mode, regions):
     return json.loads(p.stdout) if p.returncode == 0 else None
 
 
-def kick(kick_sim, mode, leg, ball, bearing_deg):
+def kick(kick_sim, mode, leg, ball, bearing_deg, distance):
     d = (math.cos(math.radians(bearing_deg)), math.sin(math.radians(bearing_deg)))
-    target = (ball[0] + 2.0 * d[0], ball[1] + 2.0 * d[1])
+    target = (ball[0] + distance * d[0], ball[1] + distance * d[1])
     p = subprocess.run([kick_sim, "--kick", mode, "--leg", leg, "--ball", f"{ball[0]:.5f},{ball[1]:.5f}",
                         "--target", f"{target[0]:.5f},{target[1]:.5f}", "--json", "-"], capture_output=True, text=True)
     try:
         s = json.loads(p.stdout)
     except json.JSONDecodeError:
         return ("refused" if p.returncode == 2 else f"exit {p.returncode}"), None
-    return s["status"], s["ball"]["direction_error_deg"]
+    return ("fell" if s.get("fell") else s["status"]), s["ball"]["direction_error_deg"]
 
 
 def inside(poly, p):
@@ -77,6 +77,8 @@ def main():
     ap.add_argument("--seed", type=int, required=True, help="seed of the random bearings and balls")
     ap.add_argument("--modes", default="precise,strong")
     ap.add_argument("--balls", type=int, default=3, help="balls per bearing and strength")
+    ap.add_argument("--distance", default="precise:2,strong:6",
+                    help="target distance from the ball per strength [m] (as tools/calibrate_regions.py measured)")
     ap.add_argument("--random-bearings", type=int, default=6)
     ap.add_argument("--max-error", type=float, default=10.0, help="[deg]")
     ap.add_argument("--min-share", type=float, default=0.95, help="share of kicks within --max-error")
@@ -88,6 +90,7 @@ def main():
     a = ap.parse_args()
     kick_sim = a.kick_sim or os.path.join(a.build_dir, "sim", "kick_sim")
     region_bin = a.region or os.path.join(a.build_dir, "src", "naokick_region")
+    distance = {k: float(v) for k, v in (x.split(":") for x in a.distance.split(","))}
     rng = random.Random(a.seed)
     others = [round(rng.uniform(-180.0, 180.0), 2) for _ in range(a.random_bearings)]
     failed = []
@@ -121,7 +124,7 @@ def main():
                         break
                 jobs.append((mode, b, p, ar, q["leg"]))
     with ThreadPoolExecutor(a.jobs) as ex:
-        results = list(ex.map(lambda j: kick(kick_sim, j[0], j[4], j[2], j[1]), jobs))
+        results = list(ex.map(lambda j: kick(kick_sim, j[0], j[4], j[2], j[1], distance[j[0]]), jobs))
     for mode in a.modes.split(","):
         rows = [(j, r) for j, r in zip(jobs, results) if j[0] == mode]
         for (m, b, p, ar, _), (status, e) in rows:

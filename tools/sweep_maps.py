@@ -30,6 +30,19 @@ OUTCOMES = ["ok", "aborted", "fell", "refused"]
 OUTCOME_COLORS = ["#4caf50", "#ff9800", "#e53935", "#bdbdbd"]
 
 
+REASONS = {"touches a foot": "ball_on_foot", "out of the kicking leg's reach": "out_of_reach",
+           "too close to the support foot": "feet_too_close", "ball or target is invalid": "invalid_request"}
+
+
+def refusal_reason(rec):
+    """The reason kick_sim named for a refused run (its stderr), or "none named"."""
+    text = " ".join(rec.get("stderr") or [])
+    for phrase, name in REASONS.items():
+        if phrase in text:
+            return name
+    return "none named"
+
+
 def outcome(rec):
     s = rec.get("summary")
     if rec["exit"] == 2 or s is None:
@@ -108,16 +121,26 @@ def kick_map(recs, out):
         print(f"  successful kicks: direction error median {statistics.median(errs):.1f}°, "
               f"p90 {quantile(errs, 0.9):.1f}°, max {max(errs):.1f}°; distance median {statistics.median(dists):.2f} m "
               f"(range {min(dists):.2f}–{max(dists):.2f}); launch speed median {statistics.median(speeds):.2f} m/s")
-        for b in bs:
-            sub = [r for r in ok if r["params"]["bearing_deg"] == b]
-            n = sum(1 for r in recs if r["params"]["bearing_deg"] == b)
-            if sub:
-                e = [r["summary"]["ball"]["direction_error_deg"] for r in sub]
-                d = [r["summary"]["ball"]["distance_m"] for r in sub]
-                print(f"  bearing {b:+6.1f}°: {len(sub)}/{n} ok, error median {statistics.median(e):.1f}°, "
-                      f"distance median {statistics.median(d):.2f} m")
-            else:
-                print(f"  bearing {b:+6.1f}°: 0/{n} ok")
+    reasons = {}
+    for r in recs:
+        if outcome(r) == "refused":
+            k = refusal_reason(r)
+            reasons[k] = reasons.get(k, 0) + 1
+    print("  refusals by reason: " + ", ".join(f"{v} {k}" for k, v in sorted(reasons.items())))
+    print("  per bearing, balls not on a foot: accepted (ok, aborted or fell) / all; within 10° of the accepted; "
+          "median error of the ok kicks; falls")
+    for b in bs:
+        rows = [r for r in recs if r["params"]["bearing_deg"] == b
+                and not (outcome(r) == "refused" and refusal_reason(r) == "ball_on_foot")]
+        acc = [r for r in rows if outcome(r) != "refused"]
+        sub = [r for r in acc if outcome(r) == "ok"]
+        e = [r["summary"]["ball"]["direction_error_deg"] for r in sub]
+        good = sum(1 for x in e if x <= 10.0)
+        fell = sum(1 for r in acc if outcome(r) == "fell")
+        med = f"{statistics.median(e):.1f}°" if e else "-"
+        share = f"{100.0 * good / len(acc):.0f} %" if acc else "-"
+        print(f"  bearing {b:+6.1f}°: accepted {len(acc)}/{len(rows)} ({100.0 * len(acc) / max(1, len(rows)):.0f} %), "
+              f"within 10° {good} ({share}), median {med}, fell {fell}")
     print(out)
 
 

@@ -75,6 +75,10 @@ class KickEngine {
   void SetDistanceModel(const KickDistanceModel& model) noexcept;
   const KickDistanceModel& distance_model() const noexcept;
 
+  /// The placement regions' calibration Placement() uses (LoadKickRegionTable; an empty table:
+  /// the geometric placement, no region). Copies the table; not real-time.
+  void SetRegionTable(const KickRegionTable& table) noexcept;
+
   /// The joint angles of the stand pose (what a host should start the robot in).
   const JointArray& StandPose() const noexcept;
   /// Torso pose in the ground frame in the stand pose.

@@ -16,12 +16,17 @@
 
 namespace naokick {
 
-/// The measured size of the region per calibrated bearing: a rectangle in the kick's own frame
-/// (u along the kick direction d, v = d turned +90°) around the placement, u ∈ [−back, front],
-/// v ∈ [−right, left] [m]. Written by tools/calibrate_regions.py from kick_sim runs. All sizes 0:
-/// the bearing was measured and has no region (KickPlanner::Placement claims none there).
+/// The measured placement and region per calibrated bearing, in the kick's own frame (u along the
+/// kick direction d, v = d turned +90°) [m]: the placement lies at (shift_u, shift_v) from the
+/// geometric placement (KickPlacement::geometric: where the planner's best face meets the ball), and
+/// the region is the rectangle u ∈ [shift_u − back, shift_u + front], v ∈ [shift_v − right,
+/// shift_v + left]. Written by tools/calibrate_regions.py from kick_sim runs. All sizes 0: the
+/// bearing was measured and has no region (KickPlanner::Placement claims none there; the shift
+/// still moves the placement to the best measured spot).
 struct KickRegionEntry {
   double bearing_rad = 0.0;
+  double shift_u_m = 0.0;
+  double shift_v_m = 0.0;
   double back_m = 0.0;
   double front_m = 0.0;
   double right_m = 0.0;
@@ -38,10 +43,11 @@ struct KickRegionTable {
   int strong_count = 0;
 };
 
-/// Reads a region table (YAML: `precise:`/`strong:` lists of {bearing_deg, back_m, front_m,
-/// right_m, left_m}; `provenance:` free text). Throws std::runtime_error naming the file and the
-/// bad entry (non-finite or negative sizes, sizes above 0.2 m, bearings outside [−180, 180],
-/// unsorted or repeated bearings, more than kMaxEntries).
+/// Reads a region table (YAML: `precise:`/`strong:` lists of {bearing_deg, shift_u_m, shift_v_m,
+/// back_m, front_m, right_m, left_m}, the shifts optional (0); `provenance:` free text). Throws
+/// std::runtime_error naming the file and the bad entry (non-finite or negative sizes, sizes above
+/// 0.2 m, shifts outside [−0.1, 0.1] m, bearings outside [−180, 180], unsorted or repeated
+/// bearings, more than kMaxEntries).
 KickRegionTable LoadKickRegionTable(const std::string& yaml_path);
 
 /// Why no placement could be named (KickPlacement::refusal).
@@ -61,6 +67,9 @@ struct KickPlacement {
   double face_normal_rad = 0.0;  ///< striking face's normal in the sole frame (0 toe, ±π/2 sides, π heel)
   double foot_yaw_rad = 0.0;     ///< how far the kicking foot turns for it
   Eigen::Vector2d placement = Eigen::Vector2d::Zero();  ///< preferred ball centre [m]
+  /// The geometric placement [m]: the best face's strike point on the lifted neutral foot moved
+  /// along d by the approach and the ball radius; the calibration's shift is relative to it.
+  Eigen::Vector2d geometric = Eigen::Vector2d::Zero();
   /// The region (counter-clockwise, simple), empty (0 vertices) where no calibration covers the
   /// bearing or it was measured to have none: then only the placement itself is claimed.
   std::array<Eigen::Vector2d, kMaxRegionVertices> region{};
@@ -79,10 +88,14 @@ struct KickPlacement {
   double distance_spread = 0.0;
 };
 
-/// Region sizes for `bearing` from the table: the entries of the two calibrated bearings around it
-/// (cyclically); each size is the smaller of the two, so the claim is no larger than either
-/// measured one. False if the table has fewer than two entries or the bearing lies further than
-/// `max_gap_rad` from a calibrated one.
+/// The shift and region for `bearing` from the table: a calibrated bearing's own entry; between
+/// the two calibrated bearings around it (cyclically) the shift is interpolated linearly in the
+/// bearing and the region is the intersection of the two measured rectangles (each about its own
+/// shift, in the kick frame), so the claim lies inside both; the shift is clamped into it, 2 cm
+/// from its sides where it is 4 cm wide or more (else to its middle), and the sizes are measured
+/// from there. No region (zero sizes) where either neighbour has none or the
+/// rectangles do not overlap. False if the table has fewer than two entries or the bearing lies
+/// further than `max_gap_rad` from a calibrated one.
 bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count,
                    double bearing_rad, double max_gap_rad, KickRegionEntry* out) noexcept;
 

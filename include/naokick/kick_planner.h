@@ -157,10 +157,14 @@ class KickPlanner {
   /// placement: the striking face the planner ranks best for the direction d, its strike point on
   /// the lifted neutral foot turned by the foot yaw, moved along d by approach_m and the ball
   /// radius (the contact lies approach_m ahead of the neutral strike point, so the foot meets the
-  /// ball at speed). If Plan() refuses a kick from there, the nearest accepted position on rings
-  /// of kPlacementStepM up to kPlacementSearchM around it. The region: the table's rectangle for
-  /// the bearing (RegionSizeFor, at most kRegionGapRad from a calibrated bearing) where all its
-  /// sizes are positive, else none.
+  /// ball at speed; KickPlacement::geometric). Where the table covers the bearing (RegionSizeFor,
+  /// at most kRegionGapRad from a calibrated bearing) the placement is shifted from there by the
+  /// calibrated shift (kick frame), to the middle of the region measured in kick_sim. If Plan()
+  /// refuses a kick from there, the nearest accepted position on rings of kPlacementStepM up to
+  /// kPlacementSearchM around it. The region: the table's rectangle about the shifted placement
+  /// where it holds the disk of kMinRegionHalfM around the placement and covers kMinRegionAreaM2
+  /// (a ball placed within 2 cm lies inside) and the ring search did not move the placement, else
+  /// none.
   KickPlacement Placement(double bearing_rad, KickMode mode, KickLeg leg, const KickRegionTable& table) const noexcept;
 
   /// The ball position nearest `request.ball_m` (rings of kPlacementStepM up to
@@ -171,7 +175,9 @@ class KickPlanner {
   static constexpr double kPlacementApproachM = 0.02;
   static constexpr double kPlacementStepM = 0.005;
   static constexpr double kPlacementSearchM = 0.08;
-  static constexpr double kRegionGapRad = 0.27;  // 15.5°: calibrations every 15°
+  static constexpr double kRegionGapRad = 0.27;  // 15.5°: calibrations every 15° or finer
+  static constexpr double kMinRegionHalfM = 0.02;   ///< smallest claimed half-size [m]
+  static constexpr double kMinRegionAreaM2 = 16e-4;  ///< smallest claimed region [m²]
 
  private:
   bool Geometry(const KickRequest& request, bool with_curve, KickPlan* plan) const noexcept;
