@@ -33,6 +33,12 @@ KickPlanner::KickPlanner(const KickEngineConfig& config, const Stance& stance, c
                          const std::array<JointLimits, kNumJoints>& limits)
     : config_(config), stance_(stance), body_(body), limits_(limits), bezier_(config.bezier) {
   static_assert(kSwingBackRadii * kSwingBackAngles <= kMaxSwingBackCandidates, "room for every candidate");
+  // the best-ranked face's miss bound (header, Plan()): the faces lie π/2 apart, so the nearest needs
+  // |yaw| ≤ π/4, and the best costs no more: |y| + w·(|y| − θ_max) ≤ π/4 + Δp (Δp the penalties' spread)
+  const FaceChoiceConfig& f = config_.faces;
+  const double spread = std::max({0.0, f.outer_penalty_rad, f.inner_penalty_rad, f.heel_penalty_rad}) -
+                        std::min({0.0, f.outer_penalty_rad, f.inner_penalty_rad, f.heel_penalty_rad});
+  face_miss_bound_rad_ = std::max(0.0, (0.25 * M_PI + spread - config_.max_foot_yaw_rad) / (1.0 + f.over_yaw_weight)) + 1e-9;
   std::array<double, kMaxSwingBackCandidates> cost{};
   const double nominal = config_.bezier.swing_back_radius_m;
   int n = 0;
@@ -241,10 +247,15 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
     }
   }
   std::array<double, 4> faces{};
-  RankFaces(choice.kick_side, (request.target_m - request.ball_m).normalized(), &faces);
+  const Eigen::Vector2d d = (request.target_m - request.ball_m).normalized();
+  RankFaces(choice.kick_side, d, &faces);
+  const double bearing = std::atan2(d.y(), d.x());
   // the refusal reports why the best-ranked face fails
   KickRefusal first_reason = KickRefusal::kNone;
   for (const double face : faces) {
+    // only a face the foot yaw can turn along d (within the best face's bound): one turned
+    // further off hits the ball moving across its normal, and the ball goes off by about as much
+    if (std::abs(std::remainder(bearing - face, 2.0 * M_PI)) - config_.max_foot_yaw_rad > face_miss_bound_rad_) continue;
     plan.face_normal_rad = face;
     plan.swing_back_valid = false;  // a new face: a new swing back
     // the curve's end first: out of reach, the face fails the check below anyway, and this

@@ -457,12 +457,12 @@ TEST_F(KickPlannerGeometryTest, RectDistanceOfKnownPairs) {
 // |yaw| − θ_max)): the faces are π/2 apart, so the nearest needs |yaw| ≤ π/4; the best-ranked face
 // costs no more: |y| + w·(|y| − θ_max) ≤ π/4 + Δp (Δp the penalties' spread), so its miss
 // |y| − θ_max ≤ max(0, (π/4 + Δp − θ_max)/(1 + w)): 0.0078 rad (0.45°) for the defaults. Asserted:
-// |θ| ≤ θ_max, the miss is exactly the clamp's, and every plan with the best-ranked face is
-// within the bound. Found: Plan() falls back to a lower-ranked face when the best fails the gap or
-// reach check, with no bound on the miss: 71 of 313 plans (63 second-, 8 third-ranked faces) miss d
-// by more than the bound, up to 88° (the foot hits the ball with a corner, moving across d).
-TEST_F(KickPlannerGeometryTest, TheStrikingFaceNormalPointsAlongTheKickDirection) { CheckFaceNormal(false); }
-TEST_F(KickPlannerGeometryTest, DISABLED_EveryAcceptedFaceNormalPointsAlongTheKickDirection) { CheckFaceNormal(true); }
+// |θ| ≤ θ_max, the miss is exactly the clamp's, and every accepted plan, whichever face it took, is
+// within the bound. (Found here before the fix: Plan() fell back to a lower-ranked face when the best
+// failed the gap or reach check, with no bound on the miss: 71 of 313 plans missed d by more than
+// the bound, up to 88°, the foot hitting the ball with a corner, moving across d. Plan() now tries
+// only faces within the bound: 274 accepted, 2 by a second-ranked face within it.)
+TEST_F(KickPlannerGeometryTest, EveryAcceptedFaceNormalPointsAlongTheKickDirection) { CheckFaceNormal(true); }
 
 // The gap between the kicking and the support sole rectangles (RobotModel::foot_outline: the
 // URDF's collision boxes, 0.160 × 0.090 m at (0.0225, ±0.0075), the planner's bezier.foot_* equal

@@ -7,7 +7,8 @@
                                                [--phase stand,lean,lift,swing_back,kick]
     tools/sweep.py bisect  --out bisect.jsonl  [--direction 0:315:8] [--scenario stand,lean]
                                                [--max-force 400] [--tolerance 2]
-  common: [--jobs N] [--shard I/N] [--kick-sim build/sim/kick_sim] [--dry-run] [-- extra kick_sim flags]
+  common: [--jobs N] [--shard I/N] [--sample N [--seed S]] [--kick-sim build/sim/kick_sim] [--dry-run]
+          [-- extra kick_sim flags]
 
 kick:    a grid of ball positions x target bearings; the target is --target-distance metres from the
          ball along the bearing (docs/method.md, Conventions: bearing = atan2(y, x), 0 ahead, +90 left).
@@ -31,6 +32,7 @@ import concurrent.futures as futures
 import json
 import math
 import os
+import random
 import subprocess
 import sys
 import threading
@@ -248,6 +250,8 @@ def main():
     ap.add_argument("--scenario", type=lambda s: s.split(","), default=["stand", "lean"])
     ap.add_argument("--max-force", type=float, default=400.0, help="bisect upper end [N] (kick_sim accepts <= 500)")
     ap.add_argument("--tolerance", type=float, default=2.0, help="bisect resolution [N]")
+    ap.add_argument("--sample", type=int, default=0, help="kick/balance: run only N parameter sets drawn from the grid")
+    ap.add_argument("--seed", type=int, default=1, help="seed of --sample (default 1)")
     ap.add_argument("extra", nargs="*", help="after --: more kick_sim flags for every run")
     # let grids start with a minus sign: "--ball-y -0.1:0.1:5" (argparse takes it for an option)
     argv = sys.argv[1:]
@@ -288,7 +292,10 @@ def main():
                   f"{'n/a' if frac is None else format(frac, '.2f')} of the capture-point bound)")
         return
 
-    jobs = (kick_jobs(a) if a.mode == "kick" else balance_jobs(a))[i::n]
+    jobs = kick_jobs(a) if a.mode == "kick" else balance_jobs(a)
+    if a.sample:  # a seeded random sample of the grid (the same for a seed, whatever the shard)
+        jobs = random.Random(a.seed).sample(jobs, min(a.sample, len(jobs)))
+    jobs = jobs[i::n]
     todo = [(p, args) for p, args in jobs if key_of(a.mode, p) not in store.done]
     if a.dry_run:
         for p, _ in todo:

@@ -110,7 +110,9 @@ def kick_map(recs, out):
                        fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.suptitle("kick sweep: ball positions (top view, robot frame) × target bearings "
                  "(blank = no successful kick)")
-    fig.savefig(out, dpi=90)
+    if out:
+        fig.savefig(out, dpi=90)
+    plt.close(fig)
     ok = [r for r in recs if outcome(r) == "ok"]
     errs = [r["summary"]["ball"]["direction_error_deg"] for r in ok]
     dists = [r["summary"]["ball"]["distance_m"] for r in ok]
@@ -141,7 +143,8 @@ def kick_map(recs, out):
         share = f"{100.0 * good / len(acc):.0f} %" if acc else "-"
         print(f"  bearing {b:+6.1f}°: accepted {len(acc)}/{len(rows)} ({100.0 * len(acc) / max(1, len(rows)):.0f} %), "
               f"within 10° {good} ({share}), median {med}, fell {fell}")
-    print(out)
+    if out:
+        print(out)
 
 
 def balance_map(recs, out):
@@ -231,6 +234,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("jsonl", nargs="+")
     ap.add_argument("--out-dir", default=".")
+    ap.add_argument("--check", action="store_true",
+                    help="kick lines: exit 1 if an accepted kick fell or a refusal named no reason")
+    ap.add_argument("--no-plot", action="store_true", help="figures on stdout only")
     a = ap.parse_args()
     recs = load(a.jsonl)
     if not recs:
@@ -240,7 +246,16 @@ def main():
     for r in recs:
         by_mode.setdefault(r["mode"], []).append(r)
     if "kick" in by_mode:
-        kick_map(by_mode["kick"], os.path.join(a.out_dir, "kick_map.png"))
+        kick_map(by_mode["kick"], None if a.no_plot else os.path.join(a.out_dir, "kick_map.png"))
+        if a.check:
+            kicks = by_mode["kick"]
+            fell = [r for r in kicks if outcome(r) == "fell"]
+            unnamed = [r for r in kicks if outcome(r) == "refused" and refusal_reason(r) == "none named"]
+            for r in fell + unnamed:
+                print(f"CHECK FAILED: {outcome(r)} {json.dumps(r['params'])} {' '.join(r.get('stderr') or [])[:200]}")
+            if fell or unnamed:
+                sys.exit(1)
+            print(f"check: {len(kicks)} kicks, none of the accepted fell, every refusal named its reason")
     if "balance" in by_mode:
         balance_map(by_mode["balance"], os.path.join(a.out_dir, "balance_map.png"))
     if "bisect_result" in by_mode:

@@ -100,7 +100,9 @@ class KickPlanner {
               const std::array<JointLimits, kNumJoints>& limits);
 
   /// A new kick for `request` with leg and strength `choice`: refused if the ball touches a
-  /// foot; else the strike faces are tried best first and the first whose curve keeps the gap
+  /// foot; else the strike faces whose normal the foot yaw turns along the kick direction (to the
+  /// best-ranked face's bound: a face that stays further off would send the ball off by about as
+  /// much) are tried best first and the first whose curve keeps the gap
   /// to the support foot and whose swing-back point, curve end and curve middle the kicking
   /// leg reaches (the torso over the support foot, turned by half the foot yaw) is taken.
   KickPlan Plan(const KickRequest& request, const KickChoice& choice) const noexcept;
@@ -213,6 +215,9 @@ class KickPlanner {
   /// distance and limit.
   double TargetContactSpeed(KickPlan* plan) const noexcept;
 
+  /// How far a face's normal may miss the kick direction at the yaw limit and still be tried [rad]:
+  /// the miss of the best-ranked face at most, max(0, (π/4 + Δp − max_foot_yaw_rad)/(1 + w)).
+  double face_miss_bound_rad_ = 0.0;
   const KickDistanceModel* distance_ = nullptr;
   const KickEngineConfig& config_;
   const Stance& stance_;
