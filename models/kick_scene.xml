@@ -55,8 +55,8 @@
 
   <default>
     <!-- geoms take part in no automatic contact (contype 0 / conaffinity 0): the
-         contacts are the explicit pairs of <contact>, plus left-right leg pairs when
-         the scene is generated with --leg-contacts (tools/gen_models.py) -->
+         contacts are the explicit pairs of <contact>, plus left-right leg pairs (feet
+         and shins; tools/gen_models.py --no-leg-contacts leaves them out) -->
     <geom contype="0" conaffinity="0" condim="3" friction="1 0.005 0.0001"
           solref="0.02 1" material="shell"/>
     <site size="0.005" group="4" rgba="1 0.5 0 1"/>
@@ -199,7 +199,7 @@
             <body name="RTibia" pos="0 0 -0.1">
               <joint name="RKneePitch" class="legs" axis="0 1 0" range="-0.0923279 2.11255"/>
               <inertial pos="0.00453 -0.00225 -0.04936" mass="0.30142" fullinertia="0.000446921 0.000387711 0.000183741 -3.96872e-06 -3.94009e-05 -5.00034e-06"/>
-              <geom name="RKneePitchBothCollision" type="capsule" size="0.047" fromto="-9.735666681e-06 -9.735666681e-06 -0.0349967651 -0.007990264333 -0.007990264333 -0.0800032349" contype="0" conaffinity="0"/>
+              <geom name="RKneePitchBothCollision" type="capsule" size="0.047" fromto="-9.735666681e-06 -9.735666681e-06 -0.0349967651 -0.007990264333 -0.007990264333 -0.0800032349" contype="0" conaffinity="4"/>
               <body name="RAnklePitch" pos="0 0 -0.1029">
                 <joint name="RAnklePitch" class="legs" axis="0 1 0" range="-1.1863 0.932006"/>
                 <inertial pos="0.00045 -0.00029 0.00685" mass="0.13416" fullinertia="3.22017e-05 6.79885e-05 5.48747e-05 4.68321e-08 4.28821e-06 -2.71089e-07"/>
@@ -207,7 +207,7 @@
                 <body name="r_ankle" pos="0 0 0">
                   <joint name="RAnkleRoll" class="legs" axis="1 0 0" range="-0.768992 0.397761"/>
                   <inertial pos="0.02542 -0.0033 -0.03239" mass="0.17184" fullinertia="8.71513e-05 0.000352156 0.000412125 -8.53992e-06 -2.35184e-06 -4.81708e-07"/>
-                  <geom name="r_foot" type="box" size="0.08 0.045 0.0175" pos="0.0225 -0.0075 -0.02769" contype="0" conaffinity="0" material="foot"/>
+                  <geom name="r_foot" type="box" size="0.08 0.045 0.0175" pos="0.0225 -0.0075 -0.02769" contype="0" conaffinity="4" material="foot"/>
                   <site name="r_sole" pos="0 0 -0.04519"/>
                   <site name="RFsrFL" pos="0.07025 0.0231 -0.04511"/>
                   <site name="RFsrFR" pos="0.07025 -0.0299 -0.04511"/>

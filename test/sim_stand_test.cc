@@ -70,9 +70,10 @@ TEST_F(StandTest, SceneHasTheNaoJointsActuatorsAndMass) {
   }
 }
 
-// The scene's contacts are explicit pairs (feet-floor, ball-floor, feet-ball) and nothing else
-// collides automatically; each pair carries what MuJoCo would give the automatic contact of its
-// two geoms (larger condim; element-wise larger sliding, torsional, rolling friction).
+// The scene's contacts are explicit pairs (feet-floor, ball-floor, feet-ball) plus the automatic
+// left-right leg contacts (feet and shins), and nothing else; each pair carries what MuJoCo would
+// give the automatic contact of its two geoms (larger condim; element-wise larger sliding,
+// torsional, rolling friction).
 TEST_F(StandTest, ContactsAreTheFivePairsWithTheGeomsMixedProperties) {
   const mjModel* m = model_.get();
   const auto geom = [&](const char* name) { return mj_name2id(m, mjOBJ_GEOM, name); };
@@ -96,13 +97,20 @@ TEST_F(StandTest, ContactsAreTheFivePairsWithTheGeomsMixedProperties) {
       {std::min(floor, ball), std::max(floor, ball)}, {std::min(ball, lf), std::max(ball, lf)},
       {std::min(ball, rf), std::max(ball, rf)}};
   EXPECT_EQ(pairs, expected);
-  // no automatic contact between any two geoms (leg-leg contacts are off by default)
+  // automatic contacts: only the left leg's foot and shin against the right leg's (leg-leg
+  // contacts, tools/gen_models.py), never a leg with itself nor anything else
+  const std::set<int> left = {geom("l_foot"), geom("LKneePitchBothCollision")};
+  const std::set<int> right = {geom("r_foot"), geom("RKneePitchBothCollision")};
+  int leg_pairs = 0;
   for (int a = 0; a < m->ngeom; ++a) {
     for (int b = a + 1; b < m->ngeom; ++b) {
       const bool collide = (m->geom_contype[a] & m->geom_conaffinity[b]) || (m->geom_contype[b] & m->geom_conaffinity[a]);
-      EXPECT_FALSE(collide) << "geoms " << a << " and " << b;
+      const bool legs = (left.count(a) && right.count(b)) || (left.count(b) && right.count(a));
+      EXPECT_EQ(collide, legs) << "geoms " << a << " and " << b;
+      leg_pairs += collide;
     }
   }
+  EXPECT_EQ(leg_pairs, 4);
 }
 
 TEST_F(StandTest, SolesTouchTheFloorInTheZeroPose) {

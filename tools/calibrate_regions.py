@@ -183,8 +183,9 @@ def main():
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     # local changes to what the runs depend on (not the table being written, not the docs)
     out_rel = os.path.relpath(os.path.abspath(a.out), ROOT)
+    exclude = [] if out_rel.startswith("..") else [f":!{out_rel}"]  # (a table written outside the repository)
     dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no", "--",
-                            "src", "include", "sim", "models", "config", "tools", "CMakeLists.txt", f":!{out_rel}"],
+                            "src", "include", "sim", "models", "config", "tools", "CMakeLists.txt"] + exclude,
                            capture_output=True, text=True).stdout.strip()
     with open(os.path.join(ROOT, "models", "kick_scene.xml"), "rb") as f:
         scene_sha = hashlib.sha256(f.read()).hexdigest()[:16]

@@ -84,10 +84,10 @@ TARGET_POS = (2.0, 0.0, 0.001)
 ROLLING_CALIBRATION = 1.0
 # Leg-leg contacts (issue 11): the feet and shins of the left leg carry contype LEG_BIT, those of
 # the right leg conaffinity LEG_BIT when this is on, so only left-right pairs can collide (never
-# a foot with its own shin, which overlap at the ankle). Off (the default, models/): the right
-# leg's conaffinity is 0 and no leg-leg pair exists; --leg-contacts writes a scene with them on
-# (measured: about 8 % more time per closed-loop tick).
-LEG_LEG_CONTACTS = False
+# a foot with its own shin, which overlap at the ankle). On by default (models/: a kick whose legs
+# touch shows it, e.g. the +-150 deg heel kicks); --no-leg-contacts writes a scene without them
+# (no leg-leg pair; measured: about 8 % less time per closed-loop tick).
+LEG_LEG_CONTACTS = True
 LEG_BIT = 4
 LEG_CONTACT_GEOMS = {"l": ["l_foot", "LKneePitchBothCollision"],
                      "r": ["r_foot", "RKneePitchBothCollision"]}
@@ -484,8 +484,8 @@ def write_mjcf(robot, facts_sha):
         "",
         "  <default>",
         "    <!-- geoms take part in no automatic contact (contype 0 / conaffinity 0): the",
-        "         contacts are the explicit pairs of <contact>, plus left-right leg pairs when",
-        "         the scene is generated with --leg-contacts (tools/gen_models.py) -->",
+        "         contacts are the explicit pairs of <contact>, plus left-right leg pairs (feet",
+        "         and shins; tools/gen_models.py --no-leg-contacts leaves them out) -->",
         f"    <geom contype=\"0\" conaffinity=\"0\" condim=\"3\" friction=\"{vec(FOOT_FRICTION)}\"",
         f"          solref=\"{vec(CONTACT_SOLREF)}\" material=\"shell\"/>",
         "    <site size=\"0.005\" group=\"4\" rgba=\"1 0.5 0 1\"/>",
@@ -722,11 +722,11 @@ def main():
                         help="facts file (default: <repo>/models/nao_facts.yaml)")
     parser.add_argument("--out-dir", default=os.path.join(REPO, "models"),
                         help="output directory (default: <repo>/models)")
-    parser.add_argument("--leg-contacts", action="store_true",
-                        help="left-right contacts of the feet and shins (issue 11); not for models/")
+    parser.add_argument("--no-leg-contacts", action="store_true",
+                        help="no left-right contacts of the feet and shins (issue 11: models/ has them)")
     args = parser.parse_args()
     global LEG_LEG_CONTACTS
-    LEG_LEG_CONTACTS = args.leg_contacts
+    LEG_LEG_CONTACTS = not args.no_leg_contacts
     try:
         with open(args.facts, "rb") as f:
             raw = f.read()

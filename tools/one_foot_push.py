@@ -50,6 +50,7 @@ def main():
     ap.add_argument("--random", type=int, default=0, help="this many more push times, uniform in [1.2, 2.2] s")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--check", action="store_true")
+    ap.add_argument("--model", help="kick_sim --model: the MuJoCo scene (default kick_sim's)")
     ap.add_argument("--max-over-bound", type=float, default=1.25)
     ap.add_argument("--ratio-time", type=float, default=1.5)
     ap.add_argument("--min-ratio", type=float, default=1.5)
@@ -63,8 +64,9 @@ def main():
           f"{'best ratio':>10}")
     for t in times:
         for fy, name in ((1.0, "outwards"), (-1.0, "inwards")):
-            c = run(a.kick_sim, t, fy, a.force, [])
-            n = run(a.kick_sim, t, fy, a.force, ["--no-feedback"])
+            scene = ["--model", a.model] if a.model else []
+            c = run(a.kick_sim, t, fy, a.force, scene)
+            n = run(a.kick_sim, t, fy, a.force, scene + ["--no-feedback"])
             if c["status"] != "ok" or n["status"] != "ok":
                 failed.append(f"t {t} {name}: status {c['status']} / {n['status']}")
                 continue

@@ -80,6 +80,7 @@ def main():
     ap.add_argument("--distance", default="precise:2,strong:6",
                     help="target distance from the ball per strength [m] (as tools/calibrate_regions.py measured)")
     ap.add_argument("--random-bearings", type=int, default=6)
+    ap.add_argument("--extra-bearings", default="", help="more bearings to check, comma-separated [deg]")
     ap.add_argument("--max-error", type=float, default=10.0, help="[deg]")
     ap.add_argument("--min-share", type=float, default=0.95, help="share of kicks within --max-error")
     ap.add_argument("--min-claimed", type=int, default=9, help="main (30 deg) bearings that must carry a region")
@@ -93,6 +94,7 @@ def main():
     distance = {k: float(v) for k, v in (x.split(":") for x in a.distance.split(","))}
     rng = random.Random(a.seed)
     others = [round(rng.uniform(-180.0, 180.0), 2) for _ in range(a.random_bearings)]
+    others += [float(x) for x in a.extra_bearings.split(",") if x.strip()]
     failed = []
     jobs = []  # (mode, bearing, ball)
     claimed = {}

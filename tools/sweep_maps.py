@@ -36,7 +36,8 @@ REASONS = {"touches a foot": "ball_on_foot", "out of the kicking leg's reach": "
 
 def refusal_reason(rec):
     """The reason kick_sim named for a refused run (its stderr), or "none named"."""
-    text = " ".join(rec.get("stderr") or [])
+    err = rec.get("stderr") or ""
+    text = err if isinstance(err, str) else " ".join(err)
     for phrase, name in REASONS.items():
         if phrase in text:
             return name
@@ -252,7 +253,7 @@ def main():
             fell = [r for r in kicks if outcome(r) == "fell"]
             unnamed = [r for r in kicks if outcome(r) == "refused" and refusal_reason(r) == "none named"]
             for r in fell + unnamed:
-                print(f"CHECK FAILED: {outcome(r)} {json.dumps(r['params'])} {' '.join(r.get('stderr') or [])[:200]}")
+                print(f"CHECK FAILED: {outcome(r)} {json.dumps(r['params'])} {str(r.get('stderr'))[:200]}")
             if fell or unnamed:
                 sys.exit(1)
             print(f"check: {len(kicks)} kicks, none of the accepted fell, every refusal named its reason")
