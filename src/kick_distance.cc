@@ -258,7 +258,29 @@ double KickDistanceModel::FootSpeedFor(double distance_m, bool strong, StrikeFac
   if (!b.valid() || !std::isfinite(distance_m)) {
     l = DistanceLimit::kUncontrolled;
   } else {
-    v = Blended(b, [&](const KickDistanceTable& t) { return TableFootSpeed(t, distance_m); });
+    // the blended D(v) inverted (bisection: each table's D(v) is non-decreasing and flat beyond
+    // its ends, so the blend is too), so that Distance(FootSpeedFor(D)) = D within the range.
+    // (Blending the tables' inverses instead let a neighbour that cannot reach D push its
+    // largest speed into the blend: 1.80 m at 2.5° was planned to go 2.53 m.)
+    const KickDistanceTable& lo_t = *b.lo;
+    const KickDistanceTable& hi_t = b.hi != nullptr ? *b.hi : *b.lo;
+    const auto at = [&](double speed) {
+      return Blended(b, [&](const KickDistanceTable& t) { return TableDistance(t, speed); });
+    };
+    double lo = std::min(lo_t.foot_speed_mps[0], hi_t.foot_speed_mps[0]);
+    double hi = std::max(lo_t.foot_speed_mps[static_cast<std::size_t>(lo_t.count - 1)],
+                         hi_t.foot_speed_mps[static_cast<std::size_t>(hi_t.count - 1)]);
+    if (distance_m <= at(lo)) {
+      v = lo;
+    } else if (distance_m >= at(hi)) {
+      v = hi;
+    } else {
+      for (int k = 0; k < 60; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (at(mid) < distance_m ? lo : hi) = mid;
+      }
+      v = hi;
+    }
     // outside the blended range [MinDistance, MaxDistance]
     if (distance_m > Blended(b, [this](const KickDistanceTable& t) { return TableMaxDistance(t); }) * (1.0 + 1e-9)) {
       l = DistanceLimit::kLongest;

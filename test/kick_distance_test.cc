@@ -161,6 +161,29 @@ TEST(KickDistanceModelTest, BearingTablesBlendBetweenTheCalibratedDirections) {
   EXPECT_FALSE(m.has(false, StrikeFace::kToe, std::nan("")));
 }
 
+// The foot speed chosen for a distance gives that distance by the blended law, also where one
+// neighbour's table cannot reach it (its launch saturates): blending the tables' inverses instead
+// let that neighbour's largest speed into the blend (the shipped table planned 1.80 m at 2.5° to
+// go 2.53 m).
+TEST(KickDistanceModelTest, FootSpeedForGivesTheRequestedDistanceByTheBlendedLaw) {
+  const KickDistanceModel m = KickDistanceModel::Parse(R"(
+ball: {rolling_deceleration_m_s2: 0.13}
+precise:
+  toe:
+    - {bearing_deg: 0, foot_speed_mps: [0.2, 0.8, 1.8], launch_speed_mps: [0.3, 0.8, 1.3], roll_fraction: 1.0}
+    - {bearing_deg: 15, foot_speed_mps: [0.2, 0.5, 2.0], launch_speed_mps: [0.27, 0.53, 0.66], roll_fraction: 1.0}
+)", "m.yaml");
+  const double deg = M_PI / 180.0;
+  for (const double bearing : {2.5, 7.5, 12.0}) {
+    for (const double d : {0.5, 1.0, 1.8, 2.5}) {
+      DistanceLimit limit = DistanceLimit::kUncontrolled;
+      const double v = m.FootSpeedFor(d, false, StrikeFace::kToe, bearing * deg, &limit);
+      if (limit != DistanceLimit::kNone) continue;
+      EXPECT_NEAR(m.Distance(v, false, StrikeFace::kToe, bearing * deg), d, 1e-6 * d) << bearing << " deg, " << d << " m";
+    }
+  }
+}
+
 TEST(KickDistanceModelTest, BadFilesAreRefusedWithOneLineNamingTheKey) {
   const std::string ball = "ball: {rolling_deceleration_m_s2: 0.13}\n";
   struct Case {

@@ -31,7 +31,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from placements import around, region_placement  # noqa: E402
+from placements import around, region_query  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FACES = ("toe", "inside", "outside", "heel")
@@ -39,6 +39,16 @@ FACES = ("toe", "inside", "outside", "heel")
 # every sample at the joints' speed, so the launch rises in steps and plateaus
 SATURATION = 1.02
 
+
+
+def inside(poly, rng):
+    """A point drawn uniformly inside the convex counter-clockwise polygon (rejection from its box)."""
+    xs, ys = [p[0] for p in poly], [p[1] for p in poly]
+    while True:
+        p = (rng.uniform(min(xs), max(xs)), rng.uniform(min(ys), max(ys)))
+        if all((poly[(i + 1) % len(poly)][0] - poly[i][0]) * (p[1] - poly[i][1]) -
+               (poly[(i + 1) % len(poly)][1] - poly[i][1]) * (p[0] - poly[i][0]) >= 0.0 for i in range(len(poly))):
+            return p
 
 def rolling_deceleration():
     """spl_ball.rolling_deceleration_bhuman_m_s2 of models/nao_facts.yaml."""
@@ -152,6 +162,9 @@ def main():
     ap.add_argument("--max-error", type=float, default=10.0, help="largest direction error of a good run [deg]")
     ap.add_argument("--jitter", type=float, default=0.02, help="balls drawn within this radius of the placement [m]")
     ap.add_argument("--samples", type=int, default=2, help="random balls per bearing, strength and speed")
+    ap.add_argument("--in-region", action="store_true",
+                    help="draw the balls uniformly inside the placement's region where it claims one "
+                         "(the launch per command depends on where in it the ball lies), else within --jitter")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--duration", type=float, default=15.0,
                     help="simulated seconds per run [s]: long enough for the slowest ball to come to rest")
@@ -170,11 +183,13 @@ def main():
     jobs = []
     for mode in ("precise", "strong"):
         for b in bearings:
-            ball = region_placement(region, b, mode)
-            if ball is None:
+            q = region_query(region, b, mode)
+            if q is None:
                 print(f"{mode} {b} deg: no placement", file=sys.stderr)
                 continue
-            jobs += [(mode, b, around(ball, a.jitter, rng), v) for v in speeds for _ in range(a.samples)]
+            poly = q["region"] if a.in_region else []
+            draw = (lambda: inside(poly, rng)) if poly else (lambda: around(q["placement"], a.jitter, rng))
+            jobs += [(mode, b, draw(), v) for v in speeds for _ in range(a.samples)]
     if a.runs and os.path.exists(a.runs):
         with open(a.runs) as f:
             runs = [json.loads(line) for line in f if line.strip()]
@@ -198,7 +213,7 @@ def main():
         "provenance:",
         f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g}"
         f"{'' if a.mirror else ' --no-mirror'} "
-        f"--min-share {a.min_share:g} --jitter {a.jitter:g} --samples {a.samples} --seed {a.seed} --duration {a.duration:g}",
+        f"--min-share {a.min_share:g} --jitter {a.jitter:g}{' --in-region' if a.in_region else ''} --samples {a.samples} --seed {a.seed} --duration {a.duration:g}",
         f"  date: {datetime.date.today().isoformat()}",
         f"  commit: {commit}",
         f"  scene_sha256_16: {scene_sha}",

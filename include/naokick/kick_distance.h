@@ -147,8 +147,9 @@ class KickDistanceModel {
   static double LaunchSpeed(const KickDistanceTable& t, double foot_speed_mps) noexcept;
   /// The expected rest distance for foot speed v_f [m]: the blend of the tables' D(v_f).
   double Distance(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept;
-  /// The foot speed whose expected rest distance is `distance_m`: the blend of each table's
-  /// inverse, clamped to its range. `limit` says when the distance lay outside the blended range
+  /// The foot speed whose expected rest distance is `distance_m`: the blended D(v) (Distance())
+  /// inverted by bisection, clamped to the tables' speeds, so Distance(FootSpeedFor(D)) = D
+  /// wherever the blend reaches D. `limit` says when the distance lay outside the blended range
   /// [MinDistance, MaxDistance] (and the nearest end was taken); kUncontrolled without a table.
   double FootSpeedFor(double distance_m, bool strong, StrikeFace face, double bearing_rad,
                       DistanceLimit* limit) const noexcept;
