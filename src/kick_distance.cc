@@ -193,20 +193,6 @@ double KickDistanceModel::TableDistance(const KickDistanceTable& t, double foot_
   return RestDistance(t, LaunchSpeed(t, foot_speed_mps));
 }
 
-double KickDistanceModel::TableFootSpeed(const KickDistanceTable& t, double distance_m) const noexcept {
-  // the launch speed whose rolling distance is D, then the table inverted (launch speeds may
-  // repeat: the slowest foot speed that gives it), clamped to the table's ends
-  const double vb = std::sqrt(2.0 * rolling_deceleration_ * std::max(0.0, distance_m)) / t.roll_fraction;
-  const auto n = static_cast<std::size_t>(t.count);
-  if (vb <= t.launch_speed_mps[0]) return t.foot_speed_mps[0];
-  if (vb >= t.launch_speed_mps[n - 1]) return t.foot_speed_mps[n - 1];
-  std::size_t i = 1;
-  while (t.launch_speed_mps[i] < vb) ++i;
-  const double span = t.launch_speed_mps[i] - t.launch_speed_mps[i - 1];
-  const double w = span > 0.0 ? (vb - t.launch_speed_mps[i - 1]) / span : 0.0;
-  return Lerp(t.foot_speed_mps[i - 1], t.foot_speed_mps[i], w);
-}
-
 double KickDistanceModel::Distance(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept {
   return Blended(Select(strong, face, bearing_rad), [&](const KickDistanceTable& t) { return TableDistance(t, foot_speed_mps); });
 }

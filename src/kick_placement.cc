@@ -12,7 +12,6 @@ namespace {
 
 constexpr double kMaxSizeM = 0.2;
 constexpr double kMaxShiftM = 0.1;
-constexpr double kInnerM = 0.02;
 
 void ReadEntries(const YAML::Node& list, const std::string& path, const char* key,
                  std::array<KickRegionEntry, KickRegionTable::kMaxEntries>* out, int* count) {
@@ -105,8 +104,8 @@ bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntrie
     out->back_m = out->front_m = out->right_m = out->left_m = 0.0;
     return true;
   }
-  // inside the intersection, kInnerM (2 cm: a ball placed that well) from its sides where it is large enough
-  const double iu = std::min(kInnerM, 0.5 * (u1 - u0)), iv = std::min(kInnerM, 0.5 * (v1 - v0));
+  // inside the intersection, kMinRegionHalfM (a ball placed within 2 cm) from its sides where it is large enough
+  const double iu = std::min(kMinRegionHalfM, 0.5 * (u1 - u0)), iv = std::min(kMinRegionHalfM, 0.5 * (v1 - v0));
   out->shift_u_m = std::clamp(out->shift_u_m, u0 + iu, u1 - iu);
   out->shift_v_m = std::clamp(out->shift_v_m, v0 + iv, v1 - iv);
   out->back_m = out->shift_u_m - u0;

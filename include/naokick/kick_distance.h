@@ -178,7 +178,6 @@ class KickDistanceModel {
   double TableMaxDistance(const KickDistanceTable& t) const noexcept {
     return TableDistance(t, t.foot_speed_mps[static_cast<std::size_t>(t.count - 1)]);
   }
-  double TableFootSpeed(const KickDistanceTable& t, double distance_m) const noexcept;
   std::array<KickDistanceTable, kMaxTables> tables_{};
   int count_ = 0;
   double rolling_deceleration_ = 0.13;

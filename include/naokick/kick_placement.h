@@ -43,6 +43,11 @@ struct KickRegionTable {
   int strong_count = 0;
 };
 
+/// The smallest region claimed [m, m²]: one that holds the disk of kMinRegionHalfM around its
+/// placement (a ball placed within 2 cm lies inside) and covers kMinRegionAreaM2.
+inline constexpr double kMinRegionHalfM = 0.02;
+inline constexpr double kMinRegionAreaM2 = 16e-4;
+
 /// Reads a region table (YAML: `precise:`/`strong:` lists of {bearing_deg, shift_u_m, shift_v_m,
 /// back_m, front_m, right_m, left_m}, the shifts optional (0); `provenance:` free text). Throws
 /// std::runtime_error naming the file and the bad entry (non-finite or negative sizes, sizes above

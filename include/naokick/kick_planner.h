@@ -178,8 +178,6 @@ class KickPlanner {
   static constexpr double kPlacementStepM = 0.005;
   static constexpr double kPlacementSearchM = 0.08;
   static constexpr double kRegionGapRad = 0.27;  // 15.5°: calibrations every 15° or finer
-  static constexpr double kMinRegionHalfM = 0.02;   ///< smallest claimed half-size [m]
-  static constexpr double kMinRegionAreaM2 = 16e-4;  ///< smallest claimed region [m²]
 
  private:
   bool Geometry(const KickRequest& request, bool with_curve, KickPlan* plan) const noexcept;
