@@ -8,6 +8,11 @@ meets the ball) and kicked by kick_sim with the placement's leg to a target --di
 the ball along the bearing. The grid lies in the kick's own frame (u along the kick direction, v to
 its left): u from --u-min to --u-max, v from -v-max to --v-max, every --grid metres. A sample passes
 when the robot stays up (status ok) and the ball goes within --max-error of the target direction.
+With --foot-speeds MODE:V1/V2/... every sample of that strength is kicked once at each fixed speed command (config
+distance.foot_speed_mps, the axis of the distance table) instead of the speed distance control
+gives for --distance, and passes only when every one of them passes: the claim then holds for
+any requested distance whose speed lies between them, and it does not depend on the distance
+table, which tools/calibrate_distance.py --in-region measures afterwards at the new placements.
 
 The claim is the largest rectangle of grid samples that all pass (sides through the outermost
 passing samples, so no part of it lies beyond a measured pass), among those that hold the 2 cm disk
@@ -27,6 +32,7 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 
@@ -143,12 +149,28 @@ def main():
     ap.add_argument("--min-half", type=float, default=0.02,
                     help="smallest claimed half-size [m] (default 0.02: the claim holds the 2 cm disk around the placement)")
     ap.add_argument("--min-area", type=float, default=16.0, help="smallest claimed area [cm^2]")
+    ap.add_argument("--foot-speeds", help="MODE:V1/V2/...[,MODE:...]: kick every sample of the strength at each of these fixed "
+                    "speed commands [m/s]; it passes when all pass (default, and a strength not named: distance control for --distance)")
     ap.add_argument("--runs", help="append every run as a JSON line to this file (mode, bearing, u, v, ball, status, error)")
     ap.add_argument("--kick-sim-arg", action="append", help="one more kick_sim argument (repeatable), e.g. --kick-sim-arg=--distance-model=F")
     a = ap.parse_args()
     kick_sim = os.path.join(a.build_dir, "sim", "kick_sim")
     region = os.path.join(a.build_dir, "src", "naokick_region")
     extra = a.kick_sim_arg or []
+    # per strength: the kick_sim arguments of each run of a sample
+    speeds = {k: [float(x) for x in v.split("/")] for k, v in (x.split(":") for x in a.foot_speeds.split(","))} if a.foot_speeds else {}
+    if speeds and any(x.startswith("--config") for x in extra):
+        sys.exit("calibrate_regions.py: --foot-speeds writes its own kick_sim --config; accepted: one or the other")
+    tmp = tempfile.TemporaryDirectory()
+    variants = {}
+    for mode in a.modes.split(","):
+        variants[mode] = []
+        for v in speeds.get(mode, []):
+            cfg = os.path.join(tmp.name, f"foot_speed_{v:g}.yaml")
+            with open(cfg, "w") as f:
+                f.write(f"distance:\n  foot_speed_mps: {v:g}\n")
+            variants[mode].append(extra + ["--config", cfg])
+        variants[mode] = variants[mode] or [extra]
     distance = {k: float(v) for k, v in (x.split(":") for x in a.distance.split(","))}
     n = int(round(360.0 / a.step))
     bearings = sorted({round(math.remainder(-180.0 + a.step * i, 360.0), 6) for i in range(n)})
@@ -167,7 +189,13 @@ def main():
     def run(job):
         c, (i, j) = job
         ball = c.ball(c.us[i], c.vs[j])
-        return kick(kick_sim, c.mode, c.leg, ball, c.bearing, distance[c.mode], extra)
+        worst = None
+        for args in variants[c.mode]:  # the sample's result: the first failure, else the largest error
+            r = kick(kick_sim, c.mode, c.leg, ball, c.bearing, distance[c.mode], args)
+            if not c.passed(r):
+                return r
+            worst = r if worst is None or r[1] > worst[1] else worst
+        return worst
 
     with ThreadPoolExecutor(a.jobs) as ex:
         results = list(ex.map(run, jobs))
@@ -191,13 +219,15 @@ def main():
         scene_sha = hashlib.sha256(f.read()).hexdigest()[:16]
     args = (f"--modes {a.modes} --step {a.step:g} --distance {a.distance} --grid {a.grid:g} --u-min {a.u_min:g} "
             f"--u-max {a.u_max:g} --v-max {a.v_max:g} --max-error {a.max_error:g} --min-half {a.min_half:g} "
-            f"--min-area {a.min_area:g} --jobs {a.jobs}" + "".join(f" --kick-sim-arg={x}" for x in extra))
+            f"--min-area {a.min_area:g} --jobs {a.jobs}" + (f" --foot-speeds {a.foot_speeds}" if speeds else "") + "".join(f" --kick-sim-arg={x}" for x in extra))
     lines = [
         "# naokick placement regions, per strength and bearing (kick frame: u along the kick direction, v to",
         "# its left [m]): the placement lies at (shift_u, shift_v) from the geometric placement, and the region",
         "# u in [shift_u - back, shift_u + front], v in [shift_v - right, shift_v + left] is the largest",
         f"# rectangle of a {a.grid * 100:g} cm grid of kick_sim samples that all stayed up and went within {a.max_error:g} deg of",
-        "# the target (see KickRegionTable). Zero sizes: measured, no region. Generated by",
+        "# the target (see KickRegionTable)"
+        + (f", at each speed command of --foot-speeds {a.foot_speeds} [m/s]" if speeds else "") + ".",
+        "# Zero sizes: measured, no region. Generated by",
         "# tools/calibrate_regions.py; do not edit by hand: re-run it after a change to the kick, the plant,",
         "# the scene or the placement query.",
         "provenance:",
