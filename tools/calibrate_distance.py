@@ -13,7 +13,10 @@ distance.foot_speed_mps, which the joints' velocity limits cap sample by sample,
 command still drives more of the curve at the joints' limit until the launch saturates); a speed where fewer than --min-share of the runs are good (they aim
 badly or fall) ends a run of points, and the table is the longest run. The rolling fraction kappa is the median of sqrt(2 a D) / v_launch over the good
 runs, with a the carpet's rolling deceleration (models/nao_facts.yaml, checked against the
-scene by test/sim_ball_roll_test.cc).
+scene by test/sim_ball_roll_test.cc). The launch also depends on where along the kick the ball
+lies (u, its offset along the kick direction from naokick_region's geometric placement): per
+table, the least-squares slope g of launch / L(v) - 1 over u around the runs' mean u0 is stored
+(launch_gain_per_m, reference_u_m), and the library scales the launch by 1 + g (u - u0).
 
 Usage: tools/calibrate_distance.py BUILD_DIR [--out models/kick_distance.yaml] [--jobs N]
 """
@@ -31,6 +34,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from kick_run import run_kick  # noqa: E402
 from placements import around, region_query  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -38,6 +42,9 @@ FACES = ("toe", "inside", "outside", "heel")
 # a (fitted) launch speed not 2 % faster than the last point's is no point: the time law caps
 # every sample at the joints' speed, so the launch rises in steps and plateaus
 SATURATION = 1.02
+# the launch gain's bounds [1/m] and the factor 1 + g (u - u0)'s (KickDistanceTable)
+GAIN_LIMIT = 40.0
+FACTOR_MIN, FACTOR_MAX = 0.5, 1.5
 
 
 
@@ -58,21 +65,16 @@ def rolling_deceleration():
     return float(facts["spl_ball"]["rolling_deceleration_bhuman_m_s2"])
 
 
-def run(kick_sim, tmp, duration, mode, bearing, ball, speed):
+def run(kick_sim, tmp, duration, mode, bearing, ball, speed, u):
     cfg = os.path.join(tmp, f"v{speed:.3f}.yaml")
     if not os.path.exists(cfg):
         with open(cfg, "w") as f:
             f.write(f"distance: {{foot_speed_mps: {speed}}}\n")
-    d = (math.cos(math.radians(bearing)), math.sin(math.radians(bearing)))
-    target = (ball[0] + 2.0 * d[0], ball[1] + 2.0 * d[1])
-    p = subprocess.run([kick_sim, "--config", cfg, "--distance-model", "none", "--kick", mode,
-                        "--ball", f"{ball[0]:.4f},{ball[1]:.4f}", "--target", f"{target[0]:.4f},{target[1]:.4f}",
-                        "--duration", f"{duration:g}", "--json", "-"], capture_output=True, text=True)
-    try:
-        s = json.loads(p.stdout)
-    except json.JSONDecodeError:
+    _, s, _ = run_kick(kick_sim, ball, bearing, 2.0, mode, digits=4,
+                       extra=["--config", cfg, "--distance-model", "none", "--duration", f"{duration:g}"])
+    if s is None:
         return None
-    return {"mode": mode, "bearing": bearing, "speed": speed, "status": s["status"],
+    return {"mode": mode, "bearing": bearing, "speed": speed, "ball": list(ball), "u": u, "status": s["status"],
             "face": s["ball"]["face"], "vf": s["ball"]["planned_foot_speed_mps"],
             "launch": s["ball"]["launch_speed_mps"], "distance": s["ball"]["distance_m"],
             "error": s["ball"]["direction_error_deg"], "at_rest": s["ball"]["at_rest"]}
@@ -105,6 +107,20 @@ def monotone(points):
     return out
 
 
+def launch_gain(used, launch_of):
+    """The launch's linear sensitivity to where along the kick the ball lies: g [1/m] and the runs'
+    mean u0 [m] in L(v, u) = L(v) (1 + g (u - u0)), u the ball's offset along the kick direction
+    from the geometric placement; the least-squares slope of the runs' launch / L(v) - 1 over u.
+    (0, u0) where the runs spread less than 5 mm along the kick (no slope to measure)."""
+    us = [r["u"] for r in used]
+    u0 = statistics.fmean(us)
+    var = sum((u - u0) ** 2 for u in us)
+    if len(used) < 6 or var < len(used) * 0.005 ** 2:
+        return 0.0, u0
+    g = sum((r["u"] - u0) * (r["launch"] / launch_of(r["speed"]) - 1.0) for r in used) / var
+    return max(-GAIN_LIMIT, min(GAIN_LIMIT, g)), u0
+
+
 def table(runs, speeds, a, max_error, min_share):
     """One face's table from its runs, or None when it has fewer than 2 points. The table comes
     from a run of consecutive good speeds (the one whose monotone fit spans the widest range of
@@ -129,23 +145,29 @@ def table(runs, speeds, a, max_error, min_share):
     used = [r for p in points for r in p[2]]
     kappa = statistics.median(math.sqrt(2.0 * a * r["distance"]) / r["launch"] for r in used if r["launch"] > 0)
 
-    def model(vf):
+    def launch_of(vf):
         if vf <= points[0][0]:
-            vb = points[0][1]
-        elif vf >= points[-1][0]:
-            vb = points[-1][1]
-        else:
-            i = next(k for k in range(1, len(points)) if points[k][0] >= vf)
-            w = (vf - points[i - 1][0]) / (points[i][0] - points[i - 1][0])
-            vb = points[i - 1][1] + w * (points[i][1] - points[i - 1][1])
-        return (kappa * vb) ** 2 / (2.0 * a)
+            return points[0][1]
+        if vf >= points[-1][0]:
+            return points[-1][1]
+        i = next(k for k in range(1, len(points)) if points[k][0] >= vf)
+        w = (vf - points[i - 1][0]) / (points[i][0] - points[i - 1][0])
+        return points[i - 1][1] + w * (points[i][1] - points[i - 1][1])
+
+    gain, u0 = launch_gain(used, launch_of)
+
+    def model(vf, u):
+        factor = max(FACTOR_MIN, min(FACTOR_MAX, 1.0 + gain * (u - u0)))
+        return (kappa * launch_of(vf) * factor) ** 2 / (2.0 * a)
 
     return {
         "foot_speed_mps": [round(p[0], 4) for p in points],
         "launch_speed_mps": [round(p[1], 4) for p in points],
         "roll_fraction": round(kappa, 4),
         "direction_spread_deg": round(statistics.median(r["error"] for r in used), 2),
-        "distance_spread": round(statistics.median(abs(r["distance"] / model(r["speed"]) - 1.0) for r in used), 3),
+        "distance_spread": round(statistics.median(abs(r["distance"] / model(r["speed"], r["u"]) - 1.0) for r in used), 3),
+        "launch_gain_per_m": round(gain, 3),
+        "reference_u_m": round(u0, 4),
         "runs": len(used),
     }
 
@@ -189,7 +211,11 @@ def main():
                 continue
             poly = q["region"] if a.in_region else []
             draw = (lambda: inside(poly, rng)) if poly else (lambda: around(q["placement"], a.jitter, rng))
-            jobs += [(mode, b, draw(), v) for v in speeds for _ in range(a.samples)]
+            g, d = q["geometric_placement"], (math.cos(math.radians(b)), math.sin(math.radians(b)))
+            for v in speeds:
+                for _ in range(a.samples):
+                    ball = draw()  # u: its offset along the kick from the geometric placement
+                    jobs.append((mode, b, ball, v, (ball[0] - g[0]) * d[0] + (ball[1] - g[1]) * d[1]))
     if a.runs and os.path.exists(a.runs):
         with open(a.runs) as f:
             runs = [json.loads(line) for line in f if line.strip()]
@@ -209,7 +235,8 @@ def main():
         "# to the kick, the plant or the scene. Per strength, striking face and kick bearing: the time",
         "# law's foot speed command [m/s] -> the ball's measured launch speed [m/s] (monotone fit of the",
         f"# medians of the runs within {a.max_error:g} deg of the target direction), the rolling fraction kappa, and the",
-        "# measured spreads (median |direction error| [deg], median |D / D_model - 1|).",
+        "# measured spreads (median |direction error| [deg], median |D / D_model - 1|), and the launch's",
+        "# gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).",
         "provenance:",
         f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g}"
         f"{'' if a.mirror else ' --no-mirror'} "
@@ -242,7 +269,7 @@ def main():
                 lines.append(f"    - bearing_deg: {b}  # {t['runs']} runs")
                 for k in ("foot_speed_mps", "launch_speed_mps"):
                     lines.append(f"      {k}: [{', '.join(f'{x:g}' for x in t[k])}]")
-                for k in ("roll_fraction", "direction_spread_deg", "distance_spread"):
+                for k in ("roll_fraction", "direction_spread_deg", "distance_spread", "launch_gain_per_m", "reference_u_m"):
                     lines.append(f"      {k}: {t[k]:g}")
     with open(a.out, "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -37,6 +37,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from kick_run import outcome, run_kick  # noqa: E402
 from placements import region_query  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -44,18 +45,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def kick(kick_sim, mode, leg, ball, bearing_deg, distance, extra):
     """One kick_sim run with the placement's leg: (status, direction error [deg] or None)."""
-    d = (math.cos(math.radians(bearing_deg)), math.sin(math.radians(bearing_deg)))
-    target = (ball[0] + distance * d[0], ball[1] + distance * d[1])
-    cmd = [kick_sim, "--kick", mode, "--leg", leg, "--ball", f"{ball[0]:.5f},{ball[1]:.5f}",
-           "--target", f"{target[0]:.5f},{target[1]:.5f}", "--json", "-"] + extra
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    try:
-        s = json.loads(p.stdout)
-    except json.JSONDecodeError:
-        return ("refused" if p.returncode == 2 else f"exit {p.returncode}"), None
-    if s.get("fell"):
-        return "fell", s["ball"]["direction_error_deg"]
-    return s["status"], s["ball"]["direction_error_deg"]
+    code, s, _ = run_kick(kick_sim, ball, bearing_deg, distance, mode, leg, extra)
+    return outcome(code, s), (s["ball"]["direction_error_deg"] if s else None)
 
 
 def best_rectangle(passed, error, nu, nv, step, min_half, min_area):

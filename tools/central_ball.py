@@ -21,14 +21,15 @@ kick_sim with the engine's own leg choice. A run passes when
 Exits 1 when a run fails.
 """
 import argparse
-import json
 import math
 import os
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
 import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from kick_run import run_kick  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -97,16 +98,12 @@ REASONS = {"touches a foot": "ball_on_foot", "out of the kicking leg's reach": "
 
 
 def run(kick_sim, ball):
-    cmd = [kick_sim, "--ball", f"{ball[0]:.4f},{ball[1]:.4f}", "--target", f"{ball[0] + 2.0:.4f},{ball[1]:.4f}",
-           "--json", "-"]
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode == 2:
-        reason = next((v for k, v in REASONS.items() if k in p.stderr), "none named")
-        return {"refused": reason, "stderr": p.stderr.strip()}
-    try:
-        s = json.loads(p.stdout)
-    except json.JSONDecodeError:
-        return {"error": f"exit {p.returncode}: {p.stderr.strip()[:200]}"}
+    code, s, err = run_kick(kick_sim, ball, 0.0, 2.0, digits=4)
+    if code == 2:
+        reason = next((v for k, v in REASONS.items() if k in err), "none named")
+        return {"refused": reason, "stderr": err.strip()}
+    if s is None:
+        return {"error": f"exit {code}: {err.strip()[:200]}"}
     return {"status": s["status"], "fell": s["fell"], "error_deg": s["ball"]["direction_error_deg"],
             "leg": s["kick_leg"], "face": s["ball"].get("face")}
 

@@ -12,29 +12,22 @@ Usage: tools/distance_suite.py BUILD_DIR [--bearings 0,45,-45,90,-90] [--distanc
 """
 import argparse
 import json
-import math
 import os
 import random
 import statistics
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 MODEL = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "models", "kick_distance.yaml")
+from kick_run import run_kick  # noqa: E402
 from placements import around, region_placement, region_range  # noqa: E402
 
 
 def kick(kick_sim, ball, bearing, distance, extra):
-    d = (math.cos(math.radians(bearing)), math.sin(math.radians(bearing)))
-    target = (ball[0] + distance * d[0], ball[1] + distance * d[1])
-    p = subprocess.run([kick_sim, "--kick", "auto", "--ball", f"{ball[0]:.4f},{ball[1]:.4f}",
-                        "--target", f"{target[0]:.4f},{target[1]:.4f}", "--json", "-"] + extra,
-                       capture_output=True, text=True)
-    try:
-        s = json.loads(p.stdout)
-    except json.JSONDecodeError:
-        return {"bearing": bearing, "requested_m": distance, "status": "no summary", "error": p.stderr.strip()}
+    _, s, err = run_kick(kick_sim, ball, bearing, distance, "auto", extra=extra, digits=4)
+    if s is None:
+        return {"bearing": bearing, "requested_m": distance, "status": "no summary", "error": err.strip()}
     b = s["ball"]
     return {"bearing": bearing, "requested_m": distance, "status": s["status"], "mode": s["kick_mode"],
             "face": b["face"], "reached_m": b["distance_m"], "expected_m": b["expected_distance_m"],

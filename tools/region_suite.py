@@ -4,7 +4,8 @@
 For each strength, the 12 bearings at 30 deg steps and --random-bearings seeded random others:
 naokick_region's region for the bearing must contain the 2 cm disk around the placement and cover
 at least 16 cm^2; --balls ball positions drawn uniformly inside it (seeded) are kicked by kick_sim
-with the placement's leg to a target --distance from the ball along the bearing (2 m precise, 6 m strong). Per strength: at least
+with the placement's leg to a target --distance from the ball along the bearing (2 m precise, 6 m strong; LO..HI: drawn
+per ball, seeded). Per strength: at least
 --min-share of the kicks go within --max-error of the target direction and none falls; at least
 --min-claimed of the 12 main bearings carry a region. Bearings without a region are printed.
 
@@ -22,6 +23,9 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from kick_run import outcome, run_kick  # noqa: E402
+
 MAIN = list(range(-180, 180, 30))
 MIN_HALF_M = 0.02
 MIN_AREA_M2 = 16e-4
@@ -36,15 +40,8 @@ def query(region_bin, bearing_deg, mode, regions):
 
 
 def kick(kick_sim, mode, leg, ball, bearing_deg, distance):
-    d = (math.cos(math.radians(bearing_deg)), math.sin(math.radians(bearing_deg)))
-    target = (ball[0] + distance * d[0], ball[1] + distance * d[1])
-    p = subprocess.run([kick_sim, "--kick", mode, "--leg", leg, "--ball", f"{ball[0]:.5f},{ball[1]:.5f}",
-                        "--target", f"{target[0]:.5f},{target[1]:.5f}", "--json", "-"], capture_output=True, text=True)
-    try:
-        s = json.loads(p.stdout)
-    except json.JSONDecodeError:
-        return ("refused" if p.returncode == 2 else f"exit {p.returncode}"), None
-    return ("fell" if s.get("fell") else s["status"]), s["ball"]["direction_error_deg"]
+    code, s, _ = run_kick(kick_sim, ball, bearing_deg, distance, mode, leg)
+    return outcome(code, s), (s["ball"]["direction_error_deg"] if s else None)
 
 
 def inside(poly, p):
@@ -78,7 +75,7 @@ def main():
     ap.add_argument("--modes", default="precise,strong")
     ap.add_argument("--balls", type=int, default=3, help="balls per bearing and strength")
     ap.add_argument("--distance", default="precise:2,strong:6",
-                    help="target distance from the ball per strength [m] (as tools/calibrate_regions.py measured)")
+                    help="target distance from the ball per strength [m], or LO..HI: drawn per ball (seeded)")
     ap.add_argument("--random-bearings", type=int, default=6)
     ap.add_argument("--extra-bearings", default="", help="more bearings to check, comma-separated [deg]")
     ap.add_argument("--max-error", type=float, default=10.0, help="[deg]")
@@ -91,7 +88,8 @@ def main():
     a = ap.parse_args()
     kick_sim = a.kick_sim or os.path.join(a.build_dir, "sim", "kick_sim")
     region_bin = a.region or os.path.join(a.build_dir, "src", "naokick_region")
-    distance = {k: float(v) for k, v in (x.split(":") for x in a.distance.split(","))}
+    # per strength: a target distance [m], or LO..HI: one drawn uniformly per ball (seeded)
+    distance = {k: tuple(float(x) for x in v.split("..")) for k, v in (x.split(":") for x in a.distance.split(","))}
     rng = random.Random(a.seed)
     others = [round(rng.uniform(-180.0, 180.0), 2) for _ in range(a.random_bearings)]
     others += [float(x) for x in a.extra_bearings.split(",") if x.strip()]
@@ -124,13 +122,14 @@ def main():
                     p = (rng.uniform(min(xs), max(xs)), rng.uniform(min(ys), max(ys)))
                     if inside(poly, p):
                         break
-                jobs.append((mode, b, p, ar, q["leg"]))
+                dist = distance[mode]
+                jobs.append((mode, b, p, ar, q["leg"], rng.uniform(dist[0], dist[-1]) if len(dist) > 1 else dist[0]))
     with ThreadPoolExecutor(a.jobs) as ex:
-        results = list(ex.map(lambda j: kick(kick_sim, j[0], j[4], j[2], j[1], distance[j[0]]), jobs))
+        results = list(ex.map(lambda j: kick(kick_sim, j[0], j[4], j[2], j[1], j[5]), jobs))
     for mode in a.modes.split(","):
         rows = [(j, r) for j, r in zip(jobs, results) if j[0] == mode]
-        for (m, b, p, ar, _), (status, e) in rows:
-            print(f"{m:7} {b:8.2f} deg: region {ar * 1e4:5.1f} cm^2, ball ({p[0]:.4f}, {p[1]:.4f}) {status}, "
+        for (m, b, p, ar, _, dist), (status, e) in rows:
+            print(f"{m:7} {b:8.2f} deg: region {ar * 1e4:5.1f} cm^2, ball ({p[0]:.4f}, {p[1]:.4f}), target {dist:.2f} m: {status}, "
                   f"error {'-' if e is None else f'{e:.1f}'} deg")
         errors = [e if e is not None else 180.0 for _, (s, e) in rows]
         good = sum(1 for _, (s, e) in rows if s == "ok" and e is not None and e <= a.max_error)

@@ -1,0 +1,39 @@
+"""One kick_sim kick for the tools: the target a distance from the ball along a bearing, the run,
+and what became of it (the JSON summary, or the refusal or failure without one)."""
+import json
+import math
+import subprocess
+
+
+def target_from(ball, bearing_deg, distance_m):
+    """The point distance_m [m] from ball along bearing_deg [deg] (robot frame)."""
+    b = math.radians(bearing_deg)
+    return (ball[0] + distance_m * math.cos(b), ball[1] + distance_m * math.sin(b))
+
+
+def run_kick(kick_sim, ball, bearing_deg, distance_m, mode=None, leg=None, extra=(), digits=5):
+    """kick_sim kicks from ball towards the target distance_m along bearing_deg (--kick mode and --leg
+    leg where given, then the extra arguments; coordinates printed with `digits` decimals):
+    (exit code, the JSON summary or None, stderr)."""
+    target = target_from(ball, bearing_deg, distance_m)
+    cmd = [kick_sim]
+    if mode:
+        cmd += ["--kick", mode]
+    if leg:
+        cmd += ["--leg", leg]
+    cmd += ["--ball", f"{ball[0]:.{digits}f},{ball[1]:.{digits}f}",
+            "--target", f"{target[0]:.{digits}f},{target[1]:.{digits}f}", "--json", "-"] + list(extra)
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    try:
+        summary = json.loads(p.stdout)
+    except json.JSONDecodeError:
+        summary = None
+    return p.returncode, summary, p.stderr
+
+
+def outcome(returncode, summary):
+    """The run's status: the summary's ("ok", "aborted", ...), "fell", or without a summary
+    "refused" (exit 2: kick_sim's one-line refusal) or "exit N"."""
+    if summary is None:
+        return "refused" if returncode == 2 else f"exit {returncode}"
+    return "fell" if summary.get("fell") else summary["status"]
