@@ -7,140 +7,128 @@
 provenance:
   tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --max-error 10 --min-share 0.75 --jitter 0.02 --samples 2 --seed 1 --duration 15
   date: 2026-12-22
-  commit: 8efb6b4
-  scene_sha256_16: 241a8ca2ece8a26f
-  runs: 1361
+  commit: 9566905
+  scene_sha256_16: f6e384ce678a3ed5
+  runs: 1440
 ball:
   rolling_deceleration_m_s2: 0.13  # models/nao_facts.yaml spl_ball; the scene's carpet (sim_ball_roll_test)
 precise:
   toe:
     - bearing_deg: -45  # 23 runs
       foot_speed_mps: [0.5, 0.6, 0.7, 0.8, 0.9, 1]
-      launch_speed_mps: [0.5232, 0.5694, 0.6271, 0.7092, 0.7617, 0.8359]
+      launch_speed_mps: [0.5232, 0.5694, 0.6271, 0.7092, 0.7617, 0.8034]
       roll_fraction: 1.0177
-      direction_spread_deg: 2.74
-      distance_spread: 0.108
-    - bearing_deg: -30  # 49 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1.4, 2]
-      launch_speed_mps: [0.2236, 0.3038, 0.3218, 0.4825, 0.5797, 0.7324, 0.7593, 0.7781, 0.832, 0.8923, 0.9571]
-      roll_fraction: 1.0164
-      direction_spread_deg: 2.12
-      distance_spread: 0.097
-    - bearing_deg: -15  # 49 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.8]
-      launch_speed_mps: [0.2717, 0.3394, 0.4285, 0.4451, 0.4886, 0.574, 0.6197]
-      roll_fraction: 1.0155
-      direction_spread_deg: 2.15
-      distance_spread: 0.228
-    - bearing_deg: 0  # 35 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.1, 1.2]
-      launch_speed_mps: [0.2583, 0.3264, 0.4463, 0.4615, 0.5551, 0.5901, 0.6909, 0.777, 0.8145, 0.886, 0.914, 1.0129, 1.0475]
-      roll_fraction: 0.9727
-      direction_spread_deg: 2.42
-      distance_spread: 0.083
-    - bearing_deg: 15  # 49 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.8]
-      launch_speed_mps: [0.2717, 0.3394, 0.4285, 0.4451, 0.4886, 0.574, 0.6197]
-      roll_fraction: 1.0155
-      direction_spread_deg: 2.15
-      distance_spread: 0.228
-    - bearing_deg: 30  # 49 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1.4, 2]
-      launch_speed_mps: [0.2236, 0.3038, 0.3218, 0.4825, 0.5797, 0.7324, 0.7593, 0.7781, 0.832, 0.8923, 0.9571]
-      roll_fraction: 1.0164
-      direction_spread_deg: 2.12
-      distance_spread: 0.097
+      direction_spread_deg: 2.55
+      distance_spread: 0.112
+    - bearing_deg: -30  # 76 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 1.6, 1.8]
+      launch_speed_mps: [0.2691, 0.36, 0.4124, 0.4306, 0.4533, 0.5568, 0.6799, 0.7366, 0.8237, 0.9647]
+      roll_fraction: 1.0075
+      direction_spread_deg: 2.16
+      distance_spread: 0.133
+    - bearing_deg: -15  # 52 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 1.6]
+      launch_speed_mps: [0.2816, 0.3474, 0.3908, 0.4511, 0.5294, 0.5492, 0.6027, 0.6279]
+      roll_fraction: 1.0179
+      direction_spread_deg: 1.18
+      distance_spread: 0.079
+    - bearing_deg: 0  # 36 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 0.8, 0.9, 1.3, 1.6, 1.8]
+      launch_speed_mps: [0.3261, 0.3343, 0.4208, 0.4316, 0.5035, 0.5535, 0.701, 0.7421, 0.8583, 0.9369, 1.0678, 1.2972]
+      roll_fraction: 0.981
+      direction_spread_deg: 2.96
+      distance_spread: 0.091
+    - bearing_deg: 15  # 52 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 1.6]
+      launch_speed_mps: [0.2816, 0.3474, 0.3908, 0.4511, 0.5294, 0.5492, 0.6027, 0.6279]
+      roll_fraction: 1.0179
+      direction_spread_deg: 1.18
+      distance_spread: 0.079
+    - bearing_deg: 30  # 76 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 1.6, 1.8]
+      launch_speed_mps: [0.2691, 0.36, 0.4124, 0.4306, 0.4533, 0.5568, 0.6799, 0.7366, 0.8237, 0.9647]
+      roll_fraction: 1.0075
+      direction_spread_deg: 2.16
+      distance_spread: 0.133
     - bearing_deg: 45  # 23 runs
       foot_speed_mps: [0.5, 0.6, 0.7, 0.8, 0.9, 1]
-      launch_speed_mps: [0.5232, 0.5694, 0.6271, 0.7092, 0.7617, 0.8359]
+      launch_speed_mps: [0.5232, 0.5694, 0.6271, 0.7092, 0.7617, 0.8034]
       roll_fraction: 1.0177
-      direction_spread_deg: 2.74
-      distance_spread: 0.108
+      direction_spread_deg: 2.55
+      distance_spread: 0.112
   outside:
-    - bearing_deg: -150  # 22 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.5, 0.6]
-      launch_speed_mps: [0.3392, 0.3722, 0.3976, 0.4803, 0.5744]
-      roll_fraction: 0.9756
-      direction_spread_deg: 2.51
-      distance_spread: 0.082
     - bearing_deg: -135  # 19 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5]
       launch_speed_mps: [0.3374, 0.4101, 0.4522, 0.489, 0.5955, 0.6474]
       roll_fraction: 1.0263
       direction_spread_deg: 2.13
       distance_spread: 0.066
-    - bearing_deg: -120  # 15 runs
+    - bearing_deg: -120  # 36 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 1.3, 1.4]
+      launch_speed_mps: [0.268, 0.3107, 0.3878, 0.4011, 0.6203, 0.6349, 0.7043, 0.7537, 0.8087]
+      roll_fraction: 1.0211
+      direction_spread_deg: 1.35
+      distance_spread: 0.142
+    - bearing_deg: -105  # 69 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 2]
+      launch_speed_mps: [0.2325, 0.3078, 0.4577, 0.4782, 0.6322, 0.6707, 0.6886, 0.7414]
+      roll_fraction: 1.0153
+      direction_spread_deg: 2.44
+      distance_spread: 0.28
+    - bearing_deg: -90  # 61 runs
+      foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 1, 1.4]
+      launch_speed_mps: [0.2551, 0.3136, 0.3696, 0.4617, 0.4817, 0.5387, 0.6254, 0.8058]
+      roll_fraction: 1.0194
+      direction_spread_deg: 2.19
+      distance_spread: 0.217
+    - bearing_deg: -75  # 64 runs
+      foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 0.9]
+      launch_speed_mps: [0.3322, 0.4271, 0.4735, 0.5621, 0.6327, 0.6905, 0.743]
+      roll_fraction: 1.0146
+      direction_spread_deg: 3.17
+      distance_spread: 0.253
+    - bearing_deg: -60  # 19 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35]
-      launch_speed_mps: [0.3348, 0.3669, 0.4651, 0.4801]
-      roll_fraction: 1.026
-      direction_spread_deg: 2.54
-      distance_spread: 0.05
-    - bearing_deg: -105  # 72 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.8, 1.8, 2]
-      launch_speed_mps: [0.2671, 0.403, 0.4996, 0.5418, 0.6439, 0.6973, 0.7608, 0.7761, 0.8068, 0.8726]
-      roll_fraction: 1.0115
-      direction_spread_deg: 1.84
-      distance_spread: 0.173
-    - bearing_deg: -90  # 72 runs
-      foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 1, 1.8]
-      launch_speed_mps: [0.3132, 0.374, 0.4569, 0.5676, 0.6039, 0.6882, 0.7072, 0.8313, 0.9324]
-      roll_fraction: 1.003
-      direction_spread_deg: 1.97
-      distance_spread: 0.197
-    - bearing_deg: -75  # 32 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.7]
-      launch_speed_mps: [0.3937, 0.4721, 0.5161, 0.561, 0.7648, 0.8005, 0.8441]
-      roll_fraction: 1.0142
-      direction_spread_deg: 4.42
-      distance_spread: 0.094
-    - bearing_deg: -60  # 11 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4]
-      launch_speed_mps: [0.3716, 0.4861, 0.5834, 0.6081]
-      roll_fraction: 1.0267
-      direction_spread_deg: 3.5
-      distance_spread: 0.08
-    - bearing_deg: 60  # 11 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4]
-      launch_speed_mps: [0.3716, 0.4861, 0.5834, 0.6081]
-      roll_fraction: 1.0267
-      direction_spread_deg: 3.5
-      distance_spread: 0.08
-    - bearing_deg: 75  # 32 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.7]
-      launch_speed_mps: [0.3937, 0.4721, 0.5161, 0.561, 0.7648, 0.8005, 0.8441]
-      roll_fraction: 1.0142
-      direction_spread_deg: 4.42
-      distance_spread: 0.094
-    - bearing_deg: 90  # 72 runs
-      foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 1, 1.8]
-      launch_speed_mps: [0.3132, 0.374, 0.4569, 0.5676, 0.6039, 0.6882, 0.7072, 0.8313, 0.9324]
-      roll_fraction: 1.003
-      direction_spread_deg: 1.97
-      distance_spread: 0.197
-    - bearing_deg: 105  # 72 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.8, 1.8, 2]
-      launch_speed_mps: [0.2671, 0.403, 0.4996, 0.5418, 0.6439, 0.6973, 0.7608, 0.7761, 0.8068, 0.8726]
-      roll_fraction: 1.0115
-      direction_spread_deg: 1.84
-      distance_spread: 0.173
-    - bearing_deg: 120  # 15 runs
+      launch_speed_mps: [0.3518, 0.3624, 0.545, 0.6096]
+      roll_fraction: 1.0271
+      direction_spread_deg: 6.33
+      distance_spread: 0.166
+    - bearing_deg: 60  # 19 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35]
-      launch_speed_mps: [0.3348, 0.3669, 0.4651, 0.4801]
-      roll_fraction: 1.026
-      direction_spread_deg: 2.54
-      distance_spread: 0.05
+      launch_speed_mps: [0.3518, 0.3624, 0.545, 0.6096]
+      roll_fraction: 1.0271
+      direction_spread_deg: 6.33
+      distance_spread: 0.166
+    - bearing_deg: 75  # 64 runs
+      foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 0.9]
+      launch_speed_mps: [0.3322, 0.4271, 0.4735, 0.5621, 0.6327, 0.6905, 0.743]
+      roll_fraction: 1.0146
+      direction_spread_deg: 3.17
+      distance_spread: 0.253
+    - bearing_deg: 90  # 61 runs
+      foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 1, 1.4]
+      launch_speed_mps: [0.2551, 0.3136, 0.3696, 0.4617, 0.4817, 0.5387, 0.6254, 0.8058]
+      roll_fraction: 1.0194
+      direction_spread_deg: 2.19
+      distance_spread: 0.217
+    - bearing_deg: 105  # 69 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 2]
+      launch_speed_mps: [0.2325, 0.3078, 0.4577, 0.4782, 0.6322, 0.6707, 0.6886, 0.7414]
+      roll_fraction: 1.0153
+      direction_spread_deg: 2.44
+      distance_spread: 0.28
+    - bearing_deg: 120  # 36 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 1.3, 1.4]
+      launch_speed_mps: [0.268, 0.3107, 0.3878, 0.4011, 0.6203, 0.6349, 0.7043, 0.7537, 0.8087]
+      roll_fraction: 1.0211
+      direction_spread_deg: 1.35
+      distance_spread: 0.142
     - bearing_deg: 135  # 19 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5]
       launch_speed_mps: [0.3374, 0.4101, 0.4522, 0.489, 0.5955, 0.6474]
       roll_fraction: 1.0263
       direction_spread_deg: 2.13
       distance_spread: 0.066
-    - bearing_deg: 150  # 22 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.5, 0.6]
-      launch_speed_mps: [0.3392, 0.3722, 0.3976, 0.4803, 0.5744]
-      roll_fraction: 0.9756
-      direction_spread_deg: 2.51
-      distance_spread: 0.082
   heel:
     - bearing_deg: -165  # 12 runs
       foot_speed_mps: [0.2, 0.25, 0.35, 0.6, 0.7, 1.05, 1.6, 2]
@@ -148,30 +136,30 @@ precise:
       roll_fraction: 1.0182
       direction_spread_deg: 1.34
       distance_spread: 0.034
-    - bearing_deg: -150  # 14 runs
-      foot_speed_mps: [0.25, 0.7, 0.8, 1, 1.05, 1.1]
-      launch_speed_mps: [0.4596, 0.6137, 0.7062, 0.857, 0.9086, 1.0891]
-      roll_fraction: 1.0164
-      direction_spread_deg: 0.92
-      distance_spread: 0.067
+    - bearing_deg: -150  # 45 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.5, 0.6, 0.8, 0.9, 1, 1.1]
+      launch_speed_mps: [0.2903, 0.2983, 0.43, 0.5093, 0.6332, 0.6868, 0.7101, 0.8178, 1.106]
+      roll_fraction: 1.0167
+      direction_spread_deg: 1.13
+      distance_spread: 0.121
     - bearing_deg: -135  # 2 runs
       foot_speed_mps: [1.05, 1.4]
-      launch_speed_mps: [0.6922, 1.1077]
-      roll_fraction: 1.0181
-      direction_spread_deg: 1.11
-      distance_spread: 0.002
+      launch_speed_mps: [0.6922, 1.0309]
+      roll_fraction: 1.0103
+      direction_spread_deg: 2.52
+      distance_spread: 0.017
     - bearing_deg: 135  # 2 runs
       foot_speed_mps: [1.05, 1.4]
-      launch_speed_mps: [0.6922, 1.1077]
-      roll_fraction: 1.0181
-      direction_spread_deg: 1.11
-      distance_spread: 0.002
-    - bearing_deg: 150  # 14 runs
-      foot_speed_mps: [0.25, 0.7, 0.8, 1, 1.05, 1.1]
-      launch_speed_mps: [0.4596, 0.6137, 0.7062, 0.857, 0.9086, 1.0891]
-      roll_fraction: 1.0164
-      direction_spread_deg: 0.92
-      distance_spread: 0.067
+      launch_speed_mps: [0.6922, 1.0309]
+      roll_fraction: 1.0103
+      direction_spread_deg: 2.52
+      distance_spread: 0.017
+    - bearing_deg: 150  # 45 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.5, 0.6, 0.8, 0.9, 1, 1.1]
+      launch_speed_mps: [0.2903, 0.2983, 0.43, 0.5093, 0.6332, 0.6868, 0.7101, 0.8178, 1.106]
+      roll_fraction: 1.0167
+      direction_spread_deg: 1.13
+      distance_spread: 0.121
     - bearing_deg: 165  # 12 runs
       foot_speed_mps: [0.2, 0.25, 0.35, 0.6, 0.7, 1.05, 1.6, 2]
       launch_speed_mps: [0.2697, 0.3249, 0.3715, 0.4614, 0.5718, 0.8008, 0.8957, 1.0997]
@@ -205,72 +193,54 @@ strong:
       direction_spread_deg: 0.57
       distance_spread: 0.066
   outside:
-    - bearing_deg: -165  # 6 runs
-      foot_speed_mps: [0.9, 1.05]
-      launch_speed_mps: [0.9234, 0.9659]
-      roll_fraction: 0.8054
-      direction_spread_deg: 8.56
-      distance_spread: 0.029
-    - bearing_deg: -150  # 6 runs
-      foot_speed_mps: [1.8, 2]
-      launch_speed_mps: [0.7163, 0.83]
-      roll_fraction: 0.8458
-      direction_spread_deg: 5.04
-      distance_spread: 0.046
-    - bearing_deg: -135  # 5 runs
-      foot_speed_mps: [0.8, 0.9, 1.05]
-      launch_speed_mps: [0.8667, 1.0524, 1.1537]
-      roll_fraction: 0.8101
-      direction_spread_deg: 5.21
-      distance_spread: 0.204
+    - bearing_deg: -135  # 37 runs
+      foot_speed_mps: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.05, 1.6]
+      launch_speed_mps: [0.3308, 0.3496, 0.5443, 0.6361, 0.8219, 0.848, 0.8667, 1.0524, 1.097, 1.1697]
+      roll_fraction: 0.8042
+      direction_spread_deg: 5
+      distance_spread: 0.193
+    - bearing_deg: -120  # 5 runs
+      foot_speed_mps: [0.35, 0.4, 0.5]
+      launch_speed_mps: [0.5889, 0.6733, 0.7539]
+      roll_fraction: 0.8123
+      direction_spread_deg: 4.98
+      distance_spread: 0.262
     - bearing_deg: -90  # 6 runs
       foot_speed_mps: [0.7, 0.8]
-      launch_speed_mps: [0.9895, 1.0444]
+      launch_speed_mps: [0.9909, 1.0444]
       roll_fraction: 0.7975
       direction_spread_deg: 1.89
-      distance_spread: 0.063
+      distance_spread: 0.069
     - bearing_deg: -75  # 18 runs
       foot_speed_mps: [0.3, 0.4, 0.5, 0.6, 0.7]
       launch_speed_mps: [0.5711, 0.6738, 0.8557, 0.9244, 0.9721]
       roll_fraction: 0.8131
       direction_spread_deg: 1.83
       distance_spread: 0.096
-    - bearing_deg: -60  # 11 runs
-      foot_speed_mps: [0.25, 0.3, 0.4]
-      launch_speed_mps: [0.4176, 0.5742, 0.7325]
-      roll_fraction: 0.8976
-      direction_spread_deg: 3.57
-      distance_spread: 0.07
-    - bearing_deg: -45  # 4 runs
-      foot_speed_mps: [0.25, 0.3, 0.35]
-      launch_speed_mps: [0.1748, 0.2603, 0.3525]
-      roll_fraction: 0.995
-      direction_spread_deg: 2.99
-      distance_spread: 0.054
-    - bearing_deg: -15  # 4 runs
-      foot_speed_mps: [0.2, 0.35]
-      launch_speed_mps: [0.3195, 0.3922]
-      roll_fraction: 0.9804
-      direction_spread_deg: 4.78
-      distance_spread: 0.218
-    - bearing_deg: 15  # 4 runs
-      foot_speed_mps: [0.2, 0.35]
-      launch_speed_mps: [0.3195, 0.3922]
-      roll_fraction: 0.9804
-      direction_spread_deg: 4.78
-      distance_spread: 0.218
-    - bearing_deg: 45  # 4 runs
-      foot_speed_mps: [0.25, 0.3, 0.35]
-      launch_speed_mps: [0.1748, 0.2603, 0.3525]
-      roll_fraction: 0.995
-      direction_spread_deg: 2.99
-      distance_spread: 0.054
-    - bearing_deg: 60  # 11 runs
-      foot_speed_mps: [0.25, 0.3, 0.4]
-      launch_speed_mps: [0.4176, 0.5742, 0.7325]
-      roll_fraction: 0.8976
-      direction_spread_deg: 3.57
-      distance_spread: 0.07
+    - bearing_deg: -60  # 5 runs
+      foot_speed_mps: [0.25, 0.3]
+      launch_speed_mps: [0.3642, 0.5346]
+      roll_fraction: 0.9487
+      direction_spread_deg: 3.05
+      distance_spread: 0.077
+    - bearing_deg: -45  # 12 runs
+      foot_speed_mps: [0.9, 1.2]
+      launch_speed_mps: [0.8159, 0.8401]
+      roll_fraction: 0.899
+      direction_spread_deg: 1.7
+      distance_spread: 0.136
+    - bearing_deg: 45  # 12 runs
+      foot_speed_mps: [0.9, 1.2]
+      launch_speed_mps: [0.8159, 0.8401]
+      roll_fraction: 0.899
+      direction_spread_deg: 1.7
+      distance_spread: 0.136
+    - bearing_deg: 60  # 5 runs
+      foot_speed_mps: [0.25, 0.3]
+      launch_speed_mps: [0.3642, 0.5346]
+      roll_fraction: 0.9487
+      direction_spread_deg: 3.05
+      distance_spread: 0.077
     - bearing_deg: 75  # 18 runs
       foot_speed_mps: [0.3, 0.4, 0.5, 0.6, 0.7]
       launch_speed_mps: [0.5711, 0.6738, 0.8557, 0.9244, 0.9721]
@@ -279,41 +249,35 @@ strong:
       distance_spread: 0.096
     - bearing_deg: 90  # 6 runs
       foot_speed_mps: [0.7, 0.8]
-      launch_speed_mps: [0.9895, 1.0444]
+      launch_speed_mps: [0.9909, 1.0444]
       roll_fraction: 0.7975
       direction_spread_deg: 1.89
-      distance_spread: 0.063
-    - bearing_deg: 135  # 5 runs
-      foot_speed_mps: [0.8, 0.9, 1.05]
-      launch_speed_mps: [0.8667, 1.0524, 1.1537]
-      roll_fraction: 0.8101
-      direction_spread_deg: 5.21
-      distance_spread: 0.204
-    - bearing_deg: 150  # 6 runs
-      foot_speed_mps: [1.8, 2]
-      launch_speed_mps: [0.7163, 0.83]
-      roll_fraction: 0.8458
-      direction_spread_deg: 5.04
-      distance_spread: 0.046
-    - bearing_deg: 165  # 6 runs
-      foot_speed_mps: [0.9, 1.05]
-      launch_speed_mps: [0.9234, 0.9659]
-      roll_fraction: 0.8054
-      direction_spread_deg: 8.56
-      distance_spread: 0.029
+      distance_spread: 0.069
+    - bearing_deg: 120  # 5 runs
+      foot_speed_mps: [0.35, 0.4, 0.5]
+      launch_speed_mps: [0.5889, 0.6733, 0.7539]
+      roll_fraction: 0.8123
+      direction_spread_deg: 4.98
+      distance_spread: 0.262
+    - bearing_deg: 135  # 37 runs
+      foot_speed_mps: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.05, 1.6]
+      launch_speed_mps: [0.3308, 0.3496, 0.5443, 0.6361, 0.8219, 0.848, 0.8667, 1.0524, 1.097, 1.1697]
+      roll_fraction: 0.8042
+      direction_spread_deg: 5
+      distance_spread: 0.193
   heel:
-    - bearing_deg: -165  # 2 runs
-      foot_speed_mps: [1.1, 1.3]
-      launch_speed_mps: [0.6477, 0.662]
-      roll_fraction: 1.0028
-      direction_spread_deg: 1.27
-      distance_spread: 0.003
-    - bearing_deg: 165  # 2 runs
-      foot_speed_mps: [1.1, 1.3]
-      launch_speed_mps: [0.6477, 0.662]
-      roll_fraction: 1.0028
-      direction_spread_deg: 1.27
-      distance_spread: 0.003
+    - bearing_deg: -150  # 6 runs
+      foot_speed_mps: [0.2, 0.25, 0.3]
+      launch_speed_mps: [0.3851, 0.4544, 0.4784]
+      roll_fraction: 0.9047
+      direction_spread_deg: 1.71
+      distance_spread: 0.212
+    - bearing_deg: 150  # 6 runs
+      foot_speed_mps: [0.2, 0.25, 0.3]
+      launch_speed_mps: [0.3851, 0.4544, 0.4784]
+      roll_fraction: 0.9047
+      direction_spread_deg: 1.71
+      distance_spread: 0.212
     - bearing_deg: 180  # 6 runs
       foot_speed_mps: [0.3, 0.35]
       launch_speed_mps: [0.2972, 0.3411]
