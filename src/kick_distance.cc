@@ -61,6 +61,8 @@ void ReadTable(const YAML::Node& n, const std::string& source, const std::string
   t->roll_fraction = Number(n["roll_fraction"], source, name + ".roll_fraction", 0.05, 1.5);
   t->direction_spread_deg = n["direction_spread_deg"] ? Number(n["direction_spread_deg"], source, name + ".direction_spread_deg", 0.0, 180.0) : 0.0;
   t->distance_spread = n["distance_spread"] ? Number(n["distance_spread"], source, name + ".distance_spread", 0.0, 10.0) : 0.0;
+  t->launch_gain_per_m = n["launch_gain_per_m"] ? Number(n["launch_gain_per_m"], source, name + ".launch_gain_per_m", -40.0, 40.0) : 0.0;
+  t->reference_u_m = n["reference_u_m"] ? Number(n["reference_u_m"], source, name + ".reference_u_m", -0.2, 0.2) : 0.0;
   t->any_bearing = !n["bearing_deg"];
   if (!t->any_bearing) t->bearing_rad = Number(n["bearing_deg"], source, name + ".bearing_deg", -180.0, 180.0) * M_PI / 180.0;
 }
@@ -189,20 +191,27 @@ double KickDistanceModel::LaunchSpeed(const KickDistanceTable& t, double foot_sp
   return Lerp(t.launch_speed_mps[i - 1], t.launch_speed_mps[i], w);
 }
 
-double KickDistanceModel::TableDistance(const KickDistanceTable& t, double foot_speed_mps) const noexcept {
-  return RestDistance(t, LaunchSpeed(t, foot_speed_mps));
+double KickDistanceTable::LaunchFactor(double ball_u_m) const noexcept {
+  if (!std::isfinite(ball_u_m)) return 1.0;
+  return std::clamp(1.0 + launch_gain_per_m * (ball_u_m - reference_u_m), kMinLaunchFactor, kMaxLaunchFactor);
 }
 
-double KickDistanceModel::Distance(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept {
-  return Blended(Select(strong, face, bearing_rad), [&](const KickDistanceTable& t) { return TableDistance(t, foot_speed_mps); });
+double KickDistanceModel::TableDistance(const KickDistanceTable& t, double foot_speed_mps, double ball_u_m) const noexcept {
+  return RestDistance(t, LaunchSpeed(t, foot_speed_mps) * t.LaunchFactor(ball_u_m));
 }
 
-double KickDistanceModel::MinDistance(bool strong, StrikeFace face, double bearing_rad) const noexcept {
-  return Blended(Select(strong, face, bearing_rad), [this](const KickDistanceTable& t) { return TableMinDistance(t); });
+double KickDistanceModel::Distance(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad,
+                                   double ball_u_m) const noexcept {
+  return Blended(Select(strong, face, bearing_rad),
+                 [&](const KickDistanceTable& t) { return TableDistance(t, foot_speed_mps, ball_u_m); });
 }
 
-double KickDistanceModel::MaxDistance(bool strong, StrikeFace face, double bearing_rad) const noexcept {
-  return Blended(Select(strong, face, bearing_rad), [this](const KickDistanceTable& t) { return TableMaxDistance(t); });
+double KickDistanceModel::MinDistance(bool strong, StrikeFace face, double bearing_rad, double ball_u_m) const noexcept {
+  return Blended(Select(strong, face, bearing_rad), [&](const KickDistanceTable& t) { return TableMinDistance(t, ball_u_m); });
+}
+
+double KickDistanceModel::MaxDistance(bool strong, StrikeFace face, double bearing_rad, double ball_u_m) const noexcept {
+  return Blended(Select(strong, face, bearing_rad), [&](const KickDistanceTable& t) { return TableMaxDistance(t, ball_u_m); });
 }
 
 double KickDistanceModel::DirectionSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept {
@@ -237,7 +246,7 @@ StrikeFace StrikeFaceFor(double face_normal_rad, bool kick_left) noexcept {
 }
 
 double KickDistanceModel::FootSpeedFor(double distance_m, bool strong, StrikeFace face, double bearing_rad,
-                                       DistanceLimit* limit) const noexcept {
+                                       DistanceLimit* limit, double ball_u_m) const noexcept {
   const KickDistanceBlend b = Select(strong, face, bearing_rad);
   DistanceLimit l = DistanceLimit::kNone;
   double v = 0.0;
@@ -251,7 +260,7 @@ double KickDistanceModel::FootSpeedFor(double distance_m, bool strong, StrikeFac
     const KickDistanceTable& lo_t = *b.lo;
     const KickDistanceTable& hi_t = b.hi != nullptr ? *b.hi : *b.lo;
     const auto at = [&](double speed) {
-      return Blended(b, [&](const KickDistanceTable& t) { return TableDistance(t, speed); });
+      return Blended(b, [&](const KickDistanceTable& t) { return TableDistance(t, speed, ball_u_m); });
     };
     double lo = std::min(lo_t.foot_speed_mps[0], hi_t.foot_speed_mps[0]);
     double hi = std::max(lo_t.foot_speed_mps[static_cast<std::size_t>(lo_t.count - 1)],
@@ -268,9 +277,9 @@ double KickDistanceModel::FootSpeedFor(double distance_m, bool strong, StrikeFac
       v = hi;
     }
     // outside the blended range [MinDistance, MaxDistance]
-    if (distance_m > Blended(b, [this](const KickDistanceTable& t) { return TableMaxDistance(t); }) * (1.0 + 1e-9)) {
+    if (distance_m > Blended(b, [&](const KickDistanceTable& t) { return TableMaxDistance(t, ball_u_m); }) * (1.0 + 1e-9)) {
       l = DistanceLimit::kLongest;
-    } else if (distance_m < Blended(b, [this](const KickDistanceTable& t) { return TableMinDistance(t); }) * (1.0 - 1e-9)) {
+    } else if (distance_m < Blended(b, [&](const KickDistanceTable& t) { return TableMinDistance(t, ball_u_m); }) * (1.0 - 1e-9)) {
       l = DistanceLimit::kShortest;
     }
   }

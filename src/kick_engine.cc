@@ -460,6 +460,7 @@ struct KickEngine::Impl {
     diag.contact_speed_mps = plan.contact_speed_mps;
     diag.kick_ticks = plan.choice.num_points;
     diag.face_normal_rad = plan.face_normal_rad;
+    diag.ball_along_kick_m = plan.ball_along_kick_m;
   }
 
   JointCommand Tick(const RobotState& state, const KickRequest& request) noexcept {

@@ -401,7 +401,7 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     if (distance_ != nullptr && distance_->has(plan->choice.strong, face, bearing)) {
       // the table's foot speed is the time law's command v_c (the joints cap it sample by sample,
       // and the calibration measured the launch over the command)
-      plan->expected_distance_m = distance_->Distance(v_c, plan->choice.strong, face, bearing);
+      plan->expected_distance_m = distance_->Distance(v_c, plan->choice.strong, face, bearing, plan->ball_along_kick_m);
       if (plan->distance_limit == DistanceLimit::kNone && compressed) plan->distance_limit = DistanceLimit::kShortest;
     }
     return;
@@ -471,12 +471,28 @@ double KickPlanner::ContactParameter(const KickPlan& plan) const noexcept {
 
 double KickPlanner::TargetContactSpeed(KickPlan* plan) const noexcept {
   plan->requested_distance_m = (plan->planned_target - plan->planned_ball).norm();
+  plan->ball_along_kick_m = BallAlongKick(*plan);
   plan->distance_limit = DistanceLimit::kUncontrolled;
   if (config_.distance.foot_speed_mps > 0.0) return config_.distance.foot_speed_mps;
   const StrikeFace face = StrikeFaceFor(plan->face_normal_rad, plan->choice.kick_side == Side::kLeft);
   const double bearing = Bearing(*plan);
   if (distance_ == nullptr || !distance_->has(plan->choice.strong, face, bearing)) return 0.0;
-  return distance_->FootSpeedFor(plan->requested_distance_m, plan->choice.strong, face, bearing, &plan->distance_limit);
+  return distance_->FootSpeedFor(plan->requested_distance_m, plan->choice.strong, face, bearing, &plan->distance_limit,
+                                plan->ball_along_kick_m);
+}
+
+Eigen::Vector2d KickPlanner::GeometricPlacement(Side side, double foot_yaw_rad, const Eigen::Vector2d& d) const noexcept {
+  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(foot_yaw_rad).toRotationMatrix();
+  const Eigen::Vector3d offset = bezier_.StrikeOffset(side, turn.transpose() * d);
+  const Eigen::Vector2d strike = stance_.LiftedNeutral(side).translation().head<2>() + turn * offset.head<2>();
+  return strike + (kPlacementApproachM + config_.bezier.ball_radius_m) * d;
+}
+
+double KickPlanner::BallAlongKick(const KickPlan& plan) const noexcept {
+  const Eigen::Vector2d offset = plan.planned_target - plan.planned_ball;
+  if (!(offset.norm() > 0.0) || !plan.planned_ball.allFinite()) return 0.0;
+  const Eigen::Vector2d d = offset / offset.norm();
+  return (plan.planned_ball - GeometricPlacement(plan.choice.kick_side, plan.foot_yaw_rad, d)).dot(d);
 }
 
 void KickPlanner::SetContactSpeed(KickPlan* plan) const noexcept {
@@ -562,11 +578,7 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   // the geometric placement for the best face
   std::array<double, 4> faces{};
   RankFaces(side, d, &faces);
-  const double yaw = FootYawFor(faces[0], d);
-  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(yaw).toRotationMatrix();
-  const Eigen::Vector3d offset = bezier_.StrikeOffset(side, turn.transpose() * d);
-  const Eigen::Vector2d strike = stance_.LiftedNeutral(side).translation().head<2>() + turn * offset.head<2>();
-  const Eigen::Vector2d ideal = strike + (kPlacementApproachM + config_.bezier.ball_radius_m) * d;
+  const Eigen::Vector2d ideal = GeometricPlacement(side, FootYawFor(faces[0], d), d);
   out.geometric = ideal;
   // the calibrated placement: shifted from the geometric one to the middle of the measured region
   const Eigen::Vector2d n(-d.y(), d.x());
@@ -597,8 +609,9 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   out.kick_ticks = plan.choice.num_points;
   const StrikeFace face = StrikeFaceFor(plan.face_normal_rad, side == Side::kLeft);
   if (distance_ != nullptr && distance_->has(out.strong, face, b)) {
-    out.min_distance_m = distance_->MinDistance(out.strong, face, b);
-    out.max_distance_m = distance_->MaxDistance(out.strong, face, b);
+    const double u = BallAlongKick(plan);
+    out.min_distance_m = distance_->MinDistance(out.strong, face, b, u);
+    out.max_distance_m = distance_->MaxDistance(out.strong, face, b, u);
     out.direction_spread_deg = distance_->DirectionSpread(out.strong, face, b);
     out.distance_spread = distance_->DistanceSpread(out.strong, face, b);
   }

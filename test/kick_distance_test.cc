@@ -184,6 +184,46 @@ precise:
   }
 }
 
+// The launch gain over where along the kick the ball lies: L(v, u) = L(v)·(1 + g·(u − u0)), clamped
+// to [0.5, 1.5]; the inverse plans the speed for the ball where it lies (Distance(FootSpeedFor(D, u), u)
+// = D), and a ball further forward than u0 with g < 0 needs a faster foot.
+TEST(KickDistanceModelTest, TheLaunchGainScalesTheLaunchForWhereTheBallLies) {
+  const KickDistanceModel m = KickDistanceModel::Parse(R"(
+ball: {rolling_deceleration_m_s2: 0.13}
+precise:
+  outside:
+    - {bearing_deg: 90, foot_speed_mps: [0.2, 0.5, 1.0], launch_speed_mps: [0.2, 0.6, 1.0], roll_fraction: 1,
+       launch_gain_per_m: -15, reference_u_m: 0.01}
+)", "m.yaml");
+  const double b = M_PI / 2;
+  const KickDistanceTable& t = m.table(0);
+  EXPECT_DOUBLE_EQ(t.LaunchFactor(0.01), 1.0);
+  EXPECT_DOUBLE_EQ(t.LaunchFactor(0.03), 1.0 - 15 * 0.02);
+  EXPECT_DOUBLE_EQ(t.LaunchFactor(0.2), KickDistanceTable::kMinLaunchFactor);
+  EXPECT_DOUBLE_EQ(t.LaunchFactor(-0.2), KickDistanceTable::kMaxLaunchFactor);
+  EXPECT_DOUBLE_EQ(t.LaunchFactor(KickDistanceModel::kAtReference), 1.0);
+  // D scales with the factor squared
+  const double v = 0.5;
+  const double at_ref = m.Distance(v, false, StrikeFace::kOutside, b);
+  EXPECT_DOUBLE_EQ(m.Distance(v, false, StrikeFace::kOutside, b, 0.01), at_ref);
+  EXPECT_NEAR(m.Distance(v, false, StrikeFace::kOutside, b, 0.03), at_ref * 0.7 * 0.7, 1e-12);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> du(-0.02, 0.04);
+  for (int i = 0; i < 100; ++i) {
+    const double u = du(rng);
+    const double lo = m.MinDistance(false, StrikeFace::kOutside, b, u), hi = m.MaxDistance(false, StrikeFace::kOutside, b, u);
+    EXPECT_NEAR(lo, m.Distance(0.2, false, StrikeFace::kOutside, b, u), 1e-12);
+    const double want = lo + (hi - lo) * (i + 0.5) / 100.0;
+    DistanceLimit limit = DistanceLimit::kUncontrolled;
+    const double speed = m.FootSpeedFor(want, false, StrikeFace::kOutside, b, &limit, u);
+    EXPECT_EQ(limit, DistanceLimit::kNone);
+    EXPECT_NEAR(m.Distance(speed, false, StrikeFace::kOutside, b, u), want, 1e-6 * want) << "u " << u;
+  }
+  DistanceLimit limit = DistanceLimit::kUncontrolled;
+  EXPECT_GT(m.FootSpeedFor(1.0, false, StrikeFace::kOutside, b, &limit, 0.03),
+            m.FootSpeedFor(1.0, false, StrikeFace::kOutside, b, &limit, 0.01));
+}
+
 TEST(KickDistanceModelTest, BadFilesAreRefusedWithOneLineNamingTheKey) {
   const std::string ball = "ball: {rolling_deceleration_m_s2: 0.13}\n";
   struct Case {
@@ -209,6 +249,10 @@ TEST(KickDistanceModelTest, BadFilesAreRefusedWithOneLineNamingTheKey) {
        "precise.toe[0].bearing_deg"},
       {ball + "precise: {toe: [{bearing_deg: 200, foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1}]}\n",
        "precise.toe[0].bearing_deg"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, launch_gain_per_m: 90}}\n",
+       "precise.toe.launch_gain_per_m"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, reference_u_m: .nan}}\n",
+       "precise.toe.reference_u_m"},
       {"[1, 2]\n", "not a YAML map"},
   };
   for (const Case& c : cases) {

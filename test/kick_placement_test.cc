@@ -181,6 +181,35 @@ TEST(KickPlacementQuery, AZeroSizedEntryIsABearingMeasuredWithoutRegion) {
   EXPECT_EQ(engine.Placement(30.0 * M_PI / 180.0).region_size, 4);
 }
 
+// The shipped calibration (models/kick_regions.yaml), every half degree for both strengths: each
+// claim is a counter-clockwise rectangle that holds the 2 cm disk around its placement and covers
+// 16 cm^2 (what tools/region_suite.py then checks in kick_sim).
+TEST(KickPlacementQuery, EveryClaimOfTheShippedTableHoldsTheDiskAndTheArea) {
+  const KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
+                          std::string(NAOKICK_MODEL_DIR) + "/kick_regions.yaml");
+  int claimed = 0;
+  for (KickMode mode : {KickMode::kPrecise, KickMode::kStrong}) {
+    for (int i = -360; i < 360; ++i) {
+      const KickPlacement p = engine.Placement(i * 0.5 * M_PI / 180.0, mode);
+      if (p.status != PlacementStatus::kOk || p.region_size == 0) continue;
+      ++claimed;
+      ASSERT_EQ(p.region_size, 4) << "bearing " << i * 0.5;
+      double area = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector2d& a = p.region[static_cast<std::size_t>(k)];
+        const Eigen::Vector2d& b = p.region[static_cast<std::size_t>((k + 1) % 4)];
+        area += 0.5 * (a.x() * b.y() - a.y() * b.x());
+        // the placement's distance to the edge's line, positive on its left (inside)
+        const Eigen::Vector2d e = b - a;
+        EXPECT_GE((e.x() * (p.placement - a).y() - e.y() * (p.placement - a).x()) / e.norm(), kMinRegionHalfM - 1e-9)
+            << "bearing " << i * 0.5 << ", edge " << k;
+      }
+      EXPECT_GE(area, kMinRegionAreaM2 - 1e-12) << "bearing " << i * 0.5;
+    }
+  }
+  EXPECT_GT(claimed, 0);  // (the table claims something: else this checks nothing)
+}
+
 }  // namespace
 }  // namespace naokick
 

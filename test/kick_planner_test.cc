@@ -304,3 +304,37 @@ TEST_F(KickPlannerTest, DistanceControlRaisesTheToePastTheContact) {
 
 }  // namespace
 }  // namespace naokick
+
+namespace naokick {
+namespace {
+
+// BallAlongKick, what the distance model's launch gain takes: for plans of the placement query's
+// face (same foot yaw, from a placement the ring search did not move), the ball's offset along the kick direction from the query's geometric
+// placement, whatever the ball's offset across it.
+TEST_F(KickPlannerTest, BallAlongKickIsTheOffsetFromTheGeometricPlacementAlongTheKick) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> bearing(-M_PI, M_PI), offset(-0.01, 0.01);
+  int checked = 0;
+  for (int i = 0; i < 40; ++i) {
+    const double b = bearing(rng);
+    const Eigen::Vector2d d(std::cos(b), std::sin(b)), n(-d.y(), d.x());
+    const KickPlacement p = planner_.Placement(b, KickMode::kPrecise, KickLeg::kAuto, KickRegionTable{});
+    // (where the ring search moved the placement, its plan's face may not be the ranked one whose
+    // yaw the geometric placement uses)
+    if (p.status != PlacementStatus::kOk || (p.placement - p.geometric).norm() > 1e-12) continue;
+    KickRequest r;
+    r.action = KickAction::kKick;
+    r.mode = KickMode::kPrecise;
+    const double du = offset(rng);
+    r.ball_m = p.placement + du * d + offset(rng) * n;
+    r.target_m = r.ball_m + 2.0 * d;
+    const KickPlan plan = planner_.Plan(r, machine_.Choose(r));
+    if (!plan.accepted() || plan.choice.kick_side != p.leg || std::abs(plan.foot_yaw_rad - p.foot_yaw_rad) > 1e-12) continue;
+    ++checked;
+    EXPECT_NEAR(planner_.BallAlongKick(plan), (r.ball_m - p.geometric).dot(d), 1e-9) << "bearing " << b;
+  }
+  EXPECT_GE(checked, 20);
+}
+
+}  // namespace
+}  // namespace naokick

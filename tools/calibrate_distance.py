@@ -14,7 +14,8 @@ command still drives more of the curve at the joints' limit until the launch sat
 badly or fall) ends a run of points, and the table is the longest run. The rolling fraction kappa is the median of sqrt(2 a D) / v_launch over the good
 runs, with a the carpet's rolling deceleration (models/nao_facts.yaml, checked against the
 scene by test/sim_ball_roll_test.cc). The launch also depends on where along the kick the ball
-lies (u, its offset along the kick direction from naokick_region's geometric placement): per
+lies (u, its offset along the kick direction from the geometric placement of the plan's face,
+kick_sim's ball_along_kick_m): per
 table, the least-squares slope g of launch / L(v) - 1 over u around the runs' mean u0 is stored
 (launch_gain_per_m, reference_u_m), and the library scales the launch by 1 + g (u - u0).
 
@@ -74,6 +75,8 @@ def run(kick_sim, tmp, duration, mode, bearing, ball, speed, u):
                        extra=["--config", cfg, "--distance-model", "none", "--duration", f"{duration:g}"])
     if s is None:
         return None
+    # u: the planner's own (its plan's face and yaw), else from the query's geometric placement
+    u = s["ball"].get("ball_along_kick_m", u)
     return {"mode": mode, "bearing": bearing, "speed": speed, "ball": list(ball), "u": u, "status": s["status"],
             "face": s["ball"]["face"], "vf": s["ball"]["planned_foot_speed_mps"],
             "launch": s["ball"]["launch_speed_mps"], "distance": s["ball"]["distance_m"],

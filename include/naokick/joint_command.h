@@ -34,6 +34,7 @@ struct KickDiagnostics {
   double contact_speed_mps = 0.0;  ///< planned strike-point speed along the kick direction at the ball [m/s]
   int kick_ticks = 0;              ///< planned length of the kick phase [ticks]
   double face_normal_rad = 0.0;    ///< striking face's outward normal in the sole frame (0 toe, π heel)
+  double ball_along_kick_m = 0.0;  ///< the ball's offset along the kick from the geometric placement (KickPlan) [m]
   double joint_error_rad = 0.0;  ///< largest joint tracking error this tick (JointFollowMonitor)
 };
 

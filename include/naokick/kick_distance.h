@@ -13,6 +13,7 @@
 /// ball (KickPlanner::Time).
 
 #include <array>
+#include <limits>
 #include <string>
 
 namespace naokick {
@@ -84,6 +85,17 @@ struct KickDistanceTable {
   double roll_fraction = 1.0;           ///< κ, rolling speed / launch speed, (0, 1.5]
   double direction_spread_deg = 0.0;    ///< measured, for the behaviour (median |error|)
   double distance_spread = 0.0;         ///< measured relative rest-distance spread (median |D/D_model − 1|)
+  /// Where along the kick the ball lies changes the launch: L(v_f, u) = L(v_f)·clamp(1 + g·(u − u0),
+  /// kMinLaunchFactor, kMaxLaunchFactor), u the ball's offset along the kick direction from the
+  /// geometric placement (KickPlanner::BallAlongKick) [m]. g [1/m], [−40, 40]: the calibration's
+  /// least-squares slope of launch / L(v_f) − 1 over u; u0 [m], [−0.2, 0.2]: its runs' mean u
+  /// (0 and 0: no dependence). Straight ahead the toe's g is about −3/m, at 90° the outside's −18/m.
+  double launch_gain_per_m = 0.0;
+  double reference_u_m = 0.0;
+  static constexpr double kMinLaunchFactor = 0.5;
+  static constexpr double kMaxLaunchFactor = 1.5;
+  /// The factor on L for a ball at `ball_u_m` (1 for a non-finite one: at the reference).
+  double LaunchFactor(double ball_u_m) const noexcept;
 };
 
 /// The tables a kick of one strength, face and direction uses: the calibrated bearings of that
@@ -119,6 +131,8 @@ constexpr const char* DistanceLimitName(DistanceLimit l) noexcept {
 /// and blends the tables of the calibrated bearings around it (Select).
 class KickDistanceModel {
  public:
+  /// A ball offset for the queries below that means "at each table's reference u0" (factor 1).
+  static constexpr double kAtReference = std::numeric_limits<double>::quiet_NaN();
   static constexpr int kMaxTables = 128;
   /// Two calibrated bearings further apart than this are not blended: the nearer alone is used [rad].
   static constexpr double kMaxBlendSpanRad = 0.79;   // 45°: calibrations every 15° or 30°, one missing
@@ -145,17 +159,20 @@ class KickDistanceModel {
   double RestDistance(const KickDistanceTable& t, double launch_speed_mps) const noexcept;
   /// v_b = L(v_f), linear between the table's points, clamped to its ends [m/s].
   static double LaunchSpeed(const KickDistanceTable& t, double foot_speed_mps) noexcept;
-  /// The expected rest distance for foot speed v_f [m]: the blend of the tables' D(v_f).
-  double Distance(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept;
+  /// The expected rest distance for foot speed v_f [m]: the blend of the tables' D(v_f), each with
+  /// its launch scaled for a ball `ball_u_m` along the kick from the geometric placement
+  /// (KickDistanceTable::LaunchFactor).
+  double Distance(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad,
+                  double ball_u_m = kAtReference) const noexcept;
   /// The foot speed whose expected rest distance is `distance_m`: the blended D(v) (Distance())
   /// inverted by bisection, clamped to the tables' speeds, so Distance(FootSpeedFor(D)) = D
   /// wherever the blend reaches D. `limit` says when the distance lay outside the blended range
   /// [MinDistance, MaxDistance] (and the nearest end was taken); kUncontrolled without a table.
   double FootSpeedFor(double distance_m, bool strong, StrikeFace face, double bearing_rad,
-                      DistanceLimit* limit) const noexcept;
+                      DistanceLimit* limit, double ball_u_m = kAtReference) const noexcept;
   /// The blended distances of the tables' slowest and fastest foot speeds [m] (0 without a table).
-  double MinDistance(bool strong, StrikeFace face, double bearing_rad) const noexcept;
-  double MaxDistance(bool strong, StrikeFace face, double bearing_rad) const noexcept;
+  double MinDistance(bool strong, StrikeFace face, double bearing_rad, double ball_u_m = kAtReference) const noexcept;
+  double MaxDistance(bool strong, StrikeFace face, double bearing_rad, double ball_u_m = kAtReference) const noexcept;
   /// The blended measured spreads (median |direction error| [deg], median |D/D_model − 1|).
   double DirectionSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept;
   double DistanceSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept;
@@ -172,11 +189,13 @@ class KickDistanceModel {
     const double lo = f(*b.lo);
     return b.hi == nullptr ? lo : lo + b.w_hi * (f(*b.hi) - lo);
   }
-  double TableDistance(const KickDistanceTable& t, double foot_speed_mps) const noexcept;
+  double TableDistance(const KickDistanceTable& t, double foot_speed_mps, double ball_u_m) const noexcept;
   /// The distances of a table's slowest and fastest foot speed [m].
-  double TableMinDistance(const KickDistanceTable& t) const noexcept { return TableDistance(t, t.foot_speed_mps[0]); }
-  double TableMaxDistance(const KickDistanceTable& t) const noexcept {
-    return TableDistance(t, t.foot_speed_mps[static_cast<std::size_t>(t.count - 1)]);
+  double TableMinDistance(const KickDistanceTable& t, double ball_u_m) const noexcept {
+    return TableDistance(t, t.foot_speed_mps[0], ball_u_m);
+  }
+  double TableMaxDistance(const KickDistanceTable& t, double ball_u_m) const noexcept {
+    return TableDistance(t, t.foot_speed_mps[static_cast<std::size_t>(t.count - 1)], ball_u_m);
   }
   std::array<KickDistanceTable, kMaxTables> tables_{};
   int count_ = 0;

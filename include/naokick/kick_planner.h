@@ -55,6 +55,9 @@ struct KickPlan {
   double target_contact_speed_mps = 0.0;
   double expected_distance_m = 0.0;
   DistanceLimit distance_limit = DistanceLimit::kUncontrolled;
+  /// How far along d the ball lies from the geometric placement of the plan's leg and foot yaw
+  /// [m] (KickPlanner::BallAlongKick): what the distance model scales the launch by. Set by Time().
+  double ball_along_kick_m = 0.0;
   /// Planned speed of the strike point along d at t* [m/s]: (C(t*+h) − C(t*−h))·d over the
   /// time the kick phase takes between the two, for its length and time law; on a raised path
   /// (lift_slope > 0), which turns upward at t_l = lift_parameter, the speed it arrives with:
@@ -168,6 +171,16 @@ class KickPlanner {
   /// (a ball placed within 2 cm lies inside) and the ring search did not move the placement, else
   /// none.
   KickPlacement Placement(double bearing_rad, KickMode mode, KickLeg leg, const KickRegionTable& table) const noexcept;
+
+  /// The geometric placement for a kick along the unit direction `d` with the kicking leg
+  /// `side`, the foot turned by `foot_yaw_rad` (Placement()'s for its best face): the strike
+  /// point of the lifted neutral foot, turned, moved along d by kPlacementApproachM and the ball
+  /// radius [m].
+  Eigen::Vector2d GeometricPlacement(Side side, double foot_yaw_rad, const Eigen::Vector2d& d) const noexcept;
+  /// u = (b − p_g)·d [m]: how far along the kick direction d the plan's ball b lies from the
+  /// geometric placement p_g of its leg and foot yaw. The launch for a speed command depends on it
+  /// (KickDistanceTable::LaunchFactor); 0 for a plan without a direction.
+  double BallAlongKick(const KickPlan& plan) const noexcept;
 
   /// The ball position nearest `request.ball_m` (rings of kPlacementStepM up to
   /// kPlacementSearchM, nearest first) from which Plan() accepts the same kick: the same
