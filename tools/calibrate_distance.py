@@ -124,7 +124,7 @@ def launch_gain(used, launch_of):
     return max(-GAIN_LIMIT, min(GAIN_LIMIT, g)), u0
 
 
-def table(runs, speeds, a, max_error, min_share):
+def table(runs, speeds, a, max_error, min_share, with_gain=True):
     """One face's table from its runs, or None when it has fewer than 2 points. The table comes
     from a run of consecutive good speeds (the one whose monotone fit spans the widest range of
     launch speeds): interpolating across a speed whose kicks aim badly would plan such kicks."""
@@ -157,7 +157,7 @@ def table(runs, speeds, a, max_error, min_share):
         w = (vf - points[i - 1][0]) / (points[i][0] - points[i - 1][0])
         return points[i - 1][1] + w * (points[i][1] - points[i - 1][1])
 
-    gain, u0 = launch_gain(used, launch_of)
+    gain, u0 = launch_gain(used, launch_of) if with_gain else (0.0, statistics.fmean(r["u"] for r in used))
 
     def model(vf, u):
         factor = max(FACTOR_MIN, min(FACTOR_MAX, 1.0 + gain * (u - u0)))
@@ -190,6 +190,9 @@ def main():
     ap.add_argument("--in-region", action="store_true",
                     help="draw the balls uniformly inside the placement's region where it claims one "
                          "(the launch per command depends on where in it the ball lies), else within --jitter")
+    ap.add_argument("--no-launch-gain", dest="launch_gain", action="store_false",
+                    help="write g = 0: the launch does not depend on where along the kick the ball lies (the shipped "
+                         "table: with the gain, side kicks from a region's far part get faster commands, which aim worse)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--duration", type=float, default=15.0,
                     help="simulated seconds per run [s]: long enough for the slowest ball to come to rest")
@@ -243,7 +246,7 @@ def main():
         "provenance:",
         f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g}"
         f"{'' if a.mirror else ' --no-mirror'} "
-        f"--min-share {a.min_share:g} --jitter {a.jitter:g}{' --in-region' if a.in_region else ''} --samples {a.samples} --seed {a.seed} --duration {a.duration:g}",
+        f"--min-share {a.min_share:g} --jitter {a.jitter:g}{' --in-region' if a.in_region else ''}{'' if a.launch_gain else ' --no-launch-gain'} --samples {a.samples} --seed {a.seed} --duration {a.duration:g}",
         f"  date: {datetime.date.today().isoformat()}",
         f"  commit: {commit}",
         f"  scene_sha256_16: {scene_sha}",
@@ -260,7 +263,7 @@ def main():
                 # directions' runs make the table of each (twice the runs per point)
                 same = (lambda r: abs(r["bearing"]) == abs(b)) if a.mirror else (lambda r: r["bearing"] == b)
                 t = table([r for r in runs if r["mode"] == mode and r["face"] == face and same(r)],
-                          speeds, decel, a.max_error, a.min_share)
+                          speeds, decel, a.max_error, a.min_share, a.launch_gain)
                 if t is not None:
                     faces.setdefault(face, []).append((b, t))
         if not faces:
