@@ -6,9 +6,9 @@
 # measured spreads (median |direction error| [deg], median |D / D_model - 1|), and the launch's
 # gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).
 provenance:
-  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --max-error 10 --min-share 0.75 --jitter 0.02 --samples 2 --seed 1 --duration 15
+  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 2 --seed 1 --duration 15
   date: 2026-12-22
-  commit: b5ff66e
+  commit: 4c50b3f
   scene_sha256_16: f6e384ce678a3ed5
   runs: 1440
 ball:
@@ -20,56 +20,56 @@ precise:
       launch_speed_mps: [0.5232, 0.5694, 0.6271, 0.7092, 0.7617, 0.8034]
       roll_fraction: 1.0177
       direction_spread_deg: 2.55
-      distance_spread: 0.086
-      launch_gain_per_m: -2.093
+      distance_spread: 0.112
+      launch_gain_per_m: 0
       reference_u_m: 0.0005
     - bearing_deg: -30  # 76 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 1.6, 1.8]
       launch_speed_mps: [0.2691, 0.36, 0.4124, 0.4306, 0.4533, 0.5568, 0.6799, 0.7366, 0.8237, 0.9647]
       roll_fraction: 1.0075
       direction_spread_deg: 2.16
-      distance_spread: 0.12
-      launch_gain_per_m: -8.038
+      distance_spread: 0.133
+      launch_gain_per_m: 0
       reference_u_m: 0.0005
     - bearing_deg: -15  # 52 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 1.6]
       launch_speed_mps: [0.2816, 0.3474, 0.3908, 0.4511, 0.5294, 0.5492, 0.6027, 0.6279]
       roll_fraction: 1.0179
       direction_spread_deg: 1.18
-      distance_spread: 0.08
-      launch_gain_per_m: 1.12
+      distance_spread: 0.079
+      launch_gain_per_m: 0
       reference_u_m: 0.0167
     - bearing_deg: 0  # 36 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 0.8, 0.9, 1.3, 1.6, 1.8]
       launch_speed_mps: [0.3261, 0.3343, 0.4208, 0.4316, 0.5035, 0.5535, 0.701, 0.7421, 0.8583, 0.9369, 1.0678, 1.2972]
       roll_fraction: 0.981
       direction_spread_deg: 2.96
-      distance_spread: 0.107
-      launch_gain_per_m: -4.301
+      distance_spread: 0.091
+      launch_gain_per_m: 0
       reference_u_m: 0.0231
     - bearing_deg: 15  # 52 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 1.6]
       launch_speed_mps: [0.2816, 0.3474, 0.3908, 0.4511, 0.5294, 0.5492, 0.6027, 0.6279]
       roll_fraction: 1.0179
       direction_spread_deg: 1.18
-      distance_spread: 0.08
-      launch_gain_per_m: 1.12
+      distance_spread: 0.079
+      launch_gain_per_m: 0
       reference_u_m: 0.0167
     - bearing_deg: 30  # 76 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 1.6, 1.8]
       launch_speed_mps: [0.2691, 0.36, 0.4124, 0.4306, 0.4533, 0.5568, 0.6799, 0.7366, 0.8237, 0.9647]
       roll_fraction: 1.0075
       direction_spread_deg: 2.16
-      distance_spread: 0.12
-      launch_gain_per_m: -8.038
+      distance_spread: 0.133
+      launch_gain_per_m: 0
       reference_u_m: 0.0005
     - bearing_deg: 45  # 23 runs
       foot_speed_mps: [0.5, 0.6, 0.7, 0.8, 0.9, 1]
       launch_speed_mps: [0.5232, 0.5694, 0.6271, 0.7092, 0.7617, 0.8034]
       roll_fraction: 1.0177
       direction_spread_deg: 2.55
-      distance_spread: 0.086
-      launch_gain_per_m: -2.093
+      distance_spread: 0.112
+      launch_gain_per_m: 0
       reference_u_m: 0.0005
   outside:
     - bearing_deg: -135  # 19 runs
@@ -77,96 +77,96 @@ precise:
       launch_speed_mps: [0.3374, 0.4101, 0.4522, 0.489, 0.5955, 0.6474]
       roll_fraction: 1.0263
       direction_spread_deg: 2.13
-      distance_spread: 0.054
-      launch_gain_per_m: -4.211
+      distance_spread: 0.066
+      launch_gain_per_m: 0
       reference_u_m: 0.0036
     - bearing_deg: -120  # 36 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 1.3, 1.4]
       launch_speed_mps: [0.268, 0.3107, 0.3878, 0.4011, 0.6203, 0.6349, 0.7043, 0.7537, 0.8087]
       roll_fraction: 1.0211
       direction_spread_deg: 1.35
-      distance_spread: 0.123
-      launch_gain_per_m: -9.322
+      distance_spread: 0.142
+      launch_gain_per_m: 0
       reference_u_m: 0.0091
     - bearing_deg: -105  # 69 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 2]
       launch_speed_mps: [0.2325, 0.3078, 0.4577, 0.4782, 0.6322, 0.6707, 0.6886, 0.7414]
       roll_fraction: 1.0153
       direction_spread_deg: 2.44
-      distance_spread: 0.115
-      launch_gain_per_m: -13.465
+      distance_spread: 0.28
+      launch_gain_per_m: 0
       reference_u_m: 0.0072
     - bearing_deg: -90  # 61 runs
       foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 1, 1.4]
       launch_speed_mps: [0.2551, 0.3136, 0.3696, 0.4617, 0.4817, 0.5387, 0.6254, 0.8058]
       roll_fraction: 1.0194
       direction_spread_deg: 2.19
-      distance_spread: 0.2
-      launch_gain_per_m: -13.18
+      distance_spread: 0.217
+      launch_gain_per_m: 0
       reference_u_m: 0.0158
     - bearing_deg: -75  # 64 runs
       foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 0.9]
       launch_speed_mps: [0.3322, 0.4271, 0.4735, 0.5621, 0.6327, 0.6905, 0.743]
       roll_fraction: 1.0146
       direction_spread_deg: 3.17
-      distance_spread: 0.177
-      launch_gain_per_m: -13.401
+      distance_spread: 0.253
+      launch_gain_per_m: 0
       reference_u_m: 0.008
     - bearing_deg: -60  # 19 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35]
       launch_speed_mps: [0.3518, 0.3624, 0.545, 0.6096]
       roll_fraction: 1.0271
       direction_spread_deg: 6.33
-      distance_spread: 0.136
-      launch_gain_per_m: -9.928
+      distance_spread: 0.166
+      launch_gain_per_m: 0
       reference_u_m: 0.0121
     - bearing_deg: 60  # 19 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35]
       launch_speed_mps: [0.3518, 0.3624, 0.545, 0.6096]
       roll_fraction: 1.0271
       direction_spread_deg: 6.33
-      distance_spread: 0.136
-      launch_gain_per_m: -9.928
+      distance_spread: 0.166
+      launch_gain_per_m: 0
       reference_u_m: 0.0121
     - bearing_deg: 75  # 64 runs
       foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 0.9]
       launch_speed_mps: [0.3322, 0.4271, 0.4735, 0.5621, 0.6327, 0.6905, 0.743]
       roll_fraction: 1.0146
       direction_spread_deg: 3.17
-      distance_spread: 0.177
-      launch_gain_per_m: -13.401
+      distance_spread: 0.253
+      launch_gain_per_m: 0
       reference_u_m: 0.008
     - bearing_deg: 90  # 61 runs
       foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 1, 1.4]
       launch_speed_mps: [0.2551, 0.3136, 0.3696, 0.4617, 0.4817, 0.5387, 0.6254, 0.8058]
       roll_fraction: 1.0194
       direction_spread_deg: 2.19
-      distance_spread: 0.2
-      launch_gain_per_m: -13.18
+      distance_spread: 0.217
+      launch_gain_per_m: 0
       reference_u_m: 0.0158
     - bearing_deg: 105  # 69 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 2]
       launch_speed_mps: [0.2325, 0.3078, 0.4577, 0.4782, 0.6322, 0.6707, 0.6886, 0.7414]
       roll_fraction: 1.0153
       direction_spread_deg: 2.44
-      distance_spread: 0.115
-      launch_gain_per_m: -13.465
+      distance_spread: 0.28
+      launch_gain_per_m: 0
       reference_u_m: 0.0072
     - bearing_deg: 120  # 36 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 1.3, 1.4]
       launch_speed_mps: [0.268, 0.3107, 0.3878, 0.4011, 0.6203, 0.6349, 0.7043, 0.7537, 0.8087]
       roll_fraction: 1.0211
       direction_spread_deg: 1.35
-      distance_spread: 0.123
-      launch_gain_per_m: -9.322
+      distance_spread: 0.142
+      launch_gain_per_m: 0
       reference_u_m: 0.0091
     - bearing_deg: 135  # 19 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5]
       launch_speed_mps: [0.3374, 0.4101, 0.4522, 0.489, 0.5955, 0.6474]
       roll_fraction: 1.0263
       direction_spread_deg: 2.13
-      distance_spread: 0.054
-      launch_gain_per_m: -4.211
+      distance_spread: 0.066
+      launch_gain_per_m: 0
       reference_u_m: 0.0036
   heel:
     - bearing_deg: -165  # 12 runs
@@ -174,16 +174,16 @@ precise:
       launch_speed_mps: [0.2697, 0.3249, 0.3715, 0.4614, 0.5718, 0.8008, 0.8957, 1.0997]
       roll_fraction: 1.0182
       direction_spread_deg: 1.34
-      distance_spread: 0.041
-      launch_gain_per_m: 2.817
+      distance_spread: 0.034
+      launch_gain_per_m: 0
       reference_u_m: 0.0039
     - bearing_deg: -150  # 45 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.5, 0.6, 0.8, 0.9, 1, 1.1]
       launch_speed_mps: [0.2903, 0.2983, 0.43, 0.5093, 0.6332, 0.6868, 0.7101, 0.8178, 1.106]
       roll_fraction: 1.0167
       direction_spread_deg: 1.13
-      distance_spread: 0.145
-      launch_gain_per_m: -1.872
+      distance_spread: 0.121
+      launch_gain_per_m: 0
       reference_u_m: 0.0142
     - bearing_deg: -135  # 2 runs
       foot_speed_mps: [1.05, 1.4]
@@ -206,24 +206,24 @@ precise:
       launch_speed_mps: [0.2903, 0.2983, 0.43, 0.5093, 0.6332, 0.6868, 0.7101, 0.8178, 1.106]
       roll_fraction: 1.0167
       direction_spread_deg: 1.13
-      distance_spread: 0.145
-      launch_gain_per_m: -1.872
+      distance_spread: 0.121
+      launch_gain_per_m: 0
       reference_u_m: 0.0142
     - bearing_deg: 165  # 12 runs
       foot_speed_mps: [0.2, 0.25, 0.35, 0.6, 0.7, 1.05, 1.6, 2]
       launch_speed_mps: [0.2697, 0.3249, 0.3715, 0.4614, 0.5718, 0.8008, 0.8957, 1.0997]
       roll_fraction: 1.0182
       direction_spread_deg: 1.34
-      distance_spread: 0.041
-      launch_gain_per_m: 2.817
+      distance_spread: 0.034
+      launch_gain_per_m: 0
       reference_u_m: 0.0039
     - bearing_deg: 180  # 37 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.7, 0.8, 0.9, 1.05]
       launch_speed_mps: [0.2783, 0.3156, 0.3303, 0.3592, 0.395, 0.4124, 0.4625, 0.4974, 0.6203]
       roll_fraction: 1.0223
       direction_spread_deg: 2.79
-      distance_spread: 0.228
-      launch_gain_per_m: 14.265
+      distance_spread: 0.334
+      launch_gain_per_m: 0
       reference_u_m: 0.0001
 strong:
   toe:
@@ -232,24 +232,24 @@ strong:
       launch_speed_mps: [1.0891, 1.1825, 1.2181, 1.2526]
       roll_fraction: 0.858
       direction_spread_deg: 0.57
-      distance_spread: 0.075
-      launch_gain_per_m: -1.069
+      distance_spread: 0.066
+      launch_gain_per_m: 0
       reference_u_m: 0.0055
     - bearing_deg: 0  # 10 runs
       foot_speed_mps: [0.7, 0.8, 0.9, 1]
       launch_speed_mps: [0.9767, 1.2784, 1.4742, 1.6782]
       roll_fraction: 0.9753
       direction_spread_deg: 5.11
-      distance_spread: 0.041
-      launch_gain_per_m: -2.027
+      distance_spread: 0.035
+      launch_gain_per_m: 0
       reference_u_m: -0.0032
     - bearing_deg: 15  # 17 runs
       foot_speed_mps: [0.7, 0.8, 1, 1.8]
       launch_speed_mps: [1.0891, 1.1825, 1.2181, 1.2526]
       roll_fraction: 0.858
       direction_spread_deg: 0.57
-      distance_spread: 0.075
-      launch_gain_per_m: -1.069
+      distance_spread: 0.066
+      launch_gain_per_m: 0
       reference_u_m: 0.0055
   outside:
     - bearing_deg: -135  # 37 runs
@@ -257,8 +257,8 @@ strong:
       launch_speed_mps: [0.3308, 0.3496, 0.5443, 0.6361, 0.8219, 0.848, 0.8667, 1.0524, 1.097, 1.1697]
       roll_fraction: 0.8042
       direction_spread_deg: 5
-      distance_spread: 0.185
-      launch_gain_per_m: -5.221
+      distance_spread: 0.193
+      launch_gain_per_m: 0
       reference_u_m: 0.0004
     - bearing_deg: -120  # 5 runs
       foot_speed_mps: [0.35, 0.4, 0.5]
@@ -273,16 +273,16 @@ strong:
       launch_speed_mps: [0.9909, 1.0444]
       roll_fraction: 0.7975
       direction_spread_deg: 1.89
-      distance_spread: 0.024
-      launch_gain_per_m: -14.542
+      distance_spread: 0.069
+      launch_gain_per_m: 0
       reference_u_m: -0.0053
     - bearing_deg: -75  # 18 runs
       foot_speed_mps: [0.3, 0.4, 0.5, 0.6, 0.7]
       launch_speed_mps: [0.5711, 0.6738, 0.8557, 0.9244, 0.9721]
       roll_fraction: 0.8131
       direction_spread_deg: 1.83
-      distance_spread: 0.124
-      launch_gain_per_m: -15.421
+      distance_spread: 0.096
+      launch_gain_per_m: 0
       reference_u_m: 0.0016
     - bearing_deg: -60  # 5 runs
       foot_speed_mps: [0.25, 0.3]
@@ -297,16 +297,16 @@ strong:
       launch_speed_mps: [0.8159, 0.8401]
       roll_fraction: 0.899
       direction_spread_deg: 1.7
-      distance_spread: 0.141
-      launch_gain_per_m: -1.17
+      distance_spread: 0.136
+      launch_gain_per_m: 0
       reference_u_m: 0.0334
     - bearing_deg: 45  # 12 runs
       foot_speed_mps: [0.9, 1.2]
       launch_speed_mps: [0.8159, 0.8401]
       roll_fraction: 0.899
       direction_spread_deg: 1.7
-      distance_spread: 0.141
-      launch_gain_per_m: -1.17
+      distance_spread: 0.136
+      launch_gain_per_m: 0
       reference_u_m: 0.0334
     - bearing_deg: 60  # 5 runs
       foot_speed_mps: [0.25, 0.3]
@@ -321,16 +321,16 @@ strong:
       launch_speed_mps: [0.5711, 0.6738, 0.8557, 0.9244, 0.9721]
       roll_fraction: 0.8131
       direction_spread_deg: 1.83
-      distance_spread: 0.124
-      launch_gain_per_m: -15.421
+      distance_spread: 0.096
+      launch_gain_per_m: 0
       reference_u_m: 0.0016
     - bearing_deg: 90  # 6 runs
       foot_speed_mps: [0.7, 0.8]
       launch_speed_mps: [0.9909, 1.0444]
       roll_fraction: 0.7975
       direction_spread_deg: 1.89
-      distance_spread: 0.024
-      launch_gain_per_m: -14.542
+      distance_spread: 0.069
+      launch_gain_per_m: 0
       reference_u_m: -0.0053
     - bearing_deg: 120  # 5 runs
       foot_speed_mps: [0.35, 0.4, 0.5]
@@ -345,8 +345,8 @@ strong:
       launch_speed_mps: [0.3308, 0.3496, 0.5443, 0.6361, 0.8219, 0.848, 0.8667, 1.0524, 1.097, 1.1697]
       roll_fraction: 0.8042
       direction_spread_deg: 5
-      distance_spread: 0.185
-      launch_gain_per_m: -5.221
+      distance_spread: 0.193
+      launch_gain_per_m: 0
       reference_u_m: 0.0004
   heel:
     - bearing_deg: -150  # 6 runs
@@ -354,22 +354,22 @@ strong:
       launch_speed_mps: [0.3851, 0.4544, 0.4784]
       roll_fraction: 0.9047
       direction_spread_deg: 1.71
-      distance_spread: 0.202
-      launch_gain_per_m: 0.667
+      distance_spread: 0.212
+      launch_gain_per_m: 0
       reference_u_m: 0.0082
     - bearing_deg: 150  # 6 runs
       foot_speed_mps: [0.2, 0.25, 0.3]
       launch_speed_mps: [0.3851, 0.4544, 0.4784]
       roll_fraction: 0.9047
       direction_spread_deg: 1.71
-      distance_spread: 0.202
-      launch_gain_per_m: 0.667
+      distance_spread: 0.212
+      launch_gain_per_m: 0
       reference_u_m: 0.0082
     - bearing_deg: 180  # 6 runs
       foot_speed_mps: [0.3, 0.35]
       launch_speed_mps: [0.2972, 0.3411]
       roll_fraction: 0.9516
       direction_spread_deg: 4.84
-      distance_spread: 0.108
-      launch_gain_per_m: 0.267
+      distance_spread: 0.11
+      launch_gain_per_m: 0
       reference_u_m: 0.004
