@@ -583,8 +583,12 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   // the calibrated placement: shifted from the geometric one to the middle of the measured region
   const Eigen::Vector2d n(-d.y(), d.x());
   KickRegionEntry size;
-  const bool calibrated = out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)
-                                     : RegionSizeFor(table.precise, table.precise_count, b, kRegionGapRad, &size);
+  // the table was measured for speed-controlled kicks (a distance model, or a fixed speed
+  // command): a kick at full speed aims differently there, so it gets the geometric placement
+  const bool controlled = distance_ != nullptr || config_.distance.foot_speed_mps > 0.0;
+  const bool calibrated =
+      controlled && (out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)
+                                : RegionSizeFor(table.precise, table.precise_count, b, kRegionGapRad, &size));
   const Eigen::Vector2d start = calibrated ? Eigen::Vector2d(ideal + size.shift_u_m * d + size.shift_v_m * n) : ideal;
   // the nearest position from which the planner accepts the kick
   KickRequest request;

@@ -23,6 +23,13 @@ std::string Write(const std::string& name, const std::string& text) {
   return path;
 }
 
+// The region table applies to speed-controlled kicks (KickPlanner::Placement): a fixed speed command.
+KickEngineConfig Controlled() {
+  KickEngineConfig c;
+  c.distance.foot_speed_mps = 0.6;
+  return c;
+}
+
 std::string Refusal(const std::string& text) {
   try {
     (void)LoadKickRegionTable(Write("regions_bad.yaml", text));
@@ -107,7 +114,7 @@ TEST(KickRegionTable, ShiftsInterpolateAndTheClaimLiesInsideBothRectangles) {
 // The calibrated shift moves the placement from the geometric one (in the kick frame) and the
 // region is claimed about the moved placement.
 TEST(KickPlacementQuery, TheCalibratedShiftMovesThePlacementInTheKickFrame) {
-  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  KickEngine engine(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
   const KickPlacement plain = engine.Placement(0.0);
   ASSERT_EQ(plain.status, PlacementStatus::kOk);
   EXPECT_LT((plain.placement - plain.geometric).norm(), 1e-12) << "no table: the geometric placement";
@@ -123,6 +130,19 @@ TEST(KickPlacementQuery, TheCalibratedShiftMovesThePlacementInTheKickFrame) {
   ASSERT_EQ(p.region_size, 4);
   EXPECT_NEAR(p.region[0].x(), p.placement.x() - 0.02, 1e-9);
   EXPECT_NEAR(p.region[2].y(), p.placement.y() + 0.02, 1e-9);
+}
+
+// Without speed control (no distance model, no fixed speed command) the kick runs at full speed,
+// for which the table was not measured: the geometric placement, no region.
+TEST(KickPlacementQuery, AKickAtFullSpeedIgnoresTheTable) {
+  const std::string table = Write("regions_full_speed.yaml", kTwoLarge);
+  const KickEngine full(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf", table);
+  const KickEngine controlled(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf", table);
+  const KickPlacement f = full.Placement(10.0 * M_PI / 180.0), c = controlled.Placement(10.0 * M_PI / 180.0);
+  ASSERT_EQ(f.status, PlacementStatus::kOk);
+  EXPECT_EQ(f.region_size, 0);
+  EXPECT_EQ(c.region_size, 4);
+  EXPECT_LT((f.placement - f.geometric).norm(), 1e-12);
 }
 
 TEST(KickRegionTable, RefusesBadFilesNamingTheEntry) {
@@ -141,7 +161,7 @@ TEST(KickRegionTable, RefusesBadFilesNamingTheEntry) {
 }
 
 TEST(KickPlacementQuery, RegionIsACounterClockwiseRectangleAroundThePlacement) {
-  const KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
+  const KickEngine engine(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
                           Write("regions_two_engine.yaml", kTwoLarge));
   const KickPlacement p = engine.Placement(10.0 * M_PI / 180.0);
   ASSERT_EQ(p.status, PlacementStatus::kOk);
@@ -156,7 +176,7 @@ TEST(KickPlacementQuery, RegionIsACounterClockwiseRectangleAroundThePlacement) {
   }
   EXPECT_NEAR(area, (0.03 + 0.02) * (0.02 + 0.03), 1e-12);  // the neighbours' intersection
   // a claim under the 2 cm disk is none: the small table's intersection at 10° is 3 x 3 cm
-  const KickEngine small(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
+  const KickEngine small(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
                          Write("regions_two_small.yaml", kTwo));
   EXPECT_EQ(small.Placement(10.0 * M_PI / 180.0).region_size, 0);
   // outside the calibrated bearings, and for strong kicks (none calibrated): no region
@@ -168,7 +188,7 @@ TEST(KickPlacementQuery, RegionIsACounterClockwiseRectangleAroundThePlacement) {
 TEST(KickPlacementQuery, AZeroSizedEntryIsABearingMeasuredWithoutRegion) {
   // 15° measured without a region (tools/calibrate_regions.py writes zero sizes): no region at it
   // nor between it and its neighbours; 0° itself keeps its own
-  const KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
+  const KickEngine engine(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
                           Write("regions_zero.yaml",
                                 "precise:\n"
                                 "  - {bearing_deg: 0, back_m: 0.02, front_m: 0.03, right_m: 0.02, left_m: 0.04}\n"
@@ -185,7 +205,7 @@ TEST(KickPlacementQuery, AZeroSizedEntryIsABearingMeasuredWithoutRegion) {
 // claim is a counter-clockwise rectangle that holds the 2 cm disk around its placement and covers
 // 16 cm^2 (what tools/region_suite.py then checks in kick_sim).
 TEST(KickPlacementQuery, EveryClaimOfTheShippedTableHoldsTheDiskAndTheArea) {
-  const KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
+  const KickEngine engine(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
                           std::string(NAOKICK_MODEL_DIR) + "/kick_regions.yaml");
   int claimed = 0;
   for (KickMode mode : {KickMode::kPrecise, KickMode::kStrong}) {

@@ -40,27 +40,40 @@ naokick_experiment(lift_hold_push_15N CHECKS --status ok
 add_test(NAME experiment_one_foot_push_feedback
          COMMAND sh -c "d=$(mktemp -d) && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/gen_models.py --no-leg-contacts --out-dir \"$d\" >/dev/null && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/one_foot_push.py $<TARGET_FILE:kick_sim> --times 1.5 --random 6 --seed 11 --check --model \"$d/kick_scene.xml\"; rc=$?; rm -rf \"$d\"; exit $rc")
 set_tests_properties(experiment_one_foot_push_feedback PROPERTIES LABELS "experiments;sim" TIMEOUT 300)
-# 4. precise full-speed kicks over the full circle (ball in front of, beside or behind a foot;
-#    without distance control: the distance-controlled ones are experiment_distance_control's).
+# 4. precise full-speed kicks over the full circle (ball in front of, beside or behind a foot, at
+#    naokick_region's geometric placements: without distance control the query does not use the
+#    region table). Measured median 4.0°, worst 9.2°.
 add_test(NAME experiment_directions_full_circle
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/direction_suite.py $<TARGET_FILE:kick_sim>
                  --max-median 10 --max-each 10 --distance-model none)
 set_tests_properties(experiment_directions_full_circle PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
+# the same with distance control (the shipped configuration; the target 2 m from the ball) from
+# the calibrated placements (models/kick_regions.yaml: without a distance model, as above, the
+# query gives the geometric ones): measured median 1.0°, worst 3.4°.
+add_test(NAME experiment_directions_full_circle_distance_control
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/direction_suite.py $<TARGET_FILE:kick_sim>
+                 --max-median 3 --max-each 10)
+set_tests_properties(experiment_directions_full_circle_distance_control PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
 # 4b. the placement regions (models/kick_regions.yaml, tools/calibrate_regions.py): for the 12
 #     30° bearings and 6 seeded random ones, every claimed region holds the 2 cm disk around its
-#     placement and covers >= 16 cm^2, 4 balls drawn uniformly inside each (seeded;
-#     tools/region_suite.py takes any --seed) go >= 95 % within 10° of a target 2 m away (strong:
-#     6 m) and none falls; precise: >= 8 of the 12 main bearings claim a region. DISABLED: the
-#     shipped table claims none. Measured (README, "Where the ball should lie"): a calibration
-#     claims 8 of 12 and holds them (seeds 1-8: every kick within 10°), but its placements move the
-#     ball to where the shipped distance table's launch differs, and the tables measured together
-#     break other checks (the direction suite's ±60°, the distance suite's share, a strong kick).
+#     placement and covers >= 16 cm^2, and balls drawn uniformly inside each (seeded;
+#     tools/region_suite.py takes any --seed) go >= 95 % within 10° of the target and none falls;
+#     precise: >= 7 of the 12 main bearings claim a region (none at ±60°, ±150°, 180°: README,
+#     "Where the ball should lie"). The table was measured at fixed speed commands 0.45-0.9 m/s, so
+#     the claim must hold for a target 2 m away and for one drawn from 1-3.5 m per ball.
+#     The strong kick claims no region (at 0.7 and 0.9 m/s it goes beyond 8° over most of the grid),
+#     so its check is disabled: it would check nothing.
 if(TARGET naokick_region)
   add_test(NAME experiment_placement_regions
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
-                   --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 1 --balls 4
-                   --random-bearings 6 --modes precise --min-claimed 8)
-  set_tests_properties(experiment_placement_regions PROPERTIES LABELS "sim;experiments" TIMEOUT 300 DISABLED TRUE)
+                   --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 1 --balls 6
+                   --random-bearings 6 --modes precise --min-claimed 7)
+  set_tests_properties(experiment_placement_regions PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
+  add_test(NAME experiment_placement_regions_distances
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
+                   --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 2 --balls 6
+                   --random-bearings 6 --modes precise --min-claimed 7 --distance precise:1..3.5)
+  set_tests_properties(experiment_placement_regions_distances PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
   add_test(NAME experiment_placement_regions_strong
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 1 --balls 6

@@ -48,7 +48,8 @@ def main():
     ap.add_argument("--region", help="naokick_region (default: src/naokick_region beside KICK_SIM's sim/)")
     a = ap.parse_args()
     region = a.region or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(a.kick_sim))), "src", "naokick_region")
-    placement = {b: region_placement(region, b) for b in BEARINGS}
+    # (the same distance model as the kicks: at full speed the geometric placements)
+    placement = {b: region_placement(region, b, distance_model=a.distance_model) for b in BEARINGS}
     errors, bad = [], [b for b in BEARINGS if placement[b] is None]
     for b in bad:
         print(f"{b:5d} deg: naokick_region names no placement")

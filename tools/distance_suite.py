@@ -71,7 +71,7 @@ def main():
         precise_top = region_range(region, b, "precise", a.model)[1]
         for dist in distances + (far if b == 0 else []):
             mode = "strong" if precise_top > 0.0 and dist > precise_top else "precise"
-            ball = region_placement(region, b, mode)
+            ball = region_placement(region, b, mode, distance_model=a.model)
             if ball is None:
                 print(f"{b} deg {mode}: no placement")
                 continue

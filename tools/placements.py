@@ -5,20 +5,24 @@ import math
 import subprocess
 
 
-def region_query(region_bin, bearing_deg, mode="precise", regions=None):
+def region_query(region_bin, bearing_deg, mode="precise", regions=None, distance_model=None):
     """naokick_region's answer (placement, leg, region, ...) for the bearing and strength, or None
-    where it names no placement; regions: its --regions (None: the default calibration)."""
-    # (the placement does not depend on the distance calibration, which may not exist yet)
-    cmd = [region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--distance-model", "none", "--json", "-"]
+    where it names no placement; regions: its --regions (None: the default calibration);
+    distance_model: its --distance-model (None: the default; "none": a kick at full speed, for
+    which the region table does not apply: the geometric placement)."""
+    cmd = [region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--json", "-"]
     if regions:
         cmd += ["--regions", regions]
+    if distance_model:
+        cmd += ["--distance-model", distance_model]
     p = subprocess.run(cmd, capture_output=True, text=True)
     return json.loads(p.stdout) if p.returncode == 0 else None
 
 
-def region_placement(region_bin, bearing_deg, mode="precise"):
-    """naokick_region's placement [x, y] for the bearing and strength, or None where it names none."""
-    q = region_query(region_bin, bearing_deg, mode)
+def region_placement(region_bin, bearing_deg, mode="precise", distance_model=None):
+    """naokick_region's placement [x, y] for the bearing and strength (distance_model as in
+    region_query), or None where it names none."""
+    q = region_query(region_bin, bearing_deg, mode, distance_model=distance_model)
     return q["placement"] if q else None
 
 

@@ -162,7 +162,9 @@ class KickPlanner {
   /// placement: the striking face the planner ranks best for the direction d, its strike point on
   /// the lifted neutral foot turned by the foot yaw, moved along d by approach_m and the ball
   /// radius (the contact lies approach_m ahead of the neutral strike point, so the foot meets the
-  /// ball at speed; KickPlacement::geometric). Where the table covers the bearing (RegionSizeFor,
+  /// ball at speed; KickPlacement::geometric). Where the kick's speed is controlled (a distance
+  /// model, or distance.foot_speed_mps > 0: the table was measured at speed commands, and a kick
+  /// at full speed aims differently) and the table covers the bearing (RegionSizeFor,
   /// at most kRegionGapRad from a calibrated bearing) the placement is shifted from there by the
   /// calibrated shift (kick frame), to the middle of the region measured in kick_sim. If Plan()
   /// refuses a kick from there, the nearest accepted position on rings of kPlacementStepM up to
