@@ -142,6 +142,7 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   o.contact_speed_mps = d.contact_speed_mps;
   o.kick_ticks = d.kick_ticks;
   o.face_normal_rad = d.face_normal_rad;
+  o.ball_along_kick_m = d.ball_along_kick_m;
 }
 
 void SetDoneSignal(const JointCommand& in, naokick_lcm::kick_status_t* out) noexcept { PutDoneSignal(in, out); }
@@ -196,6 +197,7 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   o.contact_speed_mps = d.contact_speed_mps;
   o.kick_ticks = d.kick_ticks;
   o.face_normal_rad = d.face_normal_rad;
+  o.ball_along_kick_m = d.ball_along_kick_m;
   return true;
 }
 
