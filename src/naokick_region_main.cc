@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--config", config_path, "engine parameters (YAML)");
   app.add_option("--urdf", urdf, "robot model (default models/nao.urdf)");
   app.add_option("--regions", regions, "region calibration (default models/kick_regions.yaml; 'none': the geometric placement, no region)");
-  app.add_option("--distance-model", distance_model, "distance calibration for the distance range (default models/kick_distance.yaml; 'none': no range)");
+  app.add_option("--distance-model", distance_model, "distance calibration for the distance range (default models/kick_distance.yaml; 'none': no range, and a kick at full speed: the geometric placement, no region)");
   app.add_option("--json", json_path, "write the JSON to PATH, or '-' for stdout")->required();
   try {
     app.parse(argc, argv);
