@@ -152,14 +152,15 @@ naokick_experiment(auto_model_far_is_strong CHECKS --status ok --mode strong --d
 # - requests of 0.5-3 m straight ahead and at +-45 / +-90 deg and of 4-6 m straight ahead, the
 #   ball within 1 cm of naokick_region's placement (seeded): at least 90 % straight ahead and 70 %
 #   of all within +-20 % (sides +-30 %, at least 0.15 m) of the request and 10 deg of its direction
-#   (measured over seeds 1-3: straight 9/10 each, all 29-32 of 38);
+#   (measured over seeds 1-3 from the calibrated placements: straight 10/10 each, all 27 / 25 / 26
+#   of 38, so the 70 % holds for seed 1 only; from the geometric ones it was 29-32);
 # - a target beyond the longest kick gives the longest one and says so; one closer than the
 #   shortest, the shortest one, and says so.
 add_test(NAME experiment_distance_control
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/distance_suite.py ${CMAKE_BINARY_DIR}
                  --jitter 0.01 --seed 1 --min-share 0.7 --min-share-straight 0.9 --jobs 2)
 set_tests_properties(experiment_distance_control PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
-# (towards -45 deg the longest kick is the precise toe's, about 2.8 m; 9.9 m asked)
+# (towards -45 deg the longest kick is the precise toe's, about 2.6 m; 9.9 m asked)
 naokick_experiment(distance_beyond_longest_kick CHECKS --status ok --mode precise --distance-limit longest --max-error 10
                    ARGS --kick auto --ball 0.117,-0.177 --target 7.1,-7.16)
 naokick_experiment(distance_below_shortest_kick CHECKS --status ok --mode precise --distance-limit shortest
