@@ -89,7 +89,7 @@ struct KickDistanceTable {
   /// kMinLaunchFactor, kMaxLaunchFactor), u the ball's offset along the kick direction from the
   /// geometric placement (KickPlanner::BallAlongKick) [m]. g [1/m], [−40, 40]: the calibration's
   /// least-squares slope of launch / L(v_f) − 1 over u; u0 [m], [−0.2, 0.2]: its runs' mean u
-  /// (0 and 0: no dependence). Straight ahead the toe's g is about −3/m, at 90° the outside's −18/m.
+  /// (0 and 0: no dependence). Measured: straight ahead the toe −4/m, at ±90° the outside −13/m.
   double launch_gain_per_m = 0.0;
   double reference_u_m = 0.0;
   static constexpr double kMinLaunchFactor = 0.5;
