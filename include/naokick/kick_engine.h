@@ -55,8 +55,9 @@ class KickEngine {
 
   /// Where the behaviour should put the ball for a kick along `bearing_rad` (atan2 of the kick
   /// direction, robot frame of the stand pose) with strength `mode` (kAuto: precise) and leg
-  /// `leg`, and the region around it within which kicks were measured to go within 10° (empty
-  /// without a region calibration). Allocation-free (median 44 µs, p90 0.33 ms, up to 4.5 ms
+  /// `leg`, and the region around it within which kicks of about 2 m were measured to go within
+  /// 10° (empty without a region calibration, and without speed control: the table was measured
+  /// at speed commands, so a kick at full speed gets the geometric placement). Allocation-free (median 44 µs, p90 0.33 ms, up to 4.5 ms
   /// where the geometric placement is refused and the search around it runs: over 144
   /// bearing/mode pairs; not for the 10 ms tick), noexcept. A behaviour should cache it per
   /// bearing rather than call it many times per frame.
