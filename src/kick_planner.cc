@@ -613,9 +613,8 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   out.kick_ticks = plan.choice.num_points;
   const StrikeFace face = StrikeFaceFor(plan.face_normal_rad, side == Side::kLeft);
   if (distance_ != nullptr && distance_->has(out.strong, face, b)) {
-    const double u = BallAlongKick(plan);
-    out.min_distance_m = distance_->MinDistance(out.strong, face, b, u);
-    out.max_distance_m = distance_->MaxDistance(out.strong, face, b, u);
+    out.min_distance_m = distance_->MinDistance(out.strong, face, b, plan.ball_along_kick_m);  // (Time() set it)
+    out.max_distance_m = distance_->MaxDistance(out.strong, face, b, plan.ball_along_kick_m);
     out.direction_spread_deg = distance_->DirectionSpread(out.strong, face, b);
     out.distance_spread = distance_->DistanceSpread(out.strong, face, b);
   }
