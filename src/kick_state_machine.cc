@@ -89,6 +89,7 @@ void KickStateMachine::Start(KickAction action, const KickChoice& choice) noexce
   action_ = action;
   choice_ = choice;
   aborted_ = false;
+  stretched_.fill(0);
   Enter(action == KickAction::kStand ? Phase::kStand : Phase::kLean);
 }
 
@@ -117,6 +118,11 @@ Phase KickStateMachine::Successor(KickAction action, Phase p) noexcept {
 }
 
 int KickStateMachine::PhaseTicks(Phase p) const noexcept {
+  const int stretched = stretched_[static_cast<std::size_t>(p)];
+  return stretched > 0 && p != Phase::kKick ? stretched : NominalTicks(p);
+}
+
+int KickStateMachine::NominalTicks(Phase p) const noexcept {
   const PhaseDurations& d = config_.durations;
   switch (p) {
     case Phase::kLean: return Ticks(d.lean_s, config_.dt_s);
@@ -135,7 +141,7 @@ int KickStateMachine::PhaseTicks(Phase p) const noexcept {
 double KickStateMachine::KickDuration(int kick_ticks) const noexcept {
   int ticks = 0;
   for (Phase p = Phase::kLean; p != Phase::kStand; p = Successor(KickAction::kKick, p)) {
-    ticks += p == Phase::kKick ? std::max(1, kick_ticks) : PhaseTicks(p);
+    ticks += p == Phase::kKick ? std::max(1, kick_ticks) : NominalTicks(p);
   }
   return ticks * config_.dt_s;
 }
@@ -200,6 +206,15 @@ void KickStateMachine::Abort() noexcept {
   action_ = KickAction::kKick;  // the kick table holds the way back to standing
   // a held pose with the foot up must put it down first; put_down and center already lead back.
   Enter(phase_ == Phase::kHold && in_air ? Phase::kPutDown : record().abort_to);
+}
+
+void KickStateMachine::StretchPhase(Phase p, int ticks) noexcept {
+  if (p == Phase::kStand || p == Phase::kHold) return;
+  if (p == Phase::kKick) {
+    SetKickTicks(ticks);
+    return;
+  }
+  stretched_[static_cast<std::size_t>(p)] = std::max(NominalTicks(p), ticks);
 }
 
 void KickStateMachine::Enter(Phase p) noexcept {

@@ -54,6 +54,29 @@ TEST_F(KickStateMachineTest, KickRunsThroughTheSevenPhasesInOrder) {
   EXPECT_EQ(machine_.action(), KickAction::kStand);
 }
 
+// StretchPhase lengthens a timed phase of the running action (never shortens it below its
+// nominal length), takes effect for that phase, and is forgotten at the next Start(); the
+// nominal length (and KickDuration) stays as configured.
+TEST_F(KickStateMachineTest, AStretchedPhaseLastsLongerUntilTheNextStart) {
+  const KickChoice c = machine_.Choose(Kick(0.17, -0.05, 2.0, 0.0));
+  machine_.Start(KickAction::kKick, c);
+  const int nominal = machine_.NominalTicks(Phase::kReturn);
+  const double duration = machine_.KickDuration(c.num_points);
+  machine_.StretchPhase(Phase::kReturn, nominal + 7);
+  machine_.StretchPhase(Phase::kPutDown, 1);  // shorter than nominal: stays nominal
+  machine_.StretchPhase(Phase::kStand, 50);   // not timed: no effect
+  EXPECT_EQ(machine_.PhaseTicks(Phase::kReturn), nominal + 7);
+  EXPECT_EQ(machine_.PhaseTicks(Phase::kPutDown), machine_.NominalTicks(Phase::kPutDown));
+  EXPECT_EQ(machine_.PhaseTicks(Phase::kStand), 1);
+  EXPECT_DOUBLE_EQ(machine_.KickDuration(c.num_points), duration);
+  const auto seen = Run();
+  ASSERT_EQ(seen[4].first, Phase::kReturn);
+  EXPECT_EQ(seen[4].second, nominal + 7);
+  EXPECT_EQ(seen[5].second, machine_.NominalTicks(Phase::kPutDown));
+  machine_.Start(KickAction::kKick, c);
+  EXPECT_EQ(machine_.PhaseTicks(Phase::kReturn), nominal);
+}
+
 TEST_F(KickStateMachineTest, BalanceActionsEndInHold) {
   machine_.Start(KickAction::kLean, KickChoice{});
   auto seen = Run();

@@ -130,16 +130,24 @@ class KickStateMachine {
   /// kicking leg's joints stay within their velocity limits); takes effect at once.
   void SetKickTicks(int ticks) noexcept { choice_.num_points = ticks < 1 ? 1 : ticks; }
 
+  /// Lengthens a timed phase of the running action to `ticks` (at least its nominal length from
+  /// PhaseDurations; the engine stretches a foot move so that its joints stay within their
+  /// velocity limits). For kKick as SetKickTicks; kStand and kHold are not timed (no-op). The
+  /// stretch holds until the next Start().
+  void StretchPhase(Phase p, int ticks) noexcept;
+
   Phase phase() const noexcept { return phase_; }
   KickAction action() const noexcept { return action_; }
   const KickChoice& choice() const noexcept { return choice_; }
   bool aborted() const noexcept { return aborted_; }
   /// Ticks spent in the current phase (0 on its first tick).
   int ticks_in_phase() const noexcept { return ticks_; }
-  /// Ticks the current phase lasts.
+  /// Ticks phase `p` lasts in the running action (its nominal length or StretchPhase's).
   int PhaseTicks(Phase p) const noexcept;
+  /// Ticks phase `p` lasts by PhaseDurations (the kick phase: the choice's points).
+  int NominalTicks(Phase p) const noexcept;
   /// The nominal length of a whole kick, lean start to center end, with a kick phase of
-  /// `kick_ticks` [s] (a ready predicate may hold a phase longer).
+  /// `kick_ticks` [s] (a ready predicate or a stretched foot move may make it longer).
   double KickDuration(int kick_ticks) const noexcept;
   /// 0..1 progress within the current phase.
   double progress() const noexcept;
@@ -166,6 +174,7 @@ class KickStateMachine {
   Phase phase_ = Phase::kStand;
   int ticks_ = 0;
   bool aborted_ = false;
+  std::array<int, kNumPhases> stretched_{};  // StretchPhase's lengths [ticks]; 0: nominal
 };
 
 }  // namespace naokick
