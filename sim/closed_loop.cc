@@ -191,7 +191,7 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
     request = requested ? config.request : before;
     true_ball.push_back(truth.ball_m.head<2>());
     const long seen = std::max(0L, k - static_cast<long>(config.ball_latency_ticks));
-    request.ball_m = true_ball[static_cast<std::size_t>(seen)];
+    request.ball_m = config.fixed_ball ? config.request.ball_m : true_ball[static_cast<std::size_t>(seen)];
     if (config.ball_noise_m > 0.0) {
       const double nx = ball_normal(ball_rng), ny = ball_normal(ball_rng);
       request.ball_m += config.ball_noise_m * Eigen::Vector2d(nx, ny);

@@ -90,6 +90,9 @@ struct ClosedLoopConfig {
   std::optional<double> duration_s;      ///< simulated seconds; empty: the defaults above
   /// From this time on [s] the request's ball is NaN (the ball "vanished", issue 7).
   std::optional<double> ball_vanish_s;
+  /// The request keeps its ball (the start position) on every tick instead of the true ball: a
+  /// host without ball perception, e.g. naokick_lola --ball (kick_sim --fixed-ball).
+  bool fixed_ball = false;
   int delay_ticks = 1;                   ///< echoed in the summary
   std::vector<Push> pushes;              ///< echoed with their capture-point bounds
   double com_height_m = 0.26;            ///< the engine's CoM height (summary, capture-point bound) [m]

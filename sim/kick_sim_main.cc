@@ -249,6 +249,7 @@ struct Options {
   int broken_joint = -1;
   double broken_joint_t_s = 0.0;
   std::optional<double> ball_vanish_s;
+  bool fixed_ball = false;
   // issue 13: a rolling start, a later request, the perceived ball
   Eigen::Vector2d ball_velocity_m_s = Eigen::Vector2d::Zero();
   std::optional<double> request_at_s;
@@ -325,6 +326,8 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   app.add_option("--com-shift", com_shift, "plant fault: torso CoM shifted by X,Y [m] in the torso frame, |X|,|Y| <= 0.1");
   app.add_option("--broken-joint", broken_joint, "plant fault NAME:T: from time T [s] the joint's actuator stops following (kp 0)");
   app.add_option("--ball-vanish", ball_vanish, "fault T: from time T [s] the ball position in the request is NaN");
+  app.add_flag("--fixed-ball", o.fixed_ball, "the request keeps the --ball position on every tick (a host without "
+                                             "ball perception, e.g. naokick_lola --ball); default: the true ball");
   app.add_option("--ball-velocity", ball_velocity, "VX,VY: the ball rolls from --ball with this velocity at t = 0 "
                                                    "[m/s], |VX|, |VY| <= 3 (default 0,0)");
   app.add_option("--request-at", request_at, "T: the scenario's request from time T [s] on, a stand request "
@@ -642,6 +645,7 @@ int Run(const Options& o) {
   lc.scenario = o.scenario;
   lc.duration_s = o.duration_s;
   lc.ball_vanish_s = o.ball_vanish_s;
+  lc.fixed_ball = o.fixed_ball;
   lc.delay_ticks = o.delay_ticks;
   lc.pushes = o.pushes;
   lc.com_height_m = engine->com_height_m();

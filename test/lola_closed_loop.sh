@@ -2,7 +2,9 @@
 # kick_sim --lola + naokick_lola (issue 14), two processes over a Unix socket in the build tree.
 #   lola_closed_loop.sh kick   KICK_SIM NAOKICK_LOLA CONFIG OUTDIR
 #     the default kick through LoLA must reach the same ball outcome as kick_sim --config CONFIG
-#     in-process (final ball within 1 cm), both runs status ok, no bad message, one answer per
+#     --fixed-ball in-process (final ball within 1 cm; naokick_lola's request keeps its --ball, so
+#     the in-process engine is given the same: it decides from the ball it sees whether the foot's
+#     way back rises over it), both runs status ok, no bad message, one answer per
 #     sensor message; prints both balls, the difference and naokick_lola's cycle timing.
 #   lola_closed_loop.sh sigterm KICK_SIM NAOKICK_LOLA CONFIG OUTDIR
 #     SIGTERM to naokick_lola while it holds the stand: it ramps the stiffness down over --ramp-out
@@ -18,7 +20,7 @@ sock="$out/robocup"
 rm -f "$sock" inproc.json lola.json stats.json lola.err sim.err
 
 if [ "$mode" = kick ]; then
-  "$sim" --config "$config" --json inproc.json >/dev/null; rc_in=$?
+  "$sim" --config "$config" --fixed-ball --json inproc.json >/dev/null; rc_in=$?
   "$sim" --config "$config" --lola "$sock" --json lola.json 2>sim.err &
   sp=$!
   "$lola" --socket "$sock" --config "$config" --kick --ball 0.17,-0.05 --target 2,0 --stats stats.json 2>lola.err
