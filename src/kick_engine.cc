@@ -59,6 +59,10 @@ PreviewControllerConfig PreviewConfig(const KickEngineConfig& c, const Stance& s
   return p;
 }
 
+// [m] the foot's way back from a kick rises over the ball when it passes closer to it than this
+// (the foot follows its command ~foot_lag_s late, a few cm at the end of a kick)
+constexpr double kReturnBallClearanceM = 0.03;
+
 // Ticks of the kick phase: the curve's ticks plus the foot's tracking lag. The servos follow
 // the commanded foot about distance.foot_lag_s late, so when the command reaches the curve's
 // end the real foot is still on its way through the ball (a heel kick strikes in the phase's
@@ -102,6 +106,8 @@ struct KickEngine::Impl {
   std::int64_t tick = 0;  // the plan's clock
   Eigen::Isometry3d foot_from = Eigen::Isometry3d::Identity();  // kicking sole at phase entry
   Eigen::Isometry3d foot_target = Eigen::Isometry3d::Identity();
+  FootMove move;                     // the kicking foot's point-to-point move of the phase move_phase
+  Phase move_phase = Phase::kStand;  // (kStand: none)
   std::uint32_t last_request_id = 0;
   bool request_done = false;  // the action of last_request_id has run
   KickStatus final_status = KickStatus::kIdle;
@@ -165,6 +171,7 @@ struct KickEngine::Impl {
     balance.Reset(stance.Center());
     foot_target = stance.ground_sole(kick_side);
     foot_from = foot_target;
+    move_phase = Phase::kStand;
   }
 
   // The estimator released a fall (the robot is up again, on both feet): from the protective
@@ -234,6 +241,7 @@ struct KickEngine::Impl {
     PlanZmpFrom(Phase::kLean, tick, stance.Center());
     foot_from = stance.ground_sole(kick_side);
     foot_target = foot_from;
+    move_phase = Phase::kStand;
   }
 
   // after an abort: the ZMP goes to `goal` from where it is now, over the center phase (after
@@ -247,9 +255,16 @@ struct KickEngine::Impl {
     balance.Refill(tick);
   }
 
-  void OnPhaseEntry(const KickRequest& request) noexcept {
+  void OnPhaseEntry(const KickRequest& request, const Eigen::Vector2d& com_target) noexcept {
     foot_from = foot_target;
-    if (machine.phase() != Phase::kKick) return;
+    if (machine.phase() != Phase::kKick) {
+      // a move in the air starts where the commanded foot is: the kick's end may lie beyond
+      // reach (relaxed by the IK) or ahead of the rate-limited joints (3 cm after a 40 deg
+      // side-back kick), and a move from the target would first jump back to it
+      if (machine.FootInAir() && machine.phase() != Phase::kLift) foot_from = body.CommandedSole(kick_side, limiter.last());
+      StretchMove(com_target);
+      return;
+    }
     // the curve from the latest ball position (it may have moved), starting where the foot is.
     (void)planner.StartCurve(request, foot_target, &plan);
     const int planned = machine.PhaseTicks(Phase::kKick);
@@ -259,35 +274,86 @@ struct KickEngine::Impl {
     if (machine.PhaseTicks(Phase::kKick) != planned) PlanZmpFrom(Phase::kKick, tick + 1, stance.SoleCenter(Other(kick_side)));
   }
 
-  void UpdateFootTarget(const KickRequest& request) noexcept {
-    const double s = machine.progress();
-    const Eigen::Isometry3d& ground = stance.ground_sole(kick_side);
+  // A point-to-point foot move is timed for its joints (KickPlanner::TimeMove): at the nominal
+  // phase length the rate limiter bent the path (after a 40 deg side-back kick the return's pitch
+  // joints were capped for 0.2 s, the sole swung 5 cm outwards into the ball and the foot came
+  // down on it). A longer phase moves the ZMP's later ramps with it.
+  void StretchMove(const Eigen::Vector2d& com_target) noexcept {
+    if (!StartMove()) return;
+    const Phase p = machine.phase();
+    const int nominal = machine.PhaseTicks(p);
+    // the return starts after the kick, whose end may lie beyond reach: the joints catch up first
+    planner.TimeMove(kick_side, com_target, limiter.last(), p == Phase::kReturn, nominal * config.dt_s, &move);
+    // whole ticks (half a tick more than the nominal length is not worth one), the time law
+    // scaled to fill them
+    const int needed = std::max(nominal, static_cast<int>(std::ceil(move.duration_s() / config.dt_s - 0.5)));
+    const double scale = needed * config.dt_s / move.duration_s();
+    for (double& t : move.time_s) t *= scale;
+    if (needed == nominal) return;
+    machine.StretchPhase(p, needed);
+    PlanZmpFrom(p, tick + 1, balance.zmp().At(tick));
+  }
+
+  // The current phase's point-to-point move of the kicking sole from foot_from (FootMotion
+  // kToLifted, kOverBall, kToSwingBack, kToGround) at the phase's nominal time law; false for the
+  // other motions.
+  bool StartMove() noexcept {
+    move_phase = machine.phase();
+    move.from = foot_from;
+    move.rise_m = 0.0;
     switch (machine.record().foot) {
-      case FootMotion::kGround: foot_target = ground; break;
-      case FootMotion::kToLifted: foot_target = LerpPose(foot_from, stance.LiftedNeutral(kick_side), SmoothStep(s)); break;
+      case FootMotion::kToLifted: move.to = stance.LiftedNeutral(kick_side); break;
       case FootMotion::kOverBall:
-        // Rises over the ball's path, by the ball's radius at its middle: the curve ends beside
+        // Rises over the ball's path, by the ball's radius at its middle, when the ball (as last
+        // seen, rolling on at its filtered velocity) comes within kReturnBallClearanceM of the
+        // foot on its level way back at the nominal time law: the curve ends beside
         // the ball at strike height, and the lagging foot overshoots it and rides up (the robot
         // rolls outwards); going straight back, the heel of a side-back kick slid along the slow
-        // ball and dragged it sideways, or pulled it under the foot.
-        foot_target = LerpPose(foot_from, stance.LiftedNeutral(kick_side), SmoothStep(s));
-        foot_target.translation().z() += config.bezier.ball_radius_m * std::sin(kPi * s);
+        // ball and dragged it sideways, or pulled it under the foot. A ball already away (a kick
+        // at full speed) leaves the foot the level way, which its joints make in the nominal time.
+        move.to = stance.LiftedNeutral(kick_side);
+        move.Nominal(machine.PhaseTicks(machine.phase()) * config.dt_s);
+        move.rise_m = planner.MoveClearsBall(kick_side, move, ball_filter.ball(), ball_filter.velocity_mps(),
+                                             kReturnBallClearanceM, FootMove::kSamples)
+                          ? 0.0
+                          : config.bezier.ball_radius_m;
         break;
-      case FootMotion::kToSwingBack:
-        (void)planner.UpdateSwingBack(request, &plan);  // follows the latest ball
-        foot_target = LerpPose(foot_from, KickPlanner::SoleAtStrike(plan, plan.swing_back), SmoothStep(s));
-        break;
+      case FootMotion::kToSwingBack: move.to = KickPlanner::SoleAtStrike(plan, plan.swing_back); break;
+      case FootMotion::kToGround: move.to = stance.ground_sole(kick_side); break;
+      case FootMotion::kGround:
+      case FootMotion::kAlongCurve:
+      case FootMotion::kHoldPose: return false;
+    }
+    move.Nominal(machine.PhaseTicks(machine.phase()) * config.dt_s);
+    return true;
+  }
+
+  void UpdateFootTarget(const KickRequest& request) noexcept {
+    const FootMotion motion = machine.record().foot;
+    const double elapsed = static_cast<double>(machine.ticks_in_phase() + 1) * config.dt_s;
+    switch (motion) {
+      case FootMotion::kGround: foot_target = stance.ground_sole(kick_side); break;
       case FootMotion::kAlongCurve: {
         // the curve is traversed in kick_time_s, then its end is held for the foot's lag
         // (KickPhaseTicks)
-        const double elapsed = static_cast<double>(machine.ticks_in_phase() + 1) * config.dt_s;
         const double f = std::min(1.0, elapsed / std::max(plan.kick_time_s, config.dt_s));
         foot_target = KickPlanner::SoleAtStrike(plan, KickPlanner::StrikePoint(plan, KickPlanner::CurveParameter(plan, f)));
         break;
       }
-      case FootMotion::kToGround: foot_target = LerpPose(foot_from, ground, SmoothStep(s)); break;
       case FootMotion::kHoldPose:
         if (machine.FootInAir()) foot_target = stance.LiftedNeutral(kick_side);
+        break;
+      case FootMotion::kToLifted:
+      case FootMotion::kOverBall:
+      case FootMotion::kToSwingBack:
+      case FootMotion::kToGround:
+        // a phase entered by an abort starts its move here, at the nominal time law
+        if (move_phase != machine.phase()) (void)StartMove();
+        if (motion == FootMotion::kToSwingBack) {
+          (void)planner.UpdateSwingBack(request, &plan);  // follows the latest ball
+          move.to = KickPlanner::SoleAtStrike(plan, plan.swing_back);
+        }
+        foot_target = move.At(move.Progress(elapsed));
         break;
     }
   }
@@ -542,7 +608,7 @@ struct KickEngine::Impl {
         status = final_status;
         outcome.Standing(state_tick, state_time_s);
       } else {
-        OnPhaseEntry(plan_request);
+        OnPhaseEntry(plan_request, out.com_target);
       }
     }
     cmd.status = status;

@@ -102,19 +102,26 @@ Eigen::Isometry3d KickPlanner::TorsoOverSupport(Side support, double foot_yaw) c
   return t;
 }
 
-// the kicking foot (its outline, foot_size_m around foot_center_m) keeps `clearance_m` [m] from
-// the ball (a circle of ball_radius_m) at kSwingBackSamples poses of the swing back,
-// LerpPose(lifted neutral, SoleAtStrike(strike), SmoothStep(s)) as the engine moves it.
+// the swing back, LerpPose(lifted neutral, SoleAtStrike(strike), SmoothStep(s)) as the engine
+// moves it, keeps `clearance_m` from the ball at kSwingBackSamples poses (MoveClearsBall)
 bool KickPlanner::SwingBackClearsBall(const KickPlan& plan, const Eigen::Vector2d& ball,
                                       const Eigen::Vector3d& strike, double clearance_m) const noexcept {
-  const Side side = plan.choice.kick_side;
-  const Eigen::Isometry3d from = stance_.LiftedNeutral(side);
-  const Eigen::Isometry3d to = SoleAtStrike(plan, strike);
+  FootMove move;
+  move.from = stance_.LiftedNeutral(plan.choice.kick_side);
+  move.to = SoleAtStrike(plan, strike);
+  return MoveClearsBall(plan.choice.kick_side, move, ball, Eigen::Vector2d::Zero(), clearance_m, kSwingBackSamples);
+}
+
+bool KickPlanner::MoveClearsBall(Side side, const FootMove& move, const Eigen::Vector2d& ball_now,
+                                 const Eigen::Vector2d& ball_velocity, double clearance_m, int samples) const noexcept {
+  if (!ball_now.allFinite() || !ball_velocity.allFinite()) return false;
   const Eigen::Vector2d half = 0.5 * config_.bezier.foot_size_m;
   const Eigen::Vector2d center(config_.bezier.foot_center_m.x(), SideSign(side) * config_.bezier.foot_center_m.y());
   const double clear = config_.bezier.ball_radius_m + clearance_m;
-  for (int k = 1; k <= kSwingBackSamples; ++k) {
-    const Eigen::Isometry3d sole = LerpPose(from, to, SmoothStep(static_cast<double>(k) / kSwingBackSamples));
+  for (int k = 1; k <= samples; ++k) {
+    const double s = static_cast<double>(k) / samples;
+    const Eigen::Isometry3d sole = move.At(s);
+    const Eigen::Vector2d ball = ball_now + ball_velocity * move.TimeAt(s);
     const Eigen::Vector2d local =
         (sole.linear().transpose() * (Eigen::Vector3d(ball.x(), ball.y(), sole.translation().z()) -
                                       sole.translation())).head<2>() - center;
@@ -431,6 +438,45 @@ Eigen::Vector3d KickPlanner::StrikePoint(const KickPlan& plan, double t) noexcep
     p.z() += std::min(plan.lift_max_m, plan.lift_slope * std::max(0.0, (p.head<2>() - plan.lift_from_m).dot(plan.lift_dir)));
   }
   return p;
+}
+
+void KickPlanner::TimeMove(Side kick_side, const Eigen::Vector2d& com_target, const JointArray& q, bool catch_up,
+                           double nominal_s, FootMove* move) const noexcept {
+  constexpr int kSamples = FootMove::kSamples;
+  WholeBodyIK probe = body_;
+  JointArray now = q, before = q;
+  // need[i]: [s] the joints' way over sample interval i at f v_j; with catch_up the first
+  // interval's way also takes each joint from its command q_j to the start
+  std::array<double, kSamples + 1> need{};
+  for (int i = 0; i <= kSamples; ++i) {
+    (void)probe.Solve(com_target, kick_side, true, move->At(static_cast<double>(i) / kSamples), &now);
+    if (i > 0) {
+      for (Side leg : {Side::kLeft, Side::kRight}) {
+        for (int k = 0; k < kNumLegJoints; ++k) {
+          const std::size_t j = static_cast<std::size_t>(LegJoint(leg, k));
+          const double way = std::abs(now[j] - before[j]) + (i == 1 && catch_up ? std::abs(before[j] - q[j]) : 0.0);
+          const double t = way / (limits_[j].velocity_rad_s * config_.kick_speed_fraction);
+          if (std::isfinite(t)) need[static_cast<std::size_t>(i)] = std::max(need[static_cast<std::size_t>(i)], t);
+        }
+      }
+    }
+    before = now;
+  }
+  // an interval lasts what its joints need, or its neighbours' rate (the rate may peak between
+  // two samples, at a kink of q(s), e.g. where the torso yaw reaches its bound; the first
+  // interval's catch-up is its own), at least the nominal share
+  move->time_s[0] = 0.0;
+  for (int i = 1; i <= kSamples; ++i) {
+    const std::size_t u = static_cast<std::size_t>(i);
+    double interval = std::max(nominal_s / kSamples, need[u]);
+    if (i > 2) interval = std::max(interval, need[u - 1]);
+    if (i > 1 && i < kSamples) interval = std::max(interval, need[u + 1]);
+    move->time_s[u] = move->time_s[u - 1] + interval;
+  }
+  if (move->duration_s() > kMaxMoveS) {
+    const double k = kMaxMoveS / move->duration_s();
+    for (double& t : move->time_s) t *= k;
+  }
 }
 
 int KickPlanner::TicksFor(double kick_time_s) const noexcept {

@@ -40,6 +40,11 @@ bool WholeBodyIK::LegReaches(Side kick_side, const Eigen::Isometry3d& torso,
   return (reached - relaxed.translation()).norm() < 0.005;
 }
 
+Eigen::Isometry3d WholeBodyIK::CommandedSole(Side kick_side, const JointArray& q) const noexcept {
+  const Side support = Other(kick_side);
+  return stance_.ground_sole(support) * model_.SolePose(support, q).inverse() * model_.SolePose(kick_side, q);
+}
+
 bool WholeBodyIK::Solve(const Eigen::Vector2d& com_target, Side kick_side, bool foot_in_air,
                         const Eigen::Isometry3d& kick_sole_target, JointArray* q) noexcept {
   const Side support = Other(kick_side);

@@ -40,9 +40,18 @@ TEST(BallFilterTest, CleanRollingBallIsFollowed) {
     if (k >= 3) {
       EXPECT_LT((f.ball() - ball).norm(), 5e-4) << "tick " << k;  // the line, not the lagging mean
     }
+    if (k >= 20) {
+      // [m/s] the line's slope: the mean velocity of the window (0.2 s), i.e. of 0.1 s ago
+      EXPECT_NEAR(f.velocity_mps().x(), -(v + 0.13 * 0.1), 0.003) << "tick " << k;
+      EXPECT_NEAR(f.velocity_mps().y(), 0.0, 1e-9);
+    }
     ball.x() -= v * 0.01;
     v -= 0.13 * 0.01;
   }
+  // a still ball has none
+  BallFilter still{BallFilterConfig{}};
+  for (int k = 0; k < 30; ++k) still.Observe(kBall);
+  EXPECT_EQ(still.velocity_mps(), Eigen::Vector2d::Zero());
 }
 
 TEST(BallFilterTest, NoisyStillBallMovesThePlannedBallRarelyAndKeepsItClose) {

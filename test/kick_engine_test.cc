@@ -180,6 +180,114 @@ TEST_F(KickEngineTest, DefaultKickRunsAllPhasesAndTouchesTheBall) {
 }
 
 
+// Every point-to-point move of the kicking foot (lift, swing back, return, put down) is timed for
+// the joints' velocity limits (KickPlanner::TimeMove), so the rate limiter does not bend it: it
+// clips a leg joint's command (a step of its limit v dt) on at most 3 % of the move ticks, and only
+// in a move's first 0.1 s (the joints catching up with the end of a kick that lay beyond reach, or
+// with the torso settling); and the lift, swing back and put down keep the sole, as the commanded
+// joints place it (FK, the support sole on the ground), within 5 mm of its target. This loop has
+// no ball to kick away, so every return rises over the ball. Kicks: the default, the side-back
+// kick whose return the
+// rate limiter capped for 0.2 s at the phases' nominal lengths (ball -0.10, 0.18 to 120 deg: the
+// sole swung 5 cm outwards into the ball and came down on it in kick_sim), and seeded random
+// bearings from their placements moved up to 2 cm. (The return's sole is not held to 5 mm: with
+// the hip yaw-pitch shared with the support leg, the lifted leg reaches a turning foot's pose only
+// approximately, measured up to 14 mm off in these kicks without any joint at its rate limit.)
+TEST_F(KickEngineTest, TheRateLimiterDoesNotBendTheFootMoves) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> bearing(-M_PI, M_PI), jitter(-0.02, 0.02);
+  std::vector<KickRequest> kicks = {Kick(0.17, -0.05, 2.0, 0.0), Kick(-0.10, 0.18, -1.10, 1.912)};
+  for (int i = 0; i < 8; ++i) {
+    const double b = bearing(rng);
+    const KickPlacement p = engine_.Placement(b);
+    if (p.status != PlacementStatus::kOk) continue;
+    const Eigen::Vector2d ball = p.placement + Eigen::Vector2d(jitter(rng), jitter(rng));
+    kicks.push_back(Kick(ball.x(), ball.y(), ball.x() + 2.0 * std::cos(b), ball.y() + 2.0 * std::sin(b)));
+  }
+  int kicked = 0, move_ticks = 0, capped_ticks = 0;
+  for (const KickRequest& k : kicks) {
+    engine_.Reset();
+    const Run run = RunKick(k);
+    if (run.commands.back().status != KickStatus::kDone) continue;  // refused: nothing moved
+    ++kicked;
+    const Side kick = run.commands.back().kick_left ? Side::kLeft : Side::kRight;
+    int in_phase = 0;
+    for (std::size_t t = 1; t < run.commands.size(); ++t) {
+      const JointCommand& c = run.commands[t];
+      in_phase = c.phase == run.commands[t - 1].phase ? in_phase + 1 : 0;
+      const bool move = c.phase == Phase::kLift || c.phase == Phase::kSwingBack || c.phase == Phase::kReturn ||
+                        c.phase == Phase::kPutDown;
+      if (!move) continue;
+      ++move_ticks;
+      bool capped = false;
+      for (Side leg : {Side::kLeft, Side::kRight}) {
+        for (int j = 0; j < kNumLegJoints; ++j) {
+          const int id = LegJoint(leg, j);
+          const double step = std::abs(c.angles_rad[static_cast<std::size_t>(id)] -
+                                       run.commands[t - 1].angles_rad[static_cast<std::size_t>(id)]);
+          if (step < (1.0 - 1e-9) * engine_.model().limits(id).velocity_rad_s * config_.dt_s) continue;  // not clipped
+          capped = true;
+          EXPECT_LT(in_phase, 10) << kJointNames[static_cast<std::size_t>(id)] << " at its rate limit in "
+                                  << PhaseName(c.phase) << " tick " << in_phase << ", ball " << k.ball_m.transpose()
+                                  << " target " << k.target_m.transpose();
+        }
+      }
+      capped_ticks += capped ? 1 : 0;
+      if (c.phase == Phase::kReturn) continue;
+      const Eigen::Isometry3d support_in_torso = engine_.model().SolePose(Other(kick), c.angles_rad);
+      Eigen::Isometry3d support_ground = Eigen::Isometry3d::Identity();
+      support_ground.translation() = Eigen::Vector3d(0.0, SideSign(Other(kick)) * engine_.config().stance.foot_y_m, 0.0);
+      const Eigen::Vector3d sole =
+          (support_ground * support_in_torso.inverse() * engine_.model().SolePose(kick, c.angles_rad)).translation();
+      EXPECT_LT((sole - c.diag.kick_foot_m).norm(), 0.005)
+          << PhaseName(c.phase) << " tick " << in_phase << ", ball " << k.ball_m.transpose();
+    }
+  }
+  EXPECT_GE(kicked, 6);
+  EXPECT_LE(capped_ticks, 0.03 * move_ticks) << capped_ticks << " of " << move_ticks << " move ticks at a rate limit";
+}
+
+// The foot's way back from a kick rises over the ball (by its radius) only when the ball, as the
+// engine sees it and rolling on at its filtered velocity, would come within reach of the level
+// way back; otherwise it goes back level, in the nominal return time. The default kick's return
+// in this loop (no ball physics): with the ball still where it was (never kicked away) the foot
+// target rises >= 4 cm over the lifted neutral height, and the return lasts longer (its joints
+// need it); with the ball seen rolling away along the kick from the kick phase on (1.5 m/s) it
+// stays within 5 mm of that height and the return lasts its nominal time.
+TEST_F(KickEngineTest, TheReturnRisesOverTheBallOnlyWhenTheBallIsInItsWay) {
+  const double lifted_z = config_.stance.lift_height_m;
+  for (const bool kicked_away : {false, true}) {
+    engine_.Reset();
+    KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
+    JointArray q = engine_.StandPose();
+    std::vector<JointCommand> commands;
+    int kick_ticks = 0;
+    for (int k = 0; k < 600; ++k) {
+      const JointCommand cmd =
+          engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k), commands.empty() ? nullptr : &commands.back()), r);
+      commands.push_back(cmd);
+      q = cmd.angles_rad;
+      if (kicked_away && cmd.phase == Phase::kKick) r.ball_m.x() = 0.17 + 1.5 * 0.01 * ++kick_ticks;
+      if (k > 5 && cmd.phase == Phase::kStand && cmd.status != KickStatus::kRunning) break;
+    }
+    double highest = 0.0;
+    int return_ticks = 0;
+    for (const JointCommand& c : commands) {
+      if (c.phase != Phase::kReturn) continue;
+      highest = std::max(highest, c.diag.kick_foot_m.z());
+      ++return_ticks;
+    }
+    const int nominal = static_cast<int>(std::lround(config_.phases.durations.return_s / config_.dt_s));
+    if (kicked_away) {
+      EXPECT_LT(highest, lifted_z + 0.005);
+      EXPECT_EQ(return_ticks, nominal);
+    } else {
+      EXPECT_GT(highest, lifted_z + 0.04);
+      EXPECT_GT(return_ticks, nominal);
+    }
+  }
+}
+
 // KickDiagnostics::replans counts the plans made again for a ball (or target) that moved since
 // the plan before, the first plan not included: a still ball's kick has none; a ball that moves
 // once in the first half of the swing back (before ball_filter.freeze_swing_back) is re-planned

@@ -337,4 +337,71 @@ TEST_F(KickPlannerTest, BallAlongKickIsTheOffsetFromTheGeometricPlacementAlongTh
 }
 
 }  // namespace
+// KickPlanner::TimeMove: a move the joints can make at its nominal length keeps it (the uniform
+// time law); one they cannot is lengthened where it needs to be, and then, stepped tick by tick
+// through the whole-body IK (independently of the planner's samples), no leg joint moves faster
+// than its velocity limit. The same move at the nominal law does exceed it (the check can fail).
+TEST_F(KickPlannerTest, AFootMoveIsTimedForTheJointsVelocityLimits) {
+  const Side kick = Side::kRight;
+  const Eigen::Vector2d com = stance_.SoleCenter(Other(kick));
+  JointArray q = stance_.pose();
+  body_.Reset();
+  for (int i = 0; i < 20; ++i) (void)body_.Solve(com, kick, true, stance_.LiftedNeutral(kick), &q);
+
+  const auto steps = [&](const FootMove& move, const JointArray& start) {
+    WholeBodyIK probe = body_;
+    JointArray now = start, before = start;
+    double worst = 0.0;  // the largest joint step as a share of its limit x dt
+    const int ticks = static_cast<int>(std::ceil(move.duration_s() / config_.dt_s - 1e-9));
+    for (int k = 1; k <= ticks; ++k) {
+      (void)probe.Solve(com, kick, true, move.At(move.Progress(k * config_.dt_s)), &now);
+      for (Side leg : {Side::kLeft, Side::kRight}) {
+        for (int j = 0; j < kNumLegJoints; ++j) {
+          const int id = LegJoint(leg, j);
+          worst = std::max(worst, std::abs(now[static_cast<std::size_t>(id)] - before[static_cast<std::size_t>(id)]) /
+                                      (model_.limits(id).velocity_rad_s * config_.dt_s));
+        }
+      }
+      before = now;
+    }
+    return worst;
+  };
+
+  FootMove slow;
+  slow.from = stance_.LiftedNeutral(kick);
+  slow.to = slow.from;
+  slow.to.translation().x() += 0.01;
+  slow.Nominal(0.25);
+  planner_.TimeMove(kick, com, q, false, 0.25, &slow);
+  EXPECT_NEAR(slow.duration_s(), 0.25, 1e-12);
+  for (int i = 0; i <= FootMove::kSamples; ++i) EXPECT_NEAR(slow.time_s[static_cast<std::size_t>(i)], 0.25 * i / FootMove::kSamples, 1e-12);
+
+  FootMove fast;
+  fast.from = stance_.LiftedNeutral(kick);
+  fast.to = fast.from;
+  fast.to.translation() += Eigen::Vector3d(0.08, -0.03, 0.0);
+  fast.to.linear() = Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix() * fast.to.linear();
+  fast.rise_m = 0.03;
+  fast.Nominal(0.1);
+  EXPECT_GT(steps(fast, q), 1.2) << "the nominal law should be too fast for the joints";
+  planner_.TimeMove(kick, com, q, false, 0.1, &fast);
+  EXPECT_GT(fast.duration_s(), 0.1);
+  EXPECT_LE(fast.duration_s(), KickPlanner::kMaxMoveS);
+  for (int i = 1; i <= FootMove::kSamples; ++i) {
+    EXPECT_GE(fast.time_s[static_cast<std::size_t>(i)] - fast.time_s[static_cast<std::size_t>(i - 1)],
+              0.1 / FootMove::kSamples - 1e-12);
+  }
+  EXPECT_LE(steps(fast, q), 1.0);
+  // the time law: the path from rest to rest, progress monotone in time
+  EXPECT_DOUBLE_EQ(fast.Progress(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(fast.Progress(fast.duration_s()), 1.0);
+  double last = 0.0;
+  for (double t = 0.0; t <= fast.duration_s(); t += 0.005) {
+    EXPECT_GE(fast.Progress(t), last);
+    last = fast.Progress(t);
+  }
+  EXPECT_TRUE(fast.At(0.0).isApprox(fast.from, 1e-12));
+  EXPECT_TRUE(fast.At(1.0).isApprox(fast.to, 1e-9));
+}
+
 }  // namespace naokick

@@ -55,6 +55,9 @@ class BallFilter {
 
   /// The ball to plan for [m] (the latest position when disabled; NaN before the first).
   const Eigen::Vector2d& ball() const noexcept { return planned_; }
+  /// The ball's velocity [m/s]: the window line's slope where it is significant (the ball
+  /// rolls), else zero.
+  Eigen::Vector2d velocity_mps() const noexcept { return velocity_ / config_.dt_s; }
   /// σ̂ of the window [m], the residual spread about its line (0 with fewer than 3 positions).
   double noise_m() const noexcept { return sigma_; }
   /// Times the planned ball moved since Reset() [1].

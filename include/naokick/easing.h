@@ -4,6 +4,8 @@
 /// reference's ramps) and the pose interpolation they drive. Header-only, allocation-free.
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -24,5 +26,49 @@ inline Eigen::Isometry3d LerpPose(const Eigen::Isometry3d& a, const Eigen::Isome
   out.linear() = Eigen::Quaterniond(a.linear()).slerp(s, Eigen::Quaterniond(b.linear())).toRotationMatrix();
   return out;
 }
+
+/// A point-to-point move of the kicking sole in a timed phase (lift, swing back, return, put
+/// down) along one path in space: at path progress s ∈ [0, 1] the pose LerpPose(from, to, e(s)),
+/// raised by rise_m · sin(π e(s)) (rise_m > 0: over the ball's path after a kick), so the foot
+/// starts and stops at rest in every direction. Its time law: s(t) linear between the samples
+/// (i / kSamples, time_s[i]); time_s[i] = i T / kSamples for the nominal phase of T seconds, and
+/// longer where the joints need it (KickPlanner::TimeMove).
+struct FootMove {
+  static constexpr int kSamples = 24;
+  Eigen::Isometry3d from = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d to = Eigen::Isometry3d::Identity();
+  double rise_m = 0.0;                       ///< [m]
+  std::array<double, kSamples + 1> time_s{};  ///< [s] elapsed at path progress i / kSamples
+
+  /// The pose at path progress `s` (clamped to [0, 1]).
+  Eigen::Isometry3d At(double s) const noexcept {
+    const double e = SmoothStep(s);
+    Eigen::Isometry3d p = LerpPose(from, to, e);
+    if (rise_m != 0.0) p.translation().z() += rise_m * std::sin(3.14159265358979323846 * e);
+    return p;
+  }
+  /// Sets the nominal time law: a phase of `duration_s` [s], uniform in s.
+  void Nominal(double duration_s) noexcept {
+    for (int i = 0; i <= kSamples; ++i) time_s[static_cast<std::size_t>(i)] = duration_s * i / kSamples;
+  }
+  /// [s] the move's length.
+  double duration_s() const noexcept { return time_s[kSamples]; }
+  /// [s] when the move is at path progress `s` (clamped to [0, 1]; linear between the samples).
+  double TimeAt(double s) const noexcept {
+    const double x = std::clamp(s, 0.0, 1.0) * kSamples;
+    const int i = std::min(kSamples - 1, static_cast<int>(x));
+    const double a = time_s[static_cast<std::size_t>(i)], b = time_s[static_cast<std::size_t>(i + 1)];
+    return a + (x - i) * (b - a);
+  }
+  /// Path progress after `elapsed_s` [s] of the move, in [0, 1].
+  double Progress(double elapsed_s) const noexcept {
+    if (!(duration_s() > 0.0) || !(elapsed_s < duration_s())) return 1.0;
+    int i = 0;
+    while (i < kSamples - 1 && time_s[static_cast<std::size_t>(i + 1)] <= elapsed_s) ++i;
+    const double a = time_s[static_cast<std::size_t>(i)], b = time_s[static_cast<std::size_t>(i + 1)];
+    const double f = b > a ? std::clamp((elapsed_s - a) / (b - a), 0.0, 1.0) : 1.0;
+    return (i + f) / kSamples;
+  }
+};
 
 }  // namespace naokick

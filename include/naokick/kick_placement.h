@@ -81,7 +81,10 @@ struct KickPlacement {
   int region_size = 0;
   /// What the behaviour can expect of the kick from the placement (issue 13):
   /// the kick phase's length as planned there [ticks], and the whole kick's nominal duration,
-  /// lean start to center end (the lean may last longer until the CoM is over the support foot) [s];
+  /// lean start to center end [s] (the lean may last longer until the CoM is over the support
+  /// foot, and a foot move longer where its joints need it: KickPlanner::TimeMove; from the
+  /// placements at 0, ±60, 90 and 180° the return after a kick whose end lay beyond reach added
+  /// up to 0.02 s, and a return rising over a ball still at the foot more);
   int kick_ticks = 0;
   double duration_s = 0.0;
   /// the rest distances the distance model can aim for with this strength and striking face, and

@@ -13,6 +13,7 @@
 
 #include "naokick/bezier_curve.h"
 #include "naokick/bezier_planner.h"
+#include "naokick/easing.h"
 #include "naokick/joints.h"
 #include "naokick/kick_distance.h"
 #include "naokick/kick_request.h"
@@ -150,6 +151,26 @@ class KickPlanner {
   /// Fraction of the kick phase at curve parameter `t` (the time law: t for a precise kick,
   /// time_s(t) / time_s(1) when time-scaled, linear between the samples).
   static double PhaseFraction(const KickPlan& plan, double t) noexcept;
+
+  /// The time law of a point-to-point foot move (FootMove::time_s) such that no leg joint moves
+  /// faster than kick_speed_fraction f × its velocity limit v_j: the whole-body IK (a copy of the
+  /// engine's, from its torso now, `q` its last command; the CoM target kept) solves the move at
+  /// the path samples s_i = i / FootMove::kSamples, and sample interval i lasts
+  /// max(T / kSamples, n_{i−1}, n_i, n_{i+1}), T = `nominal_s`, n_i = max_j |q_j(s_i) − q_j(s_{i−1})| / (f v_j)
+  /// (a neighbour's rate too: between two samples the rate may peak at a kink of q(s), e.g. where
+  /// the torso yaw reaches its bound; n_1 on its own). With `catch_up`, n_1 also takes each joint
+  /// from q_j to q_j(s_0): after a kick whose end lay beyond reach, the IK's answer at the move's
+  /// start is not the command. In all at most kMaxMoveS (then scaled down uniformly).
+  void TimeMove(Side kick_side, const Eigen::Vector2d& com_target, const JointArray& q, bool catch_up,
+                double nominal_s, FootMove* move) const noexcept;
+  static constexpr double kMaxMoveS = 1.0;
+  /// Whether the kicking foot's outline (bezier.foot_size_m about foot_center_m, mirrored for
+  /// the left foot) keeps `clearance_m` [m] from the ball (a circle of ball_radius_m, in the
+  /// plane) at the poses move.At(k / samples), k = 1..samples, the ball rolling on from `ball` at
+  /// `ball_velocity` [m/s] to where it is at the move's time law (FootMove::time_s). False for a
+  /// non-finite ball.
+  bool MoveClearsBall(Side side, const FootMove& move, const Eigen::Vector2d& ball,
+                      const Eigen::Vector2d& ball_velocity, double clearance_m, int samples) const noexcept;
 
   /// Ticks of a kick phase that lasts `kick_time_s`: ⌈kick_time_s / Δt⌉ in [1, max_kick_ticks].
   int TicksFor(double kick_time_s) const noexcept;

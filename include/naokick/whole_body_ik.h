@@ -42,6 +42,9 @@ class WholeBodyIK {
   /// the air may roll with the leg.
   Eigen::Isometry3d RelaxedKickSole(Side kick_side, const Eigen::Isometry3d& torso,
                                     const Eigen::Isometry3d& sole) const noexcept;
+  /// Where the joints `q` place the kicking sole (ground frame): FK of both legs, the support
+  /// sole on its ground pose, T = G_support · S_support(q)⁻¹ · S_kick(q).
+  Eigen::Isometry3d CommandedSole(Side kick_side, const JointArray& q) const noexcept;
   /// The kicking leg reaches the relaxed `sole` from `torso` within 5 mm (FK of the IK answer).
   bool LegReaches(Side kick_side, const Eigen::Isometry3d& torso, const Eigen::Isometry3d& sole) const noexcept;
 
