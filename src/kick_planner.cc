@@ -20,6 +20,8 @@ constexpr int kSwingBackRadii = 7;
 constexpr int kSwingBackAngles = 36;
 constexpr int kSwingBackSamples = 8;
 constexpr double kSwingBackMaxTurnRad = 0.5 * M_PI;
+// Plan(): the leg reaches the kick curve at this many + 1 evenly spaced curve parameters
+constexpr int kReachSamples = 20;
 
 // The kick's direction, atan2 of target − ball in the robot frame [rad] (the distance model's bearing).
 double Bearing(const KickPlan& plan) noexcept {
@@ -276,12 +278,11 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
       continue;
     }
     const Eigen::Isometry3d t = TorsoOverSupport(support, plan.foot_yaw_rad);
-    bool reaches = true;
-    for (const Eigen::Vector3d& strike : {plan.swing_back, plan.curve.Evaluate(1.0), plan.curve.Evaluate(0.5)}) {
-      if (!body_.LegReaches(choice.kick_side, t, SoleAtStrike(plan, strike))) {
-        reaches = false;
-        break;
-      }
+    // the swing back and the whole curve (kReachSamples + 1 points, its end first: where a
+    // refused curve most often leaves the leg's reach)
+    bool reaches = body_.LegReaches(choice.kick_side, t, SoleAtStrike(plan, plan.swing_back));
+    for (int i = kReachSamples; i >= 0 && reaches; --i) {
+      reaches = body_.LegReaches(choice.kick_side, t, SoleAtStrike(plan, plan.curve.Evaluate(static_cast<double>(i) / kReachSamples)));
     }
     if (reaches) {
       plan.refusal = KickRefusal::kNone;

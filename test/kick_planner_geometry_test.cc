@@ -254,7 +254,7 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
 
   void CheckReach(bool strict) {
     constexpr double kPositionTol = 0.001, kAngleTol = 0.5 * M_PI / 180.0;
-    constexpr double kPlannerTol = 0.005;  // WholeBodyIK::LegReaches, at the three points Plan() checks
+    constexpr double kPlannerTol = 0.005;  // WholeBodyIK::LegReaches, at the points Plan() checks
     int plans_missed = 0, samples_missed = 0, samples = 0, beyond_planner_tol = 0, angle_missed = 0, checked_missed = 0;
     double worst_p = 0.0, worst_a = 0.0;
     // FK of the IK's answer for the commanded (relaxed) sole at `strike`: position and angle errors
@@ -286,7 +286,7 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
         if (dp > plan_p) plan_p = dp, plan_t = k / 100.0;
         worst_a = std::max(worst_a, da);
       }
-      // the points the planner checks: the swing back, the curve's middle and end
+      // the swing back, the curve's middle and end (among the points the planner checks)
       for (const Eigen::Vector3d& strike : {plan.swing_back, plan.curve.Evaluate(0.5), plan.curve.Evaluate(1.0)}) {
         double dp = 0.0, da = 0.0;
         miss(side, torso, plan, strike, &dp, &da);
@@ -309,6 +309,7 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
     ExpectCoverage(n);
     EXPECT_EQ(angle_missed, 0) << "samples whose sole orientation the leg misses by more than 0.5 deg";
     EXPECT_EQ(checked_missed, 0) << "the planner's own reach points missed by more than 5 mm";
+    EXPECT_EQ(beyond_planner_tol, 0) << "curve samples missed by more than the planner's 5 mm";
     if (strict) {
       EXPECT_EQ(samples_missed, 0) << "curve samples the leg misses by more than 1 mm or 0.5 deg";
     }
@@ -482,9 +483,11 @@ TEST_F(KickPlannerGeometryTest, DISABLED_TheSwingBackKeepsTheMarginToo) { CheckF
 // solved by the IK for the commanded sole (the strike-point sole, tilted about its x axis by
 // WholeBodyIK::RelaxedKickSole as the engine commands it), and the robot model's FK of that answer
 // must give the commanded sole within 1 mm and 0.5°: the curve is inside the leg's reach.
-// Asserted: the orientation within 0.5° everywhere, and the three points Plan() checks (swing back,
-// middle, end) within its own 5 mm. Found: Plan() checks only those three points, and between
-// them 10 of 348 plans leave the leg's reach (198 of 35148 samples beyond 1 mm, worst 6.6 mm).
+// Asserted: the orientation within 0.5° everywhere, and every sample within Plan()'s own 5 mm
+// (Plan() checks the swing back and 21 points of the curve; when it checked the swing back, the
+// curve's middle and end only, 10 of 348 plans left the leg's reach between them, 198 of 35148
+// samples beyond 1 mm, worst 6.6 mm). Found: 3 of 299 plans miss by more than 1 mm between
+// Plan()'s points (21 of 30199 samples, worst 3.9 mm): the strict claim stays disabled.
 TEST_F(KickPlannerGeometryTest, TheLegReachesTheWholeCurve) { CheckReach(false); }
 TEST_F(KickPlannerGeometryTest, DISABLED_TheLegReachesTheWholeCurveWithin1mm) { CheckReach(true); }
 

@@ -107,8 +107,9 @@ class KickPlanner {
   /// foot; else the strike faces whose normal the foot yaw turns along the kick direction (to the
   /// best-ranked face's bound: a face that stays further off would send the ball off by about as
   /// much) are tried best first and the first whose curve keeps the gap
-  /// to the support foot and whose swing-back point, curve end and curve middle the kicking
-  /// leg reaches (the torso over the support foot, turned by half the foot yaw) is taken.
+  /// to the support foot and whose swing-back point and curve (at 21 evenly spaced parameters,
+  /// WholeBodyIK::LegReaches: FK of the IK answer within 5 mm) the kicking leg reaches (the torso
+  /// over the support foot, turned by half the foot yaw) is taken.
   KickPlan Plan(const KickRequest& request, const KickChoice& choice) const noexcept;
 
   /// The swing-back point for the latest ball (reused while ball and direction stay within
