@@ -70,8 +70,10 @@ KickChoice KickStateMachine::Choose(const KickRequest& request, double strong_di
   } else {
     c.kick_side = ball_y > 0.0 ? Side::kLeft : Side::kRight;
     const double towards_ball_side = ball_y > 0.0 ? bearing : -bearing;
+    // (a ball beside or behind the feet, x <= 0, is kicked that way by the heel or the outside of
+    // its own foot: the other foot cannot cross behind the support foot)
     if (towards_ball_side >= config_.cross_kick_bearing_rad &&
-        std::abs(ball_y) < config_.cross_kick_max_abs_y_m) {
+        std::abs(ball_y) < config_.cross_kick_max_abs_y_m && request.ball_m.x() > 0.0) {
       c.kick_side = Other(c.kick_side);
     }
   }

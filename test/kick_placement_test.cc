@@ -298,5 +298,50 @@ TEST(KickPlacementQuery, DistanceRangeIsTheModelsForTheFace) {
   EXPECT_DOUBLE_EQ(ahead.max_distance_m, 0.0);
 }
 
+// The leg a behaviour gets for an automatic request from the placement is the leg the placement
+// was computed for (KickLeg::kAuto: left for bearings in (0, pi), else right), at every bearing of
+// the circle (1 deg steps), precise and strong: a behaviour that walks to the placement and asks
+// for "auto" kicks with the foot the region was measured for. (Before the cross-kick rule asked
+// for a ball in front of the feet, a ball behind the left foot kicked to 160-170 deg went to the
+// right leg.)
+TEST(KickPlacementQuery, TheAutomaticLegAtThePlacementIsThePlacementsLeg) {
+  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  int checked = 0;
+  for (const KickMode mode : {KickMode::kPrecise, KickMode::kStrong}) {
+    for (int deg = -180; deg < 180; ++deg) {
+      const double b = deg * M_PI / 180.0;
+      const KickPlacement p = engine.Placement(b, mode);
+      if (p.status != PlacementStatus::kOk) continue;
+      engine.Reset(false);
+      KickRequest r;
+      r.action = KickAction::kKick;
+      r.mode = mode;
+      r.leg = KickLeg::kAuto;
+      r.id = 1;
+      r.ball_m = p.placement;
+      r.target_m = p.placement + 2.0 * Eigen::Vector2d(std::cos(b), std::sin(b));
+      RobotState s;
+      s.joint_angles_rad = engine.StandPose();
+      s.fsr_n.fill(13.0);
+      JointCommand c;
+      for (int k = 0; k < 100 && c.phase != Phase::kLean && c.refusal == KickRefusal::kNone; ++k) {
+        s.tick = static_cast<std::uint64_t>(k);  // (the start gate may wait a few ticks)
+        s.time_s = 0.01 * k;
+        c = engine.Tick(s, r);
+        s.joint_angles_rad = c.angles_rad;
+      }
+      EXPECT_EQ(c.phase, Phase::kLean) << "bearing " << deg << (mode == KickMode::kStrong ? " strong" : "")
+                                       << ": the automatic kick from the placement " << p.placement.transpose()
+                                       << " is not accepted (refusal " << static_cast<int>(c.refusal) << ")";
+      if (c.phase == Phase::kLean) {
+        EXPECT_EQ(c.kick_left, p.leg == Side::kLeft) << "bearing " << deg << (mode == KickMode::kStrong ? " strong" : "")
+                                                     << ", ball " << p.placement.transpose();
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 600);
+}
+
 }  // namespace
 }  // namespace naokick

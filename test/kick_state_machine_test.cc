@@ -105,6 +105,10 @@ TEST_F(KickStateMachineTest, LegChoiceByBallSideAndTarget) {
   EXPECT_EQ(machine_.Choose(Kick(0.17, -0.05, 0.3, -2.0)).kick_side, Side::kLeft);
   // a ball beside the right foot kicked to the right is a side kick of the right foot.
   EXPECT_EQ(machine_.Choose(Kick(0.05, -0.18, 0.05, -2.0)).kick_side, Side::kRight);
+  // a ball behind a foot kicked steeply towards its side is a heel kick of that foot, no cross
+  // kick (the other foot cannot cross behind the support foot).
+  EXPECT_EQ(machine_.Choose(Kick(-0.12, 0.09, -2.05, 0.61)).kick_side, Side::kLeft);
+  EXPECT_EQ(machine_.Choose(Kick(-0.13, -0.06, -2.13, -0.06)).kick_side, Side::kRight);
   // a moderate angle towards the ball's side stays with that leg (below 60°).
   EXPECT_EQ(machine_.Choose(Kick(0.17, 0.05, 2.0, 1.5)).kick_side, Side::kLeft);
   // the request overrides.

@@ -41,8 +41,9 @@ struct KickStateMachineConfig {
   /// A ball clearly on one side whose kick bearing points this far towards that side or more is
   /// kicked by the other leg (cross kick), (0, π] rad.
   double cross_kick_bearing_rad = 1.0471975511965976;
-  /// Cross kicks only for a ball in front of the feet: |ball y| below this [m], > 0. A ball
-  /// beside a foot (further out) kicked outwards is a side kick of that foot.
+  /// Cross kicks only for a ball in front of the feet: |ball y| below this [m], > 0, and ahead
+  /// of the sole centres (ball x > 0). A ball beside a foot (further out) kicked outwards is a
+  /// side kick of that foot, one behind the feet a heel kick of its own foot.
   double cross_kick_max_abs_y_m = 0.1;
   void Validate() const;
 };
@@ -108,7 +109,8 @@ class KickStateMachine {
 
   /// Leg choice (docs/method.md): ball clearly right → right leg, clearly left → left leg; a central
   /// ball is kicked by the leg opposite the target side ("target right → left leg"); a ball
-  /// clearly on one side kicked steeply towards that side uses the other leg (cross kick).
+  /// clearly on one side, in front of the feet, kicked steeply towards that side uses the other
+  /// leg (cross kick).
   /// Strength: ball→target distance > strong_distance_m → strong. Both overridable by `request`.
   KickChoice Choose(const KickRequest& request) const noexcept { return Choose(request, config_.strong_distance_m); }
   /// The same with kAuto kicking strong above `strong_distance_m` (the distance model's longest
