@@ -236,6 +236,25 @@ TEST(KickPlacementQuery, EveryClaimOfTheShippedTableHoldsTheDiskAndTheArea) {
 namespace naokick {
 namespace {
 
+// A kick of 2 m along `bearing` [rad] from the placement, automatic leg.
+KickRequest KickFromPlacement(const KickPlacement& p, double bearing, KickMode mode) {
+  KickRequest r;
+  r.action = KickAction::kKick;
+  r.mode = mode;
+  r.id = 1;
+  r.ball_m = p.placement;
+  r.target_m = p.placement + 2.0 * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+  return r;
+}
+
+// Standing in the stand pose, the weight on both feet.
+RobotState StandingState(const KickEngine& engine) {
+  RobotState s;
+  s.joint_angles_rad = engine.StandPose();
+  s.fsr_n.fill(13.0);
+  return s;
+}
+
 // The kick's expected duration (issue 13) against the engine's own kick from the placement: ticked
 // open loop (the state is the last command) from the first lean tick to the finished outcome. The
 // nominal duration is a lower bound (within a tick: the phase boundaries): the engine lengthens a
@@ -249,15 +268,8 @@ TEST(KickPlacementQuery, DurationIsHowLongTheKickFromThePlacementTakes) {
       const KickPlacement p = engine.Placement(b, mode);
       ASSERT_EQ(p.status, PlacementStatus::kOk) << bearing_deg;
       engine.Reset(false);
-      KickRequest r;
-      r.action = KickAction::kKick;
-      r.mode = mode;
-      r.id = 1;
-      r.ball_m = p.placement;
-      r.target_m = p.placement + 2.0 * Eigen::Vector2d(std::cos(b), std::sin(b));
-      RobotState s;
-      s.joint_angles_rad = engine.StandPose();
-      s.fsr_n.fill(13.0);
+      KickRequest r = KickFromPlacement(p, b, mode);
+      RobotState s = StandingState(engine);
       int ticks = 0;
       for (int k = 0; k < 1000; ++k) {
         s.tick = static_cast<std::uint64_t>(k);
@@ -313,16 +325,8 @@ TEST(KickPlacementQuery, TheAutomaticLegAtThePlacementIsThePlacementsLeg) {
       const KickPlacement p = engine.Placement(b, mode);
       if (p.status != PlacementStatus::kOk) continue;
       engine.Reset(false);
-      KickRequest r;
-      r.action = KickAction::kKick;
-      r.mode = mode;
-      r.leg = KickLeg::kAuto;
-      r.id = 1;
-      r.ball_m = p.placement;
-      r.target_m = p.placement + 2.0 * Eigen::Vector2d(std::cos(b), std::sin(b));
-      RobotState s;
-      s.joint_angles_rad = engine.StandPose();
-      s.fsr_n.fill(13.0);
+      const KickRequest r = KickFromPlacement(p, b, mode);  // (leg: automatic)
+      RobotState s = StandingState(engine);
       JointCommand c;
       for (int k = 0; k < 100 && c.phase != Phase::kLean && c.refusal == KickRefusal::kNone; ++k) {
         s.tick = static_cast<std::uint64_t>(k);  // (the start gate may wait a few ticks)
