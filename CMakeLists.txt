@@ -28,8 +28,11 @@ if(NAOKICK_SANITIZE)
   # -fno-sanitize=vptr: UBSan's dynamic-type check rejects every callback of Debian's LCM 1.3.1
   # (lcm-cpp-impl.hpp:108, LCMMHUntypedSubscription::cb_func, "possibly invalid vptr"), a header we
   # cannot change; all other UBSan checks stay on and fatal.
+  # -O1 (after the build type's -O3, so it wins), the level ASan is documented for: CI's sanitizer
+  # stage (build and tests of the whole suite) took 531 s instead of 807 s on the 2-core machine,
+  # its tests 134 s instead of 125 s.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
