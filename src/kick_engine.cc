@@ -24,7 +24,6 @@
 namespace naokick {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 template <std::size_t N>
 bool Finite(const std::array<double, N>& a) noexcept {
@@ -301,6 +300,7 @@ struct KickEngine::Impl {
     move_phase = machine.phase();
     move.from = foot_from;
     move.rise_m = 0.0;
+    move.Nominal(machine.PhaseTicks(machine.phase()) * config.dt_s);
     switch (machine.record().foot) {
       case FootMotion::kToLifted: move.to = stance.LiftedNeutral(kick_side); break;
       case FootMotion::kOverBall:
@@ -312,7 +312,6 @@ struct KickEngine::Impl {
         // ball and dragged it sideways, or pulled it under the foot. A ball already away (a kick
         // at full speed) leaves the foot the level way, which its joints make in the nominal time.
         move.to = stance.LiftedNeutral(kick_side);
-        move.Nominal(machine.PhaseTicks(machine.phase()) * config.dt_s);
         move.rise_m = planner.MoveClearsBall(kick_side, move, ball_filter.ball(), ball_filter.velocity_mps(),
                                              kReturnBallClearanceM, FootMove::kSamples)
                           ? 0.0
@@ -324,7 +323,6 @@ struct KickEngine::Impl {
       case FootMotion::kAlongCurve:
       case FootMotion::kHoldPose: return false;
     }
-    move.Nominal(machine.PhaseTicks(machine.phase()) * config.dt_s);
     return true;
   }
 
