@@ -19,7 +19,12 @@ kick_sim's ball_along_kick_m): per
 table, the least-squares slope g of launch / L(v) - 1 over u around the runs' mean u0 is stored
 (launch_gain_per_m, reference_u_m), and the library scales the launch by 1 + g (u - u0).
 
+--mode-speeds gives one strength its own speed grid (the precise one limited to the speeds the
+regions were checked at, tools/calibrations_agree.py), --keep copies one strength's tables
+unmeasured from an earlier model.
+
 Usage: tools/calibrate_distance.py BUILD_DIR [--out models/kick_distance.yaml] [--jobs N]
+                                   [--mode-speeds MODE:V1/V2/...] [--keep MODE:FILE]
 """
 import argparse
 import datetime
@@ -184,6 +189,11 @@ def main():
                     help="calibrated kick directions [deg] (default: every 15 deg)")
     ap.add_argument("--speeds", default="0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0",
                     help="foot speed commands [m/s], increasing")
+    ap.add_argument("--mode-speeds", help="MODE:V1/V2/...[,MODE:...]: this strength's speed commands instead of --speeds, e.g. the "
+                    "precise kick's limited to the speeds tools/calibrate_regions.py --foot-speeds checked its regions at "
+                    "(the table's ends bound every command the distance model gives)")
+    ap.add_argument("--keep", metavar="MODE:FILE", help="do not measure this strength: copy its tables verbatim from FILE "
+                    "(a model this tool wrote), e.g. strong:models/kick_distance.yaml to re-measure the precise tables only")
     ap.add_argument("--max-error", type=float, default=10.0, help="largest direction error of a good run [deg]")
     ap.add_argument("--jitter", type=float, default=0.02, help="balls drawn within this radius of the placement [m]")
     ap.add_argument("--samples", type=int, default=2, help="random balls per bearing, strength and speed")
@@ -206,10 +216,33 @@ def main():
     region = os.path.join(a.build_dir, "src", "naokick_region")
     bearings = [int(b) for b in a.bearings.split(",")]
     speeds = [float(v) for v in a.speeds.split(",")]
+    speeds_for = {m: speeds for m in ("precise", "strong")}
+    for item in (a.mode_speeds.split(",") if a.mode_speeds else []):
+        m, values = item.split(":")
+        if m not in speeds_for:
+            sys.exit(f"calibrate_distance.py: --mode-speeds '{item}': accepted: precise:V1/V2/... or strong:V1/V2/...")
+        speeds_for[m] = [float(v) for v in values.split("/")]
+    kept_mode, kept_lines, kept_from = None, [], ""
+    if a.keep:
+        kept_mode, _, kept_file = a.keep.partition(":")
+        if kept_mode not in speeds_for or not kept_file:
+            sys.exit(f"calibrate_distance.py: --keep '{a.keep}': accepted: precise:FILE or strong:FILE")
+        with open(kept_file) as f:
+            text = f.read().splitlines()
+        if f"{kept_mode}:" not in text:
+            sys.exit(f"calibrate_distance.py: --keep: {kept_file} has no '{kept_mode}:' section; accepted: a model this tool wrote")
+        start = text.index(f"{kept_mode}:")
+        end = next((i for i in range(start + 1, len(text)) if text[i] and not text[i][0].isspace()), len(text))
+        kept_lines = text[start:end]
+        meta = {k: next((line.split(":", 1)[1].strip() for line in text if line.startswith(f"  {k}:")), "?")
+                for k in ("commit", "date")}
+        kept_from = f"{os.path.relpath(os.path.abspath(kept_file), ROOT)} (commit {meta['commit']}, {meta['date']})"
     decel = rolling_deceleration()
     rng = random.Random(a.seed)
     jobs = []
     for mode in ("precise", "strong"):
+        if mode == kept_mode:
+            continue
         for b in bearings:
             q = region_query(region, b, mode)
             if q is None:
@@ -218,7 +251,7 @@ def main():
             poly = q["region"] if a.in_region else []
             draw = (lambda: inside(poly, rng)) if poly else (lambda: around(q["placement"], a.jitter, rng))
             g, d = q["geometric_placement"], (math.cos(math.radians(b)), math.sin(math.radians(b)))
-            for v in speeds:
+            for v in speeds_for[mode]:
                 for _ in range(a.samples):
                     ball = draw()  # u: its offset along the kick from the geometric placement
                     jobs.append((mode, b, ball, v, (ball[0] - g[0]) * d[0] + (ball[1] - g[1]) * d[1]))
@@ -232,6 +265,7 @@ def main():
         if a.runs:
             with open(a.runs, "w") as f:
                 f.writelines(json.dumps(r) + "\n" for r in runs)
+    runs = [r for r in runs if r["mode"] != kept_mode]  # (a --runs file may hold the kept strength's too)
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     with open(os.path.join(ROOT, "models", "kick_scene.xml"), "rb") as f:
         scene_sha = hashlib.sha256(f.read()).hexdigest()[:16]
@@ -244,17 +278,21 @@ def main():
         "# measured spreads (median |direction error| [deg], median |D / D_model - 1|), and the launch's",
         "# gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).",
         "provenance:",
-        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds} --max-error {a.max_error:g}"
+        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds}{f' --mode-speeds {a.mode_speeds}' if a.mode_speeds else ''}{f' --keep {a.keep}' if a.keep else ''} --max-error {a.max_error:g}"
         f"{'' if a.mirror else ' --no-mirror'} "
         f"--min-share {a.min_share:g} --jitter {a.jitter:g}{' --in-region' if a.in_region else ''}{'' if a.launch_gain else ' --no-launch-gain'} --samples {a.samples} --seed {a.seed} --duration {a.duration:g}",
         f"  date: {datetime.date.today().isoformat()}",
         f"  commit: {commit}",
         f"  scene_sha256_16: {scene_sha}",
         f"  runs: {len(runs)}",
+    ] + ([f"  kept: {kept_mode} tables copied unmeasured from {kept_from}"] if kept_mode else []) + [
         "ball:",
         f"  rolling_deceleration_m_s2: {decel}  # models/nao_facts.yaml spl_ball; the scene's carpet (sim_ball_roll_test)",
     ]
     for mode in ("precise", "strong"):
+        if mode == kept_mode:
+            lines.extend(kept_lines)
+            continue
         faces = {}
         for face in FACES:
             for b in bearings:
@@ -263,7 +301,7 @@ def main():
                 # directions' runs make the table of each (twice the runs per point)
                 same = (lambda r: abs(r["bearing"]) == abs(b)) if a.mirror else (lambda r: r["bearing"] == b)
                 t = table([r for r in runs if r["mode"] == mode and r["face"] == face and same(r)],
-                          speeds, decel, a.max_error, a.min_share, a.launch_gain)
+                          speeds_for[mode], decel, a.max_error, a.min_share, a.launch_gain)
                 if t is not None:
                     faces.setdefault(face, []).append((b, t))
         if not faces:

@@ -13,6 +13,9 @@ distance.foot_speed_mps, the axis of the distance table) instead of the speed di
 gives for --distance, and passes only when every one of them passes: the claim then holds for
 any requested distance whose speed lies between them, and it does not depend on the distance
 table, which tools/calibrate_distance.py --in-region measures afterwards at the new placements.
+With --distances MODE:D1/D2/... every sample is also kicked under distance control to targets at
+each of these distances (the speeds the shipped distance model would command there, up to its
+fastest for a distance beyond its range).
 
 The claim is the largest rectangle of grid samples that all pass (sides through the outermost
 passing samples, so no part of it lies beyond a measured pass), among those that hold the 2 cm disk
@@ -142,6 +145,10 @@ def main():
     ap.add_argument("--min-area", type=float, default=16.0, help="smallest claimed area [cm^2]")
     ap.add_argument("--foot-speeds", help="MODE:V1/V2/...[,MODE:...]: kick every sample of the strength at each of these fixed "
                     "speed commands [m/s]; it passes when all pass (default, and a strength not named: distance control for --distance)")
+    ap.add_argument("--distances", help="MODE:D1/D2/...[,MODE:...]: kick every sample of the strength also under distance control "
+                    "to targets at each of these distances [m] (after any --foot-speeds); a distance beyond the placement's range "
+                    "commands the face's fastest kick, one below it the slowest, so together they cover every speed the distance "
+                    "model commands there")
     ap.add_argument("--runs", help="append every run as a JSON line to this file (mode, bearing, u, v, ball, status, error)")
     ap.add_argument("--kick-sim-arg", action="append", help="one more kick_sim argument (repeatable), e.g. --kick-sim-arg=--distance-model=F")
     a = ap.parse_args()
@@ -153,16 +160,18 @@ def main():
     if speeds and any(x.startswith("--config") for x in extra):
         sys.exit("calibrate_regions.py: --foot-speeds writes its own kick_sim --config; accepted: one or the other")
     tmp = tempfile.TemporaryDirectory()
-    variants = {}
+    distance = {k: float(v) for k, v in (x.split(":") for x in a.distance.split(","))}
+    controlled = {k: [float(x) for x in v.split("/")] for k, v in (x.split(":") for x in a.distances.split(","))} if a.distances else {}
+    variants = {}  # per strength: (target distance [m], kick_sim arguments) of each run of a sample
     for mode in a.modes.split(","):
         variants[mode] = []
         for v in speeds.get(mode, []):
             cfg = os.path.join(tmp.name, f"foot_speed_{v:g}.yaml")
             with open(cfg, "w") as f:
                 f.write(f"distance:\n  foot_speed_mps: {v:g}\n")
-            variants[mode].append(extra + ["--config", cfg])
-        variants[mode] = variants[mode] or [extra]
-    distance = {k: float(v) for k, v in (x.split(":") for x in a.distance.split(","))}
+            variants[mode].append((distance[mode], extra + ["--config", cfg]))
+        variants[mode] += [(dist, extra) for dist in controlled.get(mode, [])]
+        variants[mode] = variants[mode] or [(distance[mode], extra)]
     n = int(round(360.0 / a.step))
     bearings = sorted({round(math.remainder(-180.0 + a.step * i, 360.0), 6) for i in range(n)})
     bearings = sorted(180.0 if abs(b + 180.0) < 1e-9 else b for b in bearings)
@@ -181,8 +190,8 @@ def main():
         c, (i, j) = job
         ball = c.ball(c.us[i], c.vs[j])
         worst = None
-        for args in variants[c.mode]:  # the sample's result: the first failure, else the largest error
-            r = kick(kick_sim, c.mode, c.leg, ball, c.bearing, distance[c.mode], args)
+        for dist, args in variants[c.mode]:  # the sample's result: the first failure, else the largest error
+            r = kick(kick_sim, c.mode, c.leg, ball, c.bearing, dist, args)
             if not c.passed(r):
                 return r
             worst = r if worst is None or r[1] > worst[1] else worst
@@ -210,14 +219,15 @@ def main():
         scene_sha = hashlib.sha256(f.read()).hexdigest()[:16]
     args = (f"--modes {a.modes} --step {a.step:g} --distance {a.distance} --grid {a.grid:g} --u-min {a.u_min:g} "
             f"--u-max {a.u_max:g} --v-max {a.v_max:g} --max-error {a.max_error:g} --min-half {a.min_half:g} "
-            f"--min-area {a.min_area:g} --jobs {a.jobs}" + (f" --foot-speeds {a.foot_speeds}" if speeds else "") + "".join(f" --kick-sim-arg={x}" for x in extra))
+            f"--min-area {a.min_area:g} --jobs {a.jobs}" + (f" --foot-speeds {a.foot_speeds}" if speeds else "") + (f" --distances {a.distances}" if controlled else "") + "".join(f" --kick-sim-arg={x}" for x in extra))
     lines = [
         "# naokick placement regions, per strength and bearing (kick frame: u along the kick direction, v to",
         "# its left [m]): the placement lies at (shift_u, shift_v) from the geometric placement, and the region",
         "# u in [shift_u - back, shift_u + front], v in [shift_v - right, shift_v + left] is the largest",
         f"# rectangle of a {a.grid * 100:g} cm grid of kick_sim samples that all stayed up and went within {a.max_error:g} deg of",
         "# the target (see KickRegionTable)"
-        + (f", at each speed command of --foot-speeds {a.foot_speeds} [m/s]" if speeds else "") + ".",
+        + (f", at each speed command of --foot-speeds {a.foot_speeds} [m/s]" if speeds else "")
+        + (f", and under distance control to each target distance of --distances {a.distances} [m]" if controlled else "") + ".",
         "# Zero sizes: measured, no region. Generated by",
         "# tools/calibrate_regions.py; do not edit by hand: re-run it after a change to the kick, the plant,",
         "# the scene or the placement query.",
