@@ -6,225 +6,226 @@
 # measured spreads (median |direction error| [deg], median |D / D_model - 1|), and the launch's
 # gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).
 provenance:
-  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 2 --seed 1 --duration 15
-  date: 2026-12-22
-  commit: 4c50b3f
+  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --keep strong:/work/main/models/kick_distance.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 2 --seed 1 --duration 15
+  date: 2026-12-23
+  commit: e2106e1
   scene_sha256_16: f6e384ce678a3ed5
-  runs: 1440
+  runs: 502
+  kept: strong tables copied unmeasured from models/kick_distance.yaml (commit 4c50b3f, 2026-12-22)
 ball:
   rolling_deceleration_m_s2: 0.13  # models/nao_facts.yaml spl_ball; the scene's carpet (sim_ball_roll_test)
 precise:
   toe:
-    - bearing_deg: -45  # 23 runs
-      foot_speed_mps: [0.5, 0.6, 0.7, 0.8, 0.9, 1]
-      launch_speed_mps: [0.5232, 0.5694, 0.6271, 0.7092, 0.7617, 0.8034]
-      roll_fraction: 1.0177
-      direction_spread_deg: 2.55
-      distance_spread: 0.112
+    - bearing_deg: -45  # 26 runs
+      foot_speed_mps: [0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8]
+      launch_speed_mps: [0.2752, 0.3787, 0.4695, 0.5303, 0.5875, 0.6352, 0.7115]
+      roll_fraction: 1.0152
+      direction_spread_deg: 2.9
+      distance_spread: 0.102
       launch_gain_per_m: 0
-      reference_u_m: 0.0005
-    - bearing_deg: -30  # 76 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 1.6, 1.8]
-      launch_speed_mps: [0.2691, 0.36, 0.4124, 0.4306, 0.4533, 0.5568, 0.6799, 0.7366, 0.8237, 0.9647]
-      roll_fraction: 1.0075
-      direction_spread_deg: 2.16
-      distance_spread: 0.133
+      reference_u_m: 0.0038
+    - bearing_deg: -30  # 48 runs
+      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.6, 0.65, 0.7, 0.8]
+      launch_speed_mps: [0.3667, 0.4191, 0.4579, 0.55, 0.5837, 0.6832, 0.7157, 0.7545, 0.7895]
+      roll_fraction: 1.0071
+      direction_spread_deg: 1.21
+      distance_spread: 0.087
       launch_gain_per_m: 0
-      reference_u_m: 0.0005
-    - bearing_deg: -15  # 52 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 1.6]
-      launch_speed_mps: [0.2816, 0.3474, 0.3908, 0.4511, 0.5294, 0.5492, 0.6027, 0.6279]
-      roll_fraction: 1.0179
-      direction_spread_deg: 1.18
-      distance_spread: 0.079
+      reference_u_m: 0.0012
+    - bearing_deg: -15  # 44 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.9]
+      launch_speed_mps: [0.3508, 0.3992, 0.418, 0.4636, 0.5121, 0.5325, 0.59, 0.6422]
+      roll_fraction: 1.0191
+      direction_spread_deg: 1.34
+      distance_spread: 0.056
       launch_gain_per_m: 0
-      reference_u_m: 0.0167
-    - bearing_deg: 0  # 36 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 0.8, 0.9, 1.3, 1.6, 1.8]
-      launch_speed_mps: [0.3261, 0.3343, 0.4208, 0.4316, 0.5035, 0.5535, 0.701, 0.7421, 0.8583, 0.9369, 1.0678, 1.2972]
-      roll_fraction: 0.981
-      direction_spread_deg: 2.96
-      distance_spread: 0.091
+      reference_u_m: 0.0154
+    - bearing_deg: 0  # 20 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.65, 0.7, 0.8, 0.9]
+      launch_speed_mps: [0.3452, 0.398, 0.4694, 0.5044, 0.5463, 0.6266, 0.666, 0.7335, 0.8705]
+      roll_fraction: 1.0152
+      direction_spread_deg: 1.71
+      distance_spread: 0.053
       launch_gain_per_m: 0
-      reference_u_m: 0.0231
-    - bearing_deg: 15  # 52 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 1.6]
-      launch_speed_mps: [0.2816, 0.3474, 0.3908, 0.4511, 0.5294, 0.5492, 0.6027, 0.6279]
-      roll_fraction: 1.0179
-      direction_spread_deg: 1.18
-      distance_spread: 0.079
+      reference_u_m: 0.0181
+    - bearing_deg: 15  # 44 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.9]
+      launch_speed_mps: [0.3508, 0.3992, 0.418, 0.4636, 0.5121, 0.5325, 0.59, 0.6422]
+      roll_fraction: 1.0191
+      direction_spread_deg: 1.34
+      distance_spread: 0.056
       launch_gain_per_m: 0
-      reference_u_m: 0.0167
-    - bearing_deg: 30  # 76 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 1.6, 1.8]
-      launch_speed_mps: [0.2691, 0.36, 0.4124, 0.4306, 0.4533, 0.5568, 0.6799, 0.7366, 0.8237, 0.9647]
-      roll_fraction: 1.0075
-      direction_spread_deg: 2.16
-      distance_spread: 0.133
+      reference_u_m: 0.0154
+    - bearing_deg: 30  # 48 runs
+      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.6, 0.65, 0.7, 0.8]
+      launch_speed_mps: [0.3667, 0.4191, 0.4579, 0.55, 0.5837, 0.6832, 0.7157, 0.7545, 0.7895]
+      roll_fraction: 1.0071
+      direction_spread_deg: 1.21
+      distance_spread: 0.087
       launch_gain_per_m: 0
-      reference_u_m: 0.0005
-    - bearing_deg: 45  # 23 runs
-      foot_speed_mps: [0.5, 0.6, 0.7, 0.8, 0.9, 1]
-      launch_speed_mps: [0.5232, 0.5694, 0.6271, 0.7092, 0.7617, 0.8034]
-      roll_fraction: 1.0177
-      direction_spread_deg: 2.55
-      distance_spread: 0.112
+      reference_u_m: 0.0012
+    - bearing_deg: 45  # 26 runs
+      foot_speed_mps: [0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8]
+      launch_speed_mps: [0.2752, 0.3787, 0.4695, 0.5303, 0.5875, 0.6352, 0.7115]
+      roll_fraction: 1.0152
+      direction_spread_deg: 2.9
+      distance_spread: 0.102
       launch_gain_per_m: 0
-      reference_u_m: 0.0005
+      reference_u_m: 0.0038
   outside:
-    - bearing_deg: -135  # 19 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5]
-      launch_speed_mps: [0.3374, 0.4101, 0.4522, 0.489, 0.5955, 0.6474]
-      roll_fraction: 1.0263
-      direction_spread_deg: 2.13
-      distance_spread: 0.066
+    - bearing_deg: -135  # 26 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
+      launch_speed_mps: [0.4027, 0.4719, 0.5541, 0.577, 0.5923, 0.6422]
+      roll_fraction: 1.0247
+      direction_spread_deg: 1.99
+      distance_spread: 0.086
       launch_gain_per_m: 0
-      reference_u_m: 0.0036
-    - bearing_deg: -120  # 36 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 1.3, 1.4]
-      launch_speed_mps: [0.268, 0.3107, 0.3878, 0.4011, 0.6203, 0.6349, 0.7043, 0.7537, 0.8087]
-      roll_fraction: 1.0211
-      direction_spread_deg: 1.35
-      distance_spread: 0.142
+      reference_u_m: 0.0053
+    - bearing_deg: -120  # 48 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.65]
+      launch_speed_mps: [0.2974, 0.3613, 0.4062, 0.4602, 0.5369, 0.5767, 0.6943, 0.7461]
+      roll_fraction: 1.0174
+      direction_spread_deg: 1.27
+      distance_spread: 0.116
       launch_gain_per_m: 0
-      reference_u_m: 0.0091
-    - bearing_deg: -105  # 69 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 2]
-      launch_speed_mps: [0.2325, 0.3078, 0.4577, 0.4782, 0.6322, 0.6707, 0.6886, 0.7414]
-      roll_fraction: 1.0153
-      direction_spread_deg: 2.44
-      distance_spread: 0.28
+      reference_u_m: 0.0114
+    - bearing_deg: -105  # 28 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.55]
+      launch_speed_mps: [0.3182, 0.4158, 0.5409, 0.6006, 0.7008, 0.7738]
+      roll_fraction: 1.0216
+      direction_spread_deg: 1.31
+      distance_spread: 0.079
       launch_gain_per_m: 0
-      reference_u_m: 0.0072
-    - bearing_deg: -90  # 61 runs
-      foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 1, 1.4]
-      launch_speed_mps: [0.2551, 0.3136, 0.3696, 0.4617, 0.4817, 0.5387, 0.6254, 0.8058]
-      roll_fraction: 1.0194
-      direction_spread_deg: 2.19
-      distance_spread: 0.217
-      launch_gain_per_m: 0
-      reference_u_m: 0.0158
-    - bearing_deg: -75  # 64 runs
-      foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 0.9]
-      launch_speed_mps: [0.3322, 0.4271, 0.4735, 0.5621, 0.6327, 0.6905, 0.743]
-      roll_fraction: 1.0146
-      direction_spread_deg: 3.17
-      distance_spread: 0.253
+      reference_u_m: 0.0004
+    - bearing_deg: -90  # 44 runs
+      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.65]
+      launch_speed_mps: [0.2584, 0.3982, 0.4717, 0.5926, 0.6545, 0.7316]
+      roll_fraction: 1.02
+      direction_spread_deg: 2.28
+      distance_spread: 0.21
       launch_gain_per_m: 0
       reference_u_m: 0.008
-    - bearing_deg: -60  # 19 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35]
-      launch_speed_mps: [0.3518, 0.3624, 0.545, 0.6096]
-      roll_fraction: 1.0271
-      direction_spread_deg: 6.33
-      distance_spread: 0.166
+    - bearing_deg: -75  # 48 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
+      launch_speed_mps: [0.3211, 0.4189, 0.4689, 0.6591, 0.7154, 0.7437]
+      roll_fraction: 1.0166
+      direction_spread_deg: 3.07
+      distance_spread: 0.218
       launch_gain_per_m: 0
-      reference_u_m: 0.0121
-    - bearing_deg: 60  # 19 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35]
-      launch_speed_mps: [0.3518, 0.3624, 0.545, 0.6096]
-      roll_fraction: 1.0271
-      direction_spread_deg: 6.33
-      distance_spread: 0.166
+      reference_u_m: 0.0093
+    - bearing_deg: -60  # 8 runs
+      foot_speed_mps: [0.4, 0.45, 0.5]
+      launch_speed_mps: [0.6077, 0.6546, 0.7393]
+      roll_fraction: 1.0228
+      direction_spread_deg: 4.67
+      distance_spread: 0.071
       launch_gain_per_m: 0
-      reference_u_m: 0.0121
-    - bearing_deg: 75  # 64 runs
-      foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 0.9]
-      launch_speed_mps: [0.3322, 0.4271, 0.4735, 0.5621, 0.6327, 0.6905, 0.743]
-      roll_fraction: 1.0146
-      direction_spread_deg: 3.17
-      distance_spread: 0.253
+      reference_u_m: 0.0213
+    - bearing_deg: 60  # 8 runs
+      foot_speed_mps: [0.4, 0.45, 0.5]
+      launch_speed_mps: [0.6077, 0.6546, 0.7393]
+      roll_fraction: 1.0228
+      direction_spread_deg: 4.67
+      distance_spread: 0.071
+      launch_gain_per_m: 0
+      reference_u_m: 0.0213
+    - bearing_deg: 75  # 48 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
+      launch_speed_mps: [0.3211, 0.4189, 0.4689, 0.6591, 0.7154, 0.7437]
+      roll_fraction: 1.0166
+      direction_spread_deg: 3.07
+      distance_spread: 0.218
+      launch_gain_per_m: 0
+      reference_u_m: 0.0093
+    - bearing_deg: 90  # 44 runs
+      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.65]
+      launch_speed_mps: [0.2584, 0.3982, 0.4717, 0.5926, 0.6545, 0.7316]
+      roll_fraction: 1.02
+      direction_spread_deg: 2.28
+      distance_spread: 0.21
       launch_gain_per_m: 0
       reference_u_m: 0.008
-    - bearing_deg: 90  # 61 runs
-      foot_speed_mps: [0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 1, 1.4]
-      launch_speed_mps: [0.2551, 0.3136, 0.3696, 0.4617, 0.4817, 0.5387, 0.6254, 0.8058]
-      roll_fraction: 1.0194
-      direction_spread_deg: 2.19
-      distance_spread: 0.217
+    - bearing_deg: 105  # 28 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.55]
+      launch_speed_mps: [0.3182, 0.4158, 0.5409, 0.6006, 0.7008, 0.7738]
+      roll_fraction: 1.0216
+      direction_spread_deg: 1.31
+      distance_spread: 0.079
       launch_gain_per_m: 0
-      reference_u_m: 0.0158
-    - bearing_deg: 105  # 69 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.5, 0.6, 0.7, 2]
-      launch_speed_mps: [0.2325, 0.3078, 0.4577, 0.4782, 0.6322, 0.6707, 0.6886, 0.7414]
-      roll_fraction: 1.0153
-      direction_spread_deg: 2.44
-      distance_spread: 0.28
+      reference_u_m: 0.0004
+    - bearing_deg: 120  # 48 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.65]
+      launch_speed_mps: [0.2974, 0.3613, 0.4062, 0.4602, 0.5369, 0.5767, 0.6943, 0.7461]
+      roll_fraction: 1.0174
+      direction_spread_deg: 1.27
+      distance_spread: 0.116
       launch_gain_per_m: 0
-      reference_u_m: 0.0072
-    - bearing_deg: 120  # 36 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 1.3, 1.4]
-      launch_speed_mps: [0.268, 0.3107, 0.3878, 0.4011, 0.6203, 0.6349, 0.7043, 0.7537, 0.8087]
-      roll_fraction: 1.0211
-      direction_spread_deg: 1.35
-      distance_spread: 0.142
+      reference_u_m: 0.0114
+    - bearing_deg: 135  # 26 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
+      launch_speed_mps: [0.4027, 0.4719, 0.5541, 0.577, 0.5923, 0.6422]
+      roll_fraction: 1.0247
+      direction_spread_deg: 1.99
+      distance_spread: 0.086
       launch_gain_per_m: 0
-      reference_u_m: 0.0091
-    - bearing_deg: 135  # 19 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5]
-      launch_speed_mps: [0.3374, 0.4101, 0.4522, 0.489, 0.5955, 0.6474]
-      roll_fraction: 1.0263
-      direction_spread_deg: 2.13
-      distance_spread: 0.066
-      launch_gain_per_m: 0
-      reference_u_m: 0.0036
+      reference_u_m: 0.0053
   heel:
-    - bearing_deg: -165  # 12 runs
-      foot_speed_mps: [0.2, 0.25, 0.35, 0.6, 0.7, 1.05, 1.6, 2]
-      launch_speed_mps: [0.2697, 0.3249, 0.3715, 0.4614, 0.5718, 0.8008, 0.8957, 1.0997]
-      roll_fraction: 1.0182
-      direction_spread_deg: 1.34
-      distance_spread: 0.034
+    - bearing_deg: -165  # 18 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.9]
+      launch_speed_mps: [0.328, 0.3495, 0.4077, 0.4193, 0.4452, 0.5731, 0.7248, 0.7884]
+      roll_fraction: 1.0224
+      direction_spread_deg: 2.24
+      distance_spread: 0.064
       launch_gain_per_m: 0
-      reference_u_m: 0.0039
-    - bearing_deg: -150  # 45 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.5, 0.6, 0.8, 0.9, 1, 1.1]
-      launch_speed_mps: [0.2903, 0.2983, 0.43, 0.5093, 0.6332, 0.6868, 0.7101, 0.8178, 1.106]
-      roll_fraction: 1.0167
-      direction_spread_deg: 1.13
-      distance_spread: 0.121
+      reference_u_m: 0.0043
+    - bearing_deg: -150  # 30 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.55, 0.6, 0.65, 0.7, 0.8]
+      launch_speed_mps: [0.3044, 0.3507, 0.4979, 0.5338, 0.5637, 0.6399, 0.6563, 0.6969]
+      roll_fraction: 1.0214
+      direction_spread_deg: 1.31
+      distance_spread: 0.108
       launch_gain_per_m: 0
-      reference_u_m: 0.0142
+      reference_u_m: 0.0155
     - bearing_deg: -135  # 2 runs
-      foot_speed_mps: [1.05, 1.4]
-      launch_speed_mps: [0.6922, 1.0309]
-      roll_fraction: 1.0103
-      direction_spread_deg: 2.52
-      distance_spread: 0.017
+      foot_speed_mps: [0.5, 0.7]
+      launch_speed_mps: [0.6716, 0.8506]
+      roll_fraction: 1.016
+      direction_spread_deg: 0.9
+      distance_spread: 0.003
       launch_gain_per_m: 0
-      reference_u_m: 0.0119
+      reference_u_m: 0.0048
     - bearing_deg: 135  # 2 runs
-      foot_speed_mps: [1.05, 1.4]
-      launch_speed_mps: [0.6922, 1.0309]
-      roll_fraction: 1.0103
-      direction_spread_deg: 2.52
-      distance_spread: 0.017
+      foot_speed_mps: [0.5, 0.7]
+      launch_speed_mps: [0.6716, 0.8506]
+      roll_fraction: 1.016
+      direction_spread_deg: 0.9
+      distance_spread: 0.003
       launch_gain_per_m: 0
-      reference_u_m: 0.0119
-    - bearing_deg: 150  # 45 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.5, 0.6, 0.8, 0.9, 1, 1.1]
-      launch_speed_mps: [0.2903, 0.2983, 0.43, 0.5093, 0.6332, 0.6868, 0.7101, 0.8178, 1.106]
-      roll_fraction: 1.0167
-      direction_spread_deg: 1.13
-      distance_spread: 0.121
+      reference_u_m: 0.0048
+    - bearing_deg: 150  # 30 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.55, 0.6, 0.65, 0.7, 0.8]
+      launch_speed_mps: [0.3044, 0.3507, 0.4979, 0.5338, 0.5637, 0.6399, 0.6563, 0.6969]
+      roll_fraction: 1.0214
+      direction_spread_deg: 1.31
+      distance_spread: 0.108
       launch_gain_per_m: 0
-      reference_u_m: 0.0142
-    - bearing_deg: 165  # 12 runs
-      foot_speed_mps: [0.2, 0.25, 0.35, 0.6, 0.7, 1.05, 1.6, 2]
-      launch_speed_mps: [0.2697, 0.3249, 0.3715, 0.4614, 0.5718, 0.8008, 0.8957, 1.0997]
-      roll_fraction: 1.0182
-      direction_spread_deg: 1.34
-      distance_spread: 0.034
+      reference_u_m: 0.0155
+    - bearing_deg: 165  # 18 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.9]
+      launch_speed_mps: [0.328, 0.3495, 0.4077, 0.4193, 0.4452, 0.5731, 0.7248, 0.7884]
+      roll_fraction: 1.0224
+      direction_spread_deg: 2.24
+      distance_spread: 0.064
       launch_gain_per_m: 0
-      reference_u_m: 0.0039
-    - bearing_deg: 180  # 37 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.7, 0.8, 0.9, 1.05]
-      launch_speed_mps: [0.2783, 0.3156, 0.3303, 0.3592, 0.395, 0.4124, 0.4625, 0.4974, 0.6203]
-      roll_fraction: 1.0223
-      direction_spread_deg: 2.79
-      distance_spread: 0.334
+      reference_u_m: 0.0043
+    - bearing_deg: 180  # 16 runs
+      foot_speed_mps: [0.25, 0.3, 0.55, 0.7, 0.9]
+      launch_speed_mps: [0.3088, 0.3322, 0.3861, 0.5468, 0.7224]
+      roll_fraction: 1.0262
+      direction_spread_deg: 2.98
+      distance_spread: 0.181
       launch_gain_per_m: 0
-      reference_u_m: 0.0001
+      reference_u_m: 0.0073
 strong:
   toe:
     - bearing_deg: -15  # 17 runs

@@ -49,7 +49,7 @@ add_test(NAME experiment_directions_full_circle
 set_tests_properties(experiment_directions_full_circle PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
 # the same with distance control (the shipped configuration; the target 2 m from the ball) from
 # the calibrated placements (models/kick_regions.yaml: without a distance model, as above, the
-# query gives the geometric ones): measured median 1.0°, worst 3.4°.
+# query gives the geometric ones): measured median 0.4°, worst 3.2°.
 add_test(NAME experiment_directions_full_circle_distance_control
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/direction_suite.py $<TARGET_FILE:kick_sim>
                  --max-median 3 --max-each 10)
@@ -59,11 +59,13 @@ set_tests_properties(experiment_directions_full_circle_distance_control PROPERTI
 #     placement and covers >= 16 cm^2, and 24 balls drawn uniformly inside each (seeded;
 #     tools/region_suite.py takes any --seed) go >= 95 % within 10° of a target 2 m away and none
 #     falls; precise: >= 7 of the 12 main bearings claim a region (none at ±60°, ±150°, 180°: README,
-#     "Where the ball should lie"). Measured with 24 balls, seeds 1-3: 95.1 / 95.3 / 95.8 % (at the
-#     threshold: the misses are side kicks scattered 10-15° over the ±90° regions).
-#     DISABLED: the same with targets drawn from 1-3.5 m: 91.7-97.0 % over seeds 1-4 (6 balls),
-#     the claim does not hold over that range. And the strong kick claims no region (at 0.7 and
-#     0.9 m/s it goes beyond 8° over most of the grid), so its check would check nothing.
+#     "Where the ball should lie"). The regions were checked at fixed speed commands 0.25-0.9 m/s
+#     and the precise distance tables lie within them (models_calibrations_agree), so the claim
+#     holds for any requested distance. Measured with 24 balls, seeds 1-3: 264/264, 192/192,
+#     216/216; with 6 balls seeds 1-8 all 420 within 10°.
+#     The same with targets drawn from 1-3.5 m (seed 2; seeds 1-4 with 6 balls: 216/216 within 10°).
+#     DISABLED: the strong kick claims no region (at 0.7 and 0.9 m/s it goes beyond 8° over most of
+#     the grid), so its check would check nothing.
 if(TARGET naokick_region)
   add_test(NAME experiment_placement_regions
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
@@ -74,7 +76,7 @@ if(TARGET naokick_region)
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 2 --balls 6
                    --random-bearings 6 --modes precise --min-claimed 7 --distance precise:1..3.5)
-  set_tests_properties(experiment_placement_regions_distances PROPERTIES LABELS "sim;experiments" TIMEOUT 300 DISABLED TRUE)
+  set_tests_properties(experiment_placement_regions_distances PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
   add_test(NAME experiment_placement_regions_strong
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 1 --balls 6
@@ -152,15 +154,15 @@ naokick_experiment(auto_model_far_is_strong CHECKS --status ok --mode strong --d
 # - requests of 0.5-3 m straight ahead and at +-45 / +-90 deg and of 4-6 m straight ahead, the
 #   ball within 1 cm of naokick_region's placement (seeded): at least 90 % straight ahead and 70 %
 #   of all within +-20 % (sides +-30 %, at least 0.15 m) of the request and 10 deg of its direction
-#   (measured over seeds 1-3 from the calibrated placements: straight 10/10 each, all 27 / 25 / 26
-#   of 38, so the 70 % holds for seed 1 only; from the geometric ones it was 29-32);
+#   (measured over seeds 1-3 from the calibrated placements: straight 9 / 10 / 9, all 31 / 34 / 32
+#   of 38; before the precise tables were limited to the regions' checked speeds 27 / 25 / 26);
 # - a target beyond the longest kick gives the longest one and says so; one closer than the
 #   shortest, the shortest one, and says so.
 add_test(NAME experiment_distance_control
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/distance_suite.py ${CMAKE_BINARY_DIR}
                  --jitter 0.01 --seed 1 --min-share 0.7 --min-share-straight 0.9 --jobs 2)
 set_tests_properties(experiment_distance_control PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
-# (towards -45 deg the longest kick is the precise toe's, about 2.6 m; 9.9 m asked)
+# (towards -45 deg the longest kick is the precise toe's, about 2.0 m; 9.9 m asked)
 naokick_experiment(distance_beyond_longest_kick CHECKS --status ok --mode precise --distance-limit longest --max-error 10
                    ARGS --kick auto --ball 0.117,-0.177 --target 7.1,-7.16)
 naokick_experiment(distance_below_shortest_kick CHECKS --status ok --mode precise --distance-limit shortest

@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""Checks that the two calibrations agree on the speeds they were measured at.
+
+The region table (models/kick_regions.yaml, tools/calibrate_regions.py --foot-speeds) claims its
+regions for kicks at the fixed speed commands it checked every sample at. The distance model
+(models/kick_distance.yaml, tools/calibrate_distance.py) chooses the speed command for a requested
+distance from its tables, and never a command outside a table's ends (a request beyond them gets
+the nearest end). So a strength's regions hold for every requested distance only when each of its
+distance tables lies within the speeds the regions were checked at: a faster side kick, for one,
+aims worse from the far part of a region than any checked speed did. A strength that claims no
+region is not checked.
+
+Usage: tools/calibrations_agree.py [--regions models/kick_regions.yaml] [--distance models/kick_distance.yaml]
+Exit 1, with one line per table outside, when they disagree; 2 when a file cannot be read.
+"""
+import argparse
+import os
+import re
+import sys
+
+import yaml  # python3-yaml (tools/setup.sh)
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def checked_speeds(regions):
+    """Per strength, the --foot-speeds of the region table's provenance [m/s] (empty: none given)."""
+    tool = str(regions.get("provenance", {}).get("tool", ""))
+    m = re.search(r"--foot-speeds\s+(\S+)", tool)
+    if not m:
+        return {}
+    return {mode: [float(v) for v in values.split("/")] for mode, values in (x.split(":") for x in m.group(1).split(","))}
+
+
+def claims_region(entries):
+    return any(all(e.get(k, 0) > 0 for k in ("back_m", "front_m", "right_m", "left_m")) for e in entries or [])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--regions", default=os.path.join(ROOT, "models", "kick_regions.yaml"))
+    ap.add_argument("--distance", default=os.path.join(ROOT, "models", "kick_distance.yaml"))
+    a = ap.parse_args()
+    try:
+        with open(a.regions) as f:
+            regions = yaml.safe_load(f)
+        with open(a.distance) as f:
+            distance = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as e:
+        print(f"calibrations_agree.py: {e}; accepted: a region table and a distance model (YAML)", file=sys.stderr)
+        return 2
+    speeds = checked_speeds(regions)
+    bad = 0
+    for mode in ("precise", "strong"):
+        if not claims_region(regions.get(mode)):
+            print(f"{mode}: claims no region, not checked")
+            continue
+        if mode not in speeds:
+            print(f"{mode}: the region table names no --foot-speeds: its claim is for no range of speeds")
+            bad += 1
+            continue
+        lo, hi = min(speeds[mode]), max(speeds[mode])
+        tables = 0
+        for face, entries in (distance.get(mode) or {}).items():
+            for t in entries:
+                tables += 1
+                v = t["foot_speed_mps"]
+                if min(v) < lo - 1e-9 or max(v) > hi + 1e-9:
+                    print(f"{mode} {face} {t['bearing_deg']} deg: speed commands {min(v):g}..{max(v):g} m/s outside the "
+                          f"regions' checked {lo:g}..{hi:g} m/s")
+                    bad += 1
+        print(f"{mode}: {tables} distance tables, regions checked at {lo:g}..{hi:g} m/s")
+    print("agree" if bad == 0 else f"{bad} disagreements")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
