@@ -24,7 +24,6 @@
 namespace naokick {
 namespace {
 
-
 template <std::size_t N>
 bool Finite(const std::array<double, N>& a) noexcept {
   for (double x : a) {

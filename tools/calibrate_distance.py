@@ -40,7 +40,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from kick_run import run_kick  # noqa: E402
+from kick_run import per_mode, run_kick  # noqa: E402
 from placements import around, region_query  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -217,11 +217,10 @@ def main():
     bearings = [int(b) for b in a.bearings.split(",")]
     speeds = [float(v) for v in a.speeds.split(",")]
     speeds_for = {m: speeds for m in ("precise", "strong")}
-    for item in (a.mode_speeds.split(",") if a.mode_speeds else []):
-        m, values = item.split(":")
+    for m, values in per_mode(a.mode_speeds).items():
         if m not in speeds_for:
-            sys.exit(f"calibrate_distance.py: --mode-speeds '{item}': accepted: precise:V1/V2/... or strong:V1/V2/...")
-        speeds_for[m] = [float(v) for v in values.split("/")]
+            sys.exit(f"calibrate_distance.py: --mode-speeds: '{m}' is no strength; accepted: precise:V1/V2/... or strong:V1/V2/...")
+        speeds_for[m] = values
     kept_mode, kept_lines, kept_from = None, [], ""
     if a.keep:
         kept_mode, _, kept_file = a.keep.partition(":")
@@ -234,9 +233,12 @@ def main():
         start = text.index(f"{kept_mode}:")
         end = next((i for i in range(start + 1, len(text)) if text[i] and not text[i][0].isspace()), len(text))
         kept_lines = text[start:end]
+        # where the tables were measured: the file's own provenance, or, when it kept them too, its origin
+        origin = f"  kept: {kept_mode} tables copied unmeasured from "
         meta = {k: next((line.split(":", 1)[1].strip() for line in text if line.startswith(f"  {k}:")), "?")
                 for k in ("commit", "date")}
-        kept_from = f"{os.path.relpath(os.path.abspath(kept_file), ROOT)} (commit {meta['commit']}, {meta['date']})"
+        kept_from = next((line[len(origin):] for line in text if line.startswith(origin)),
+                         f"{os.path.relpath(os.path.abspath(kept_file), ROOT)} (commit {meta['commit']}, {meta['date']})")
     decel = rolling_deceleration()
     rng = random.Random(a.seed)
     jobs = []

@@ -40,7 +40,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from kick_run import outcome, run_kick  # noqa: E402
+from kick_run import outcome, per_mode, run_kick  # noqa: E402
 from placements import region_query  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -156,12 +156,12 @@ def main():
     region = os.path.join(a.build_dir, "src", "naokick_region")
     extra = a.kick_sim_arg or []
     # per strength: the kick_sim arguments of each run of a sample
-    speeds = {k: [float(x) for x in v.split("/")] for k, v in (x.split(":") for x in a.foot_speeds.split(","))} if a.foot_speeds else {}
+    speeds = per_mode(a.foot_speeds)
     if speeds and any(x.startswith("--config") for x in extra):
         sys.exit("calibrate_regions.py: --foot-speeds writes its own kick_sim --config; accepted: one or the other")
     tmp = tempfile.TemporaryDirectory()
     distance = {k: float(v) for k, v in (x.split(":") for x in a.distance.split(","))}
-    controlled = {k: [float(x) for x in v.split("/")] for k, v in (x.split(":") for x in a.distances.split(","))} if a.distances else {}
+    controlled = per_mode(a.distances)
     variants = {}  # per strength: (target distance [m], kick_sim arguments) of each run of a sample
     for mode in a.modes.split(","):
         variants[mode] = []

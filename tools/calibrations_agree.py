@@ -20,6 +20,9 @@ import sys
 
 import yaml  # python3-yaml (tools/setup.sh)
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from kick_run import per_mode  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -29,7 +32,7 @@ def checked_speeds(regions):
     m = re.search(r"--foot-speeds\s+(\S+)", tool)
     if not m:
         return {}
-    return {mode: [float(v) for v in values.split("/")] for mode, values in (x.split(":") for x in m.group(1).split(","))}
+    return per_mode(m.group(1))
 
 
 def claims_region(entries):

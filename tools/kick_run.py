@@ -5,6 +5,12 @@ import math
 import subprocess
 
 
+def per_mode(text):
+    """A per-strength list option, "MODE:V1/V2/...[,MODE:...]" (e.g. --foot-speeds
+    precise:0.25/0.9,strong:0.7/0.9), as {mode: [V1, V2, ...]} (floats); {} for an empty text."""
+    return {mode: [float(v) for v in values.split("/")] for mode, values in (x.split(":") for x in text.split(","))} if text else {}
+
+
 def target_from(ball, bearing_deg, distance_m):
     """The point distance_m [m] from ball along bearing_deg [deg] (robot frame)."""
     b = math.radians(bearing_deg)
