@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kMaxSizeM = 0.2;
 constexpr double kMaxShiftM = 0.1;
+constexpr double kMaxFootSpeedMps = 5.0;
 
 void ReadEntries(const YAML::Node& list, const std::string& path, const char* key,
                  std::array<KickRegionEntry, KickRegionTable::kMaxEntries>* out, int* count) {
@@ -52,6 +53,22 @@ void ReadEntries(const YAML::Node& list, const std::string& path, const char* ke
     r.front_m = number("front_m", 0.0, kMaxSizeM);
     r.right_m = number("right_m", 0.0, kMaxSizeM);
     r.left_m = number("left_m", 0.0, kMaxSizeM);
+    if (const YAML::Node band = e["foot_speeds_mps"]) {
+      double lo = std::nan(""), hi = std::nan("");
+      try {
+        if (band.IsSequence() && band.size() == 2) {
+          lo = band[0].as<double>();
+          hi = band[1].as<double>();
+        }
+      } catch (const YAML::Exception&) {
+      }
+      if (!(lo > 0.0 && lo <= hi && hi <= kMaxFootSpeedMps)) {
+        throw std::runtime_error(where + ".foot_speeds_mps is not a band [lo, hi]; accepted: 0 < lo <= hi <= " +
+                                 std::to_string(kMaxFootSpeedMps) + " m/s");
+      }
+      r.min_foot_speed_mps = lo;
+      r.max_foot_speed_mps = hi;
+    }
     (*out)[static_cast<std::size_t>((*count)++)] = r;
   }
 }
@@ -100,7 +117,11 @@ bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntrie
   const double u1 = std::min(lo.shift_u_m + lo.front_m, hi.shift_u_m + hi.front_m);
   const double v0 = std::max(lo.shift_v_m - lo.right_m, hi.shift_v_m - hi.right_m);
   const double v1 = std::min(lo.shift_v_m + lo.left_m, hi.shift_v_m + hi.left_m);
-  if (none(lo) || none(hi) || !(u1 > u0) || !(v1 > v0)) {
+  const bool same_band = std::abs(lo.min_foot_speed_mps - hi.min_foot_speed_mps) < 1e-9 &&
+                         std::abs(lo.max_foot_speed_mps - hi.max_foot_speed_mps) < 1e-9;
+  out->min_foot_speed_mps = lo.min_foot_speed_mps;
+  out->max_foot_speed_mps = lo.max_foot_speed_mps;
+  if (none(lo) || none(hi) || !same_band || !(u1 > u0) || !(v1 > v0)) {
     out->back_m = out->front_m = out->right_m = out->left_m = 0.0;
     return true;
   }

@@ -145,6 +145,38 @@ TEST(KickPlacementQuery, AKickAtFullSpeedIgnoresTheTable) {
   EXPECT_LT((f.placement - f.geometric).norm(), 1e-12);
 }
 
+// A region found only at a band of speed commands (calibrate_regions.py --fallback-speeds) carries
+// its band; between two entries the claim needs the same band on both (a kick there would have to
+// lie in both), else there is none, whatever the rectangles.
+TEST(KickRegionTable, ABandedRegionIsClaimedBetweenNeighboursOfTheSameBandOnly) {
+  const char* entry = "{bearing_deg: %d, back_m: 0.03, front_m: 0.03, right_m: 0.03, left_m: 0.03%s}";
+  const auto table = [&](const char* band0, const char* band1) {
+    char a[200], b[200];
+    std::snprintf(a, sizeof(a), entry, 0, band0);
+    std::snprintf(b, sizeof(b), entry, 15, band1);
+    return LoadKickRegionTable(Write("regions_band.yaml", std::string("precise:\n  - ") + a + "\n  - " + b + "\n"));
+  };
+  KickRegionEntry e;
+  const KickRegionTable same = table(", foot_speeds_mps: [0.9, 1.2]", ", foot_speeds_mps: [0.9, 1.2]");
+  EXPECT_DOUBLE_EQ(same.precise[0].min_foot_speed_mps, 0.9);
+  EXPECT_DOUBLE_EQ(same.precise[0].max_foot_speed_mps, 1.2);
+  ASSERT_TRUE(RegionSizeFor(same.precise, same.precise_count, 7.5 * M_PI / 180.0, 0.27, &e));
+  EXPECT_NEAR(e.back_m + e.front_m, 0.06, 1e-12);
+  EXPECT_DOUBLE_EQ(e.max_foot_speed_mps, 1.2);
+  for (const KickRegionTable& t : {table(", foot_speeds_mps: [0.9, 1.2]", ""),
+                                   table("", ", foot_speeds_mps: [0.9, 1.05]")}) {
+    ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 7.5 * M_PI / 180.0, 0.27, &e));
+    EXPECT_DOUBLE_EQ(e.back_m + e.front_m + e.right_m + e.left_m, 0.0);
+    ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 0.0, 0.27, &e));  // each its own
+    EXPECT_DOUBLE_EQ(e.back_m, 0.03);
+  }
+  for (const char* bad : {"[1.2, 0.9]", "[0, 1]", "[0.9]", "0.9", "[0.9, 9]", "[a, 1]"}) {
+    EXPECT_NE(Refusal(std::string("precise: [{bearing_deg: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0, "
+                                  "foot_speeds_mps: ") + bad + "}]\n").find("precise[0].foot_speeds_mps"),
+              std::string::npos) << bad;
+  }
+}
+
 TEST(KickRegionTable, RefusesBadFilesNamingTheEntry) {
   EXPECT_NE(Refusal("precise: [{bearing_deg: 0, back_m: -0.01, front_m: 0, right_m: 0, left_m: 0}]\n")
                 .find("precise[0].back_m"), std::string::npos);

@@ -23,6 +23,11 @@ namespace naokick {
 /// shift_v + left]. Written by tools/calibrate_regions.py from kick_sim runs. All sizes 0: the
 /// bearing was measured and has no region (KickPlanner::Placement claims none there; the shift
 /// still moves the placement to the best measured spot).
+/// The region holds for kicks at the speed commands it was checked at: those of the table's
+/// provenance (min/max_foot_speed_mps 0), or, for a region found only at a narrower band of speeds
+/// (tools/calibrate_regions.py --fallback-speeds), that band [min_foot_speed_mps,
+/// max_foot_speed_mps] [m/s]; the distance model must not command others there
+/// (tools/calibrations_agree.py).
 struct KickRegionEntry {
   double bearing_rad = 0.0;
   double shift_u_m = 0.0;
@@ -31,6 +36,8 @@ struct KickRegionEntry {
   double front_m = 0.0;
   double right_m = 0.0;
   double left_m = 0.0;
+  double min_foot_speed_mps = 0.0;
+  double max_foot_speed_mps = 0.0;
 };
 
 /// The calibration of the regions, one entry per calibrated bearing (sorted by bearing in
@@ -49,10 +56,11 @@ inline constexpr double kMinRegionHalfM = 0.02;
 inline constexpr double kMinRegionAreaM2 = 16e-4;
 
 /// Reads a region table (YAML: `precise:`/`strong:` lists of {bearing_deg, shift_u_m, shift_v_m,
-/// back_m, front_m, right_m, left_m}, the shifts optional (0); `provenance:` free text). Throws
-/// std::runtime_error naming the file and the bad entry (non-finite or negative sizes, sizes above
-/// 0.2 m, shifts outside [−0.1, 0.1] m, bearings outside [−180, 180], unsorted or repeated
-/// bearings, more than kMaxEntries).
+/// back_m, front_m, right_m, left_m, foot_speeds_mps}, the shifts optional (0), foot_speeds_mps an
+/// optional [lo, hi] band [m/s]; `provenance:` free text). Throws std::runtime_error naming the file
+/// and the bad entry (non-finite or negative sizes, sizes above 0.2 m, shifts outside [−0.1, 0.1] m,
+/// bearings outside [−180, 180], unsorted or repeated bearings, a band not 0 < lo ≤ hi ≤ 5 m/s,
+/// more than kMaxEntries).
 KickRegionTable LoadKickRegionTable(const std::string& yaml_path);
 
 /// Why no placement could be named (KickPlacement::refusal).
@@ -101,8 +109,9 @@ struct KickPlacement {
 /// bearing and the region is the intersection of the two measured rectangles (each about its own
 /// shift, in the kick frame), so the claim lies inside both; the shift is clamped into it, 2 cm
 /// from its sides where it is 4 cm wide or more (else to its middle), and the sizes are measured
-/// from there. No region (zero sizes) where either neighbour has none or the
-/// rectangles do not overlap. False if the table has fewer than two entries or the bearing lies
+/// from there. No region (zero sizes) where either neighbour has none, the rectangles do not
+/// overlap, or the two were checked at different speed bands (KickRegionEntry: a kick between them
+/// would need to lie in both). False if the table has fewer than two entries or the bearing lies
 /// further than `max_gap_rad` from a calibrated one.
 bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count,
                    double bearing_rad, double max_gap_rad, KickRegionEntry* out) noexcept;
