@@ -6,226 +6,226 @@
 # measured spreads (median |direction error| [deg], median |D / D_model - 1|), and the launch's
 # gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).
 provenance:
-  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --keep strong:/work/main/models/kick_distance.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 2 --seed 1 --duration 15
+  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --regions models/kick_regions.yaml --keep strong:models/kick_distance.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 4 --seed 1 --duration 15
   date: 2026-12-23
-  commit: e2106e1
+  commit: 1990d03
   scene_sha256_16: f6e384ce678a3ed5
-  runs: 502
+  runs: 1000
   kept: strong tables copied unmeasured from models/kick_distance.yaml (commit 4c50b3f, 2026-12-22)
 ball:
   rolling_deceleration_m_s2: 0.13  # models/nao_facts.yaml spl_ball; the scene's carpet (sim_ball_roll_test)
 precise:
   toe:
-    - bearing_deg: -45  # 26 runs
-      foot_speed_mps: [0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8]
-      launch_speed_mps: [0.2752, 0.3787, 0.4695, 0.5303, 0.5875, 0.6352, 0.7115]
-      roll_fraction: 1.0152
-      direction_spread_deg: 2.9
-      distance_spread: 0.102
+    - bearing_deg: -45  # 56 runs
+      foot_speed_mps: [0.4, 0.45, 0.5, 0.55, 0.65, 0.7, 0.8, 0.9]
+      launch_speed_mps: [0.4125, 0.4483, 0.4904, 0.5551, 0.5861, 0.6404, 0.6934, 0.7802]
+      roll_fraction: 1.0182
+      direction_spread_deg: 3.6
+      distance_spread: 0.064
       launch_gain_per_m: 0
-      reference_u_m: 0.0038
-    - bearing_deg: -30  # 48 runs
-      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.6, 0.65, 0.7, 0.8]
-      launch_speed_mps: [0.3667, 0.4191, 0.4579, 0.55, 0.5837, 0.6832, 0.7157, 0.7545, 0.7895]
-      roll_fraction: 1.0071
-      direction_spread_deg: 1.21
-      distance_spread: 0.087
+      reference_u_m: -0.0019
+    - bearing_deg: -30  # 80 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
+      launch_speed_mps: [0.3514, 0.4074, 0.4393, 0.4852, 0.5278, 0.5568, 0.6677, 0.7291, 0.7742, 0.8163]
+      roll_fraction: 1.0097
+      direction_spread_deg: 1.59
+      distance_spread: 0.088
       launch_gain_per_m: 0
-      reference_u_m: 0.0012
-    - bearing_deg: -15  # 44 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.9]
-      launch_speed_mps: [0.3508, 0.3992, 0.418, 0.4636, 0.5121, 0.5325, 0.59, 0.6422]
-      roll_fraction: 1.0191
-      direction_spread_deg: 1.34
-      distance_spread: 0.056
+      reference_u_m: -0.0012
+    - bearing_deg: -15  # 88 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
+      launch_speed_mps: [0.331, 0.3569, 0.4148, 0.4353, 0.4833, 0.5053, 0.5252, 0.5645, 0.5765, 0.5972, 0.6104]
+      roll_fraction: 1.019
+      direction_spread_deg: 1.41
+      distance_spread: 0.075
       launch_gain_per_m: 0
-      reference_u_m: 0.0154
-    - bearing_deg: 0  # 20 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.65, 0.7, 0.8, 0.9]
-      launch_speed_mps: [0.3452, 0.398, 0.4694, 0.5044, 0.5463, 0.6266, 0.666, 0.7335, 0.8705]
-      roll_fraction: 1.0152
-      direction_spread_deg: 1.71
-      distance_spread: 0.053
+      reference_u_m: 0.0166
+    - bearing_deg: 0  # 44 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9]
+      launch_speed_mps: [0.3469, 0.3868, 0.4334, 0.4805, 0.5309, 0.547, 0.6043, 0.6343, 0.6885, 0.7471, 0.8963]
+      roll_fraction: 1.0143
+      direction_spread_deg: 1.46
+      distance_spread: 0.074
       launch_gain_per_m: 0
-      reference_u_m: 0.0181
-    - bearing_deg: 15  # 44 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.9]
-      launch_speed_mps: [0.3508, 0.3992, 0.418, 0.4636, 0.5121, 0.5325, 0.59, 0.6422]
-      roll_fraction: 1.0191
-      direction_spread_deg: 1.34
-      distance_spread: 0.056
+      reference_u_m: 0.0186
+    - bearing_deg: 15  # 88 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
+      launch_speed_mps: [0.331, 0.3569, 0.4148, 0.4353, 0.4833, 0.5053, 0.5252, 0.5645, 0.5765, 0.5972, 0.6104]
+      roll_fraction: 1.019
+      direction_spread_deg: 1.41
+      distance_spread: 0.075
       launch_gain_per_m: 0
-      reference_u_m: 0.0154
-    - bearing_deg: 30  # 48 runs
-      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.6, 0.65, 0.7, 0.8]
-      launch_speed_mps: [0.3667, 0.4191, 0.4579, 0.55, 0.5837, 0.6832, 0.7157, 0.7545, 0.7895]
-      roll_fraction: 1.0071
-      direction_spread_deg: 1.21
-      distance_spread: 0.087
+      reference_u_m: 0.0166
+    - bearing_deg: 30  # 80 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
+      launch_speed_mps: [0.3514, 0.4074, 0.4393, 0.4852, 0.5278, 0.5568, 0.6677, 0.7291, 0.7742, 0.8163]
+      roll_fraction: 1.0097
+      direction_spread_deg: 1.59
+      distance_spread: 0.088
       launch_gain_per_m: 0
-      reference_u_m: 0.0012
-    - bearing_deg: 45  # 26 runs
-      foot_speed_mps: [0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8]
-      launch_speed_mps: [0.2752, 0.3787, 0.4695, 0.5303, 0.5875, 0.6352, 0.7115]
-      roll_fraction: 1.0152
-      direction_spread_deg: 2.9
-      distance_spread: 0.102
+      reference_u_m: -0.0012
+    - bearing_deg: 45  # 56 runs
+      foot_speed_mps: [0.4, 0.45, 0.5, 0.55, 0.65, 0.7, 0.8, 0.9]
+      launch_speed_mps: [0.4125, 0.4483, 0.4904, 0.5551, 0.5861, 0.6404, 0.6934, 0.7802]
+      roll_fraction: 1.0182
+      direction_spread_deg: 3.6
+      distance_spread: 0.064
       launch_gain_per_m: 0
-      reference_u_m: 0.0038
+      reference_u_m: -0.0019
   outside:
-    - bearing_deg: -135  # 26 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
-      launch_speed_mps: [0.4027, 0.4719, 0.5541, 0.577, 0.5923, 0.6422]
-      roll_fraction: 1.0247
-      direction_spread_deg: 1.99
-      distance_spread: 0.086
+    - bearing_deg: -135  # 41 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.8]
+      launch_speed_mps: [0.4196, 0.474, 0.528, 0.6052, 0.6243, 0.6725, 0.6961]
+      roll_fraction: 1.0241
+      direction_spread_deg: 2.63
+      distance_spread: 0.083
       launch_gain_per_m: 0
-      reference_u_m: 0.0053
-    - bearing_deg: -120  # 48 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.65]
-      launch_speed_mps: [0.2974, 0.3613, 0.4062, 0.4602, 0.5369, 0.5767, 0.6943, 0.7461]
-      roll_fraction: 1.0174
-      direction_spread_deg: 1.27
-      distance_spread: 0.116
+      reference_u_m: 0.0067
+    - bearing_deg: -120  # 88 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6]
+      launch_speed_mps: [0.3351, 0.4183, 0.4831, 0.5385, 0.6126, 0.6762, 0.7378]
+      roll_fraction: 1.0168
+      direction_spread_deg: 1.51
+      distance_spread: 0.171
       launch_gain_per_m: 0
-      reference_u_m: 0.0114
-    - bearing_deg: -105  # 28 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.55]
-      launch_speed_mps: [0.3182, 0.4158, 0.5409, 0.6006, 0.7008, 0.7738]
-      roll_fraction: 1.0216
-      direction_spread_deg: 1.31
-      distance_spread: 0.079
+      reference_u_m: 0.0094
+    - bearing_deg: -105  # 96 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.7, 0.8]
+      launch_speed_mps: [0.3707, 0.4384, 0.4994, 0.6029, 0.6657, 0.738, 0.7896, 0.8152]
+      roll_fraction: 1.0179
+      direction_spread_deg: 1.75
+      distance_spread: 0.163
       launch_gain_per_m: 0
-      reference_u_m: 0.0004
-    - bearing_deg: -90  # 44 runs
-      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.65]
-      launch_speed_mps: [0.2584, 0.3982, 0.4717, 0.5926, 0.6545, 0.7316]
-      roll_fraction: 1.02
-      direction_spread_deg: 2.28
-      distance_spread: 0.21
+      reference_u_m: 0.0005
+    - bearing_deg: -90  # 88 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.55, 0.6, 0.7, 0.9]
+      launch_speed_mps: [0.287, 0.3448, 0.4085, 0.4687, 0.5803, 0.6033, 0.6398, 0.6826, 0.7551]
+      roll_fraction: 1.0196
+      direction_spread_deg: 2.46
+      distance_spread: 0.166
       launch_gain_per_m: 0
-      reference_u_m: 0.008
-    - bearing_deg: -75  # 48 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
-      launch_speed_mps: [0.3211, 0.4189, 0.4689, 0.6591, 0.7154, 0.7437]
-      roll_fraction: 1.0166
-      direction_spread_deg: 3.07
-      distance_spread: 0.218
+      reference_u_m: 0.0096
+    - bearing_deg: -75  # 96 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55]
+      launch_speed_mps: [0.3491, 0.435, 0.4682, 0.5543, 0.6262, 0.6485, 0.7281]
+      roll_fraction: 1.0177
+      direction_spread_deg: 3.21
+      distance_spread: 0.306
       launch_gain_per_m: 0
-      reference_u_m: 0.0093
-    - bearing_deg: -60  # 8 runs
-      foot_speed_mps: [0.4, 0.45, 0.5]
-      launch_speed_mps: [0.6077, 0.6546, 0.7393]
-      roll_fraction: 1.0228
-      direction_spread_deg: 4.67
-      distance_spread: 0.071
+      reference_u_m: 0.0108
+    - bearing_deg: -60  # 23 runs
+      foot_speed_mps: [0.3, 0.35, 0.4, 0.45]
+      launch_speed_mps: [0.4777, 0.5843, 0.6484, 0.6731]
+      roll_fraction: 1.0234
+      direction_spread_deg: 5.13
+      distance_spread: 0.135
       launch_gain_per_m: 0
-      reference_u_m: 0.0213
-    - bearing_deg: 60  # 8 runs
-      foot_speed_mps: [0.4, 0.45, 0.5]
-      launch_speed_mps: [0.6077, 0.6546, 0.7393]
-      roll_fraction: 1.0228
-      direction_spread_deg: 4.67
-      distance_spread: 0.071
+      reference_u_m: 0.0167
+    - bearing_deg: 60  # 23 runs
+      foot_speed_mps: [0.3, 0.35, 0.4, 0.45]
+      launch_speed_mps: [0.4777, 0.5843, 0.6484, 0.6731]
+      roll_fraction: 1.0234
+      direction_spread_deg: 5.13
+      distance_spread: 0.135
       launch_gain_per_m: 0
-      reference_u_m: 0.0213
-    - bearing_deg: 75  # 48 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
-      launch_speed_mps: [0.3211, 0.4189, 0.4689, 0.6591, 0.7154, 0.7437]
-      roll_fraction: 1.0166
-      direction_spread_deg: 3.07
-      distance_spread: 0.218
+      reference_u_m: 0.0167
+    - bearing_deg: 75  # 96 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55]
+      launch_speed_mps: [0.3491, 0.435, 0.4682, 0.5543, 0.6262, 0.6485, 0.7281]
+      roll_fraction: 1.0177
+      direction_spread_deg: 3.21
+      distance_spread: 0.306
       launch_gain_per_m: 0
-      reference_u_m: 0.0093
-    - bearing_deg: 90  # 44 runs
-      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.65]
-      launch_speed_mps: [0.2584, 0.3982, 0.4717, 0.5926, 0.6545, 0.7316]
-      roll_fraction: 1.02
-      direction_spread_deg: 2.28
-      distance_spread: 0.21
+      reference_u_m: 0.0108
+    - bearing_deg: 90  # 88 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.55, 0.6, 0.7, 0.9]
+      launch_speed_mps: [0.287, 0.3448, 0.4085, 0.4687, 0.5803, 0.6033, 0.6398, 0.6826, 0.7551]
+      roll_fraction: 1.0196
+      direction_spread_deg: 2.46
+      distance_spread: 0.166
       launch_gain_per_m: 0
-      reference_u_m: 0.008
-    - bearing_deg: 105  # 28 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.55]
-      launch_speed_mps: [0.3182, 0.4158, 0.5409, 0.6006, 0.7008, 0.7738]
-      roll_fraction: 1.0216
-      direction_spread_deg: 1.31
-      distance_spread: 0.079
+      reference_u_m: 0.0096
+    - bearing_deg: 105  # 96 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.7, 0.8]
+      launch_speed_mps: [0.3707, 0.4384, 0.4994, 0.6029, 0.6657, 0.738, 0.7896, 0.8152]
+      roll_fraction: 1.0179
+      direction_spread_deg: 1.75
+      distance_spread: 0.163
       launch_gain_per_m: 0
-      reference_u_m: 0.0004
-    - bearing_deg: 120  # 48 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.65]
-      launch_speed_mps: [0.2974, 0.3613, 0.4062, 0.4602, 0.5369, 0.5767, 0.6943, 0.7461]
-      roll_fraction: 1.0174
-      direction_spread_deg: 1.27
-      distance_spread: 0.116
+      reference_u_m: 0.0005
+    - bearing_deg: 120  # 88 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6]
+      launch_speed_mps: [0.3351, 0.4183, 0.4831, 0.5385, 0.6126, 0.6762, 0.7378]
+      roll_fraction: 1.0168
+      direction_spread_deg: 1.51
+      distance_spread: 0.171
       launch_gain_per_m: 0
-      reference_u_m: 0.0114
-    - bearing_deg: 135  # 26 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
-      launch_speed_mps: [0.4027, 0.4719, 0.5541, 0.577, 0.5923, 0.6422]
-      roll_fraction: 1.0247
-      direction_spread_deg: 1.99
-      distance_spread: 0.086
+      reference_u_m: 0.0094
+    - bearing_deg: 135  # 41 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.8]
+      launch_speed_mps: [0.4196, 0.474, 0.528, 0.6052, 0.6243, 0.6725, 0.6961]
+      roll_fraction: 1.0241
+      direction_spread_deg: 2.63
+      distance_spread: 0.083
       launch_gain_per_m: 0
-      reference_u_m: 0.0053
+      reference_u_m: 0.0067
   heel:
     - bearing_deg: -165  # 18 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.9]
-      launch_speed_mps: [0.328, 0.3495, 0.4077, 0.4193, 0.4452, 0.5731, 0.7248, 0.7884]
-      roll_fraction: 1.0224
-      direction_spread_deg: 2.24
-      distance_spread: 0.064
+      foot_speed_mps: [0.9, 1, 1.2]
+      launch_speed_mps: [0.7087, 0.736, 0.7618]
+      roll_fraction: 1.0167
+      direction_spread_deg: 0.96
+      distance_spread: 0.134
       launch_gain_per_m: 0
-      reference_u_m: 0.0043
-    - bearing_deg: -150  # 30 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.55, 0.6, 0.65, 0.7, 0.8]
-      launch_speed_mps: [0.3044, 0.3507, 0.4979, 0.5338, 0.5637, 0.6399, 0.6563, 0.6969]
-      roll_fraction: 1.0214
-      direction_spread_deg: 1.31
-      distance_spread: 0.108
+      reference_u_m: 0.0042
+    - bearing_deg: -150  # 97 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.4, 0.45, 0.55, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.2, 1.3]
+      launch_speed_mps: [0.2733, 0.3241, 0.3738, 0.4553, 0.4872, 0.5133, 0.5749, 0.6495, 0.6677, 0.7528, 0.8102, 0.8866, 1.0571, 1.0952]
+      roll_fraction: 1.0183
+      direction_spread_deg: 1.22
+      distance_spread: 0.147
       launch_gain_per_m: 0
-      reference_u_m: 0.0155
-    - bearing_deg: -135  # 2 runs
-      foot_speed_mps: [0.5, 0.7]
-      launch_speed_mps: [0.6716, 0.8506]
-      roll_fraction: 1.016
-      direction_spread_deg: 0.9
-      distance_spread: 0.003
+      reference_u_m: 0.0137
+    - bearing_deg: -135  # 4 runs
+      foot_speed_mps: [0.3, 0.35, 0.65, 0.9]
+      launch_speed_mps: [0.6171, 0.7322, 0.7684, 0.9724]
+      roll_fraction: 1.019
+      direction_spread_deg: 1.99
+      distance_spread: 0.001
       launch_gain_per_m: 0
-      reference_u_m: 0.0048
-    - bearing_deg: 135  # 2 runs
-      foot_speed_mps: [0.5, 0.7]
-      launch_speed_mps: [0.6716, 0.8506]
-      roll_fraction: 1.016
-      direction_spread_deg: 0.9
-      distance_spread: 0.003
+      reference_u_m: 0.0042
+    - bearing_deg: 135  # 4 runs
+      foot_speed_mps: [0.3, 0.35, 0.65, 0.9]
+      launch_speed_mps: [0.6171, 0.7322, 0.7684, 0.9724]
+      roll_fraction: 1.019
+      direction_spread_deg: 1.99
+      distance_spread: 0.001
       launch_gain_per_m: 0
-      reference_u_m: 0.0048
-    - bearing_deg: 150  # 30 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.55, 0.6, 0.65, 0.7, 0.8]
-      launch_speed_mps: [0.3044, 0.3507, 0.4979, 0.5338, 0.5637, 0.6399, 0.6563, 0.6969]
-      roll_fraction: 1.0214
-      direction_spread_deg: 1.31
-      distance_spread: 0.108
+      reference_u_m: 0.0042
+    - bearing_deg: 150  # 97 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.4, 0.45, 0.55, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.2, 1.3]
+      launch_speed_mps: [0.2733, 0.3241, 0.3738, 0.4553, 0.4872, 0.5133, 0.5749, 0.6495, 0.6677, 0.7528, 0.8102, 0.8866, 1.0571, 1.0952]
+      roll_fraction: 1.0183
+      direction_spread_deg: 1.22
+      distance_spread: 0.147
       launch_gain_per_m: 0
-      reference_u_m: 0.0155
+      reference_u_m: 0.0137
     - bearing_deg: 165  # 18 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.9]
-      launch_speed_mps: [0.328, 0.3495, 0.4077, 0.4193, 0.4452, 0.5731, 0.7248, 0.7884]
-      roll_fraction: 1.0224
-      direction_spread_deg: 2.24
-      distance_spread: 0.064
+      foot_speed_mps: [0.9, 1, 1.2]
+      launch_speed_mps: [0.7087, 0.736, 0.7618]
+      roll_fraction: 1.0167
+      direction_spread_deg: 0.96
+      distance_spread: 0.134
       launch_gain_per_m: 0
-      reference_u_m: 0.0043
+      reference_u_m: 0.0042
     - bearing_deg: 180  # 16 runs
-      foot_speed_mps: [0.25, 0.3, 0.55, 0.7, 0.9]
-      launch_speed_mps: [0.3088, 0.3322, 0.3861, 0.5468, 0.7224]
-      roll_fraction: 1.0262
-      direction_spread_deg: 2.98
-      distance_spread: 0.181
+      foot_speed_mps: [0.9, 1.1]
+      launch_speed_mps: [0.7046, 0.7766]
+      roll_fraction: 1.0154
+      direction_spread_deg: 2.34
+      distance_spread: 0.302
       launch_gain_per_m: 0
-      reference_u_m: 0.0073
+      reference_u_m: 0.0206
 strong:
   toe:
     - bearing_deg: -15  # 17 runs

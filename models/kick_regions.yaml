@@ -7,14 +7,14 @@
 # tools/calibrate_regions.py; do not edit by hand: re-run it after a change to the kick, the plant,
 # the scene or the placement query.
 provenance:
-  tool: tools/calibrate_regions.py BUILD --modes precise,strong --step 7.5 --distance precise:2,strong:6 --grid 0.01 --u-min -0.02 --u-max 0.08 --v-max 0.06 --max-error 8 --min-half 0.02 --min-area 16 --jobs 2 --foot-speeds precise:0.25/0.45/0.65/0.9,strong:0.7/0.9
+  tool: tools/calibrate_regions.py BUILD --modes precise,strong --step 7.5 --distance precise:2,strong:6 --grid 0.01 --u-min -0.02 --u-max 0.08 --v-max 0.06 --max-error 8 --min-half 0.02 --min-area 16 --jobs 2 --foot-speeds precise:0.25/0.45/0.65/0.9,strong:0.7/0.9 --fallback-speeds precise:0.9/1.05/1.2
   date: 2026-12-23
-  commit: e2106e1 (with local changes)
+  commit: 1990d03 (with local changes)
   scene_sha256_16: f6e384ce678a3ed5
-  runs: 13728
-  wall_time_s: 1441
+  runs: 17589 samples (17589 of them reused from an earlier run, region_runs.jsonl)
+  wall_time_s: 1 (for the samples run here)
 precise:
-  - {bearing_deg: -172.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 118 of 143 samples failed
+  - {bearing_deg: -172.5, shift_u_m: 0.01, shift_v_m: 0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, foot_speeds_mps: [0.9, 1.2]}  # 16 cm^2, samples inside 3.1 deg mean, at 0.9/1.05/1.2 m/s only (--fallback-speeds); 106 of 143 samples failed
   - {bearing_deg: -165, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 121 of 143 samples failed
   - {bearing_deg: -157.5, shift_u_m: 0, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 124 of 143 samples failed
   - {bearing_deg: -150, shift_u_m: 0.01, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 119 of 143 samples failed
@@ -60,8 +60,8 @@ precise:
   - {bearing_deg: 150, shift_u_m: 0.01, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 119 of 143 samples failed
   - {bearing_deg: 157.5, shift_u_m: 0, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 125 of 143 samples failed
   - {bearing_deg: 165, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 123 of 143 samples failed
-  - {bearing_deg: 172.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 118 of 143 samples failed
-  - {bearing_deg: 180, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 110 of 143 samples failed
+  - {bearing_deg: 172.5, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, foot_speeds_mps: [0.9, 1.2]}  # 16 cm^2, samples inside 3.1 deg mean, at 0.9/1.05/1.2 m/s only (--fallback-speeds); 106 of 143 samples failed
+  - {bearing_deg: 180, shift_u_m: 0.02, shift_v_m: 0.01, back_m: 0.03, front_m: 0.03, right_m: 0.02, left_m: 0.02, foot_speeds_mps: [0.9, 1.2]}  # 24 cm^2, samples inside 2.8 deg mean, at 0.9/1.05/1.2 m/s only (--fallback-speeds); 96 of 143 samples failed
 strong:
   - {bearing_deg: -172.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 121 of 143 samples failed
   - {bearing_deg: -165, shift_u_m: 0, shift_v_m: 0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 133 of 143 samples failed

@@ -49,7 +49,8 @@ add_test(NAME experiment_directions_full_circle
 set_tests_properties(experiment_directions_full_circle PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
 # the same with distance control (the shipped configuration; the target 2 m from the ball) from
 # the calibrated placements (models/kick_regions.yaml: without a distance model, as above, the
-# query gives the geometric ones): measured median 0.4°, worst 3.2°.
+# query gives the geometric ones): measured median 0.7°, worst 3.2° (0.4° with
+# the previous model, whose heel tables stopped at 0.9 m/s at ±150° too and had no region at 180°).
 add_test(NAME experiment_directions_full_circle_distance_control
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/direction_suite.py $<TARGET_FILE:kick_sim>
                  --max-median 3 --max-each 10)
@@ -58,24 +59,25 @@ set_tests_properties(experiment_directions_full_circle_distance_control PROPERTI
 #     30° bearings and 6 seeded random ones, every claimed region holds the 2 cm disk around its
 #     placement and covers >= 16 cm^2, and 24 balls drawn uniformly inside each (seeded;
 #     tools/region_suite.py takes any --seed) go >= 95 % within 10° of a target 2 m away and none
-#     falls; precise: >= 7 of the 12 main bearings claim a region (none at ±60°, ±150°, 180°: README,
-#     "Where the ball should lie"). The regions were checked at fixed speed commands 0.25-0.9 m/s
-#     and the precise distance tables lie within them (models_calibrations_agree), so the claim
-#     holds for any requested distance. Measured with 24 balls, seeds 1-3: 264/264, 192/192,
-#     216/216; with 6 balls seeds 1-8 all 420 within 10°.
-#     The same with targets drawn from 1-3.5 m (seed 2; seeds 1-4 with 6 balls: 216/216 within 10°).
+#     falls; precise: >= 8 of the 12 main bearings claim a region (none at ±60°, ±150°: README,
+#     "Where the ball should lie"). The regions were checked at fixed speed commands 0.25-0.9 m/s,
+#     those at 172.5-180° only at 0.9-1.2 m/s (calibrate_regions.py --fallback-speeds), and every
+#     precise distance table a claimed kick uses lies within its claims' band
+#     (models_calibrations_agree), so the claim holds for any requested distance. Measured with 24
+#     balls, seeds 1-3: 288/288, 216/216, 240/240; with 6 balls seeds 1-8 all 468 within 10°.
+#     The same with targets drawn from 1-3.5 m (seed 2; seeds 1-4 with 6 balls: 240/240 within 10°).
 #     DISABLED: the strong kick claims no region (at 0.7 and 0.9 m/s it goes beyond 8° over most of
 #     the grid), so its check would check nothing.
 if(TARGET naokick_region)
   add_test(NAME experiment_placement_regions
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 1 --balls 24
-                   --random-bearings 6 --modes precise --min-claimed 7)
+                   --random-bearings 6 --modes precise --min-claimed 8)
   set_tests_properties(experiment_placement_regions PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
   add_test(NAME experiment_placement_regions_distances
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 2 --balls 6
-                   --random-bearings 6 --modes precise --min-claimed 7 --distance precise:1..3.5)
+                   --random-bearings 6 --modes precise --min-claimed 8 --distance precise:1..3.5)
   set_tests_properties(experiment_placement_regions_distances PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
   add_test(NAME experiment_placement_regions_strong
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
@@ -109,9 +111,12 @@ naokick_experiment(ball_moved_during_swing_back CHECKS --status ok --max-error 1
                    ARGS --move-ball 0.55:0.19,-0.06 --duration 15)
 # 8. the whole 7-phase kick lasts the sum of its phases, with the default phase durations and
 #    with longer and shorter ones (test/config/phases_*.yaml; the kick phase lasts at least its
-#    points, the engine stretches it for the joints' velocity limits); default kick accurate.
-naokick_experiment(kick_duration_default CHECKS --status ok --leg right --max-error 5 --min-distance 1.5
-                   --phases-of ${PROJECT_SOURCE_DIR}/config/default.yaml)
+#    points, the engine stretches it for the joints' velocity limits); default kick accurate: within
+#    5 deg and, at rest (15 s), within 20 % of the 1.83 m asked (it was "1.5 m at the run's end,
+#    2 s after the kick", a floor the ball still rolling passed or not by how fast the distance
+#    model's table launched it: 1.95 m at rest, 1.44 m at 2 s with today's table).
+naokick_experiment(kick_duration_default CHECKS --status ok --leg right --max-error 5 --distance-within 0.2
+                   --phases-of ${PROJECT_SOURCE_DIR}/config/default.yaml ARGS --duration 15)
 foreach(_speed slow fast)
   set(_conf ${PROJECT_SOURCE_DIR}/test/config/phases_${_speed}.yaml)
   naokick_experiment(kick_duration_${_speed}_phases CHECKS --status ok --phases-of ${_conf} ARGS --config ${_conf})
@@ -154,8 +159,9 @@ naokick_experiment(auto_model_far_is_strong CHECKS --status ok --mode strong --d
 # - requests of 0.5-3 m straight ahead and at +-45 / +-90 deg and of 4-6 m straight ahead, the
 #   ball within 1 cm of naokick_region's placement (seeded): at least 90 % straight ahead and 70 %
 #   of all within +-20 % (sides +-30 %, at least 0.15 m) of the request and 10 deg of its direction
-#   (measured over seeds 1-3 from the calibrated placements: straight 9 / 10 / 9, all 31 / 34 / 32
-#   of 38; before the precise tables were limited to the regions' checked speeds 27 / 25 / 26);
+#   (measured over seeds 1-3 from the calibrated placements: straight 9 / 10 / 10, all 33 / 33 / 33
+#   of 38 with 4 balls per command in the precise tables; with 2, other draws: straight 8 / 10 / 9,
+#   31 / 33 / 31; before the precise tables were limited to the regions' checked speeds 27 / 25 / 26);
 # - a target beyond the longest kick gives the longest one and says so; one closer than the
 #   shortest, the shortest one, and says so.
 add_test(NAME experiment_distance_control

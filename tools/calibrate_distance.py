@@ -20,11 +20,17 @@ table, the least-squares slope g of launch / L(v) - 1 over u around the runs' me
 (launch_gain_per_m, reference_u_m), and the library scales the launch by 1 + g (u - u0).
 
 --mode-speeds gives one strength its own speed grid (the precise one limited to the speeds the
-regions were checked at, tools/calibrations_agree.py), --keep copies one strength's tables
-unmeasured from an earlier model.
+regions were checked at, tools/calibrations_agree.py). With --regions REGIONS the speeds follow the
+region table instead: at a bearing whose tables a kick inside a claimed region uses
+(tools/region_claims.py; with its mirror's), the strength's speeds (--mode-speeds and --speeds)
+within the band every such claim was checked at; at the others all of them. --keep copies one
+strength's tables unmeasured from an earlier model. Each run's ball is drawn from its own seed
+(--seed, strength, bearing, speed), so a run does not depend on which others are planned, and
+--runs FILE reuses the runs of FILE that match a planned run and runs only the rest.
 
 Usage: tools/calibrate_distance.py BUILD_DIR [--out models/kick_distance.yaml] [--jobs N]
-                                   [--mode-speeds MODE:V1/V2/...] [--keep MODE:FILE]
+                                   [--mode-speeds MODE:V1/V2/...] [--regions REGIONS]
+                                   [--keep MODE:FILE] [--runs FILE]
 """
 import argparse
 import datetime
@@ -42,6 +48,8 @@ from concurrent.futures import ThreadPoolExecutor
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from kick_run import per_mode, run_kick  # noqa: E402
 from placements import around, region_query  # noqa: E402
+from region_claims import claimed_bearings, used_tables, wrap  # noqa: E402
+from calibrations_agree import checked_speeds  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FACES = ("toe", "inside", "outside", "heel")
@@ -192,6 +200,10 @@ def main():
     ap.add_argument("--mode-speeds", help="MODE:V1/V2/...[,MODE:...]: this strength's speed commands instead of --speeds, e.g. the "
                     "precise kick's limited to the speeds tools/calibrate_regions.py --foot-speeds checked its regions at "
                     "(the table's ends bound every command the distance model gives)")
+    ap.add_argument("--regions", metavar="REGIONS",
+                    help="the speeds per bearing from this region table: where a claimed kick uses the bearing's tables "
+                         "(with the mirror's, tools/region_claims.py), the strength's --mode-speeds and --speeds within the "
+                         "band the claims were checked at; elsewhere all of them")
     ap.add_argument("--keep", metavar="MODE:FILE", help="do not measure this strength: copy its tables verbatim from FILE "
                     "(a model this tool wrote), e.g. strong:models/kick_distance.yaml to re-measure the precise tables only")
     ap.add_argument("--max-error", type=float, default=10.0, help="largest direction error of a good run [deg]")
@@ -206,7 +218,8 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--duration", type=float, default=15.0,
                     help="simulated seconds per run [s]: long enough for the slowest ball to come to rest")
-    ap.add_argument("--runs", help="read the runs from this JSONL file if it exists (else run them and write it there)")
+    ap.add_argument("--runs", help="reuse the runs of this JSONL file that match a planned run (strength, bearing, speed "
+                                   "and ball), run the rest, and write them all there")
     ap.add_argument("--no-mirror", dest="mirror", action="store_false",
                     help="one table per bearing from its own runs only (default: b and -b pooled)")
     ap.add_argument("--min-share", type=float, default=0.75,
@@ -221,6 +234,22 @@ def main():
         if m not in speeds_for:
             sys.exit(f"calibrate_distance.py: --mode-speeds: '{m}' is no strength; accepted: precise:V1/V2/... or strong:V1/V2/...")
         speeds_for[m] = values
+    # per strength and bearing: the speed commands (--regions: from the claims using its tables)
+    grid_for = {(m, b): speeds_for[m] for m in speeds_for for b in bearings}
+    if a.regions:
+        import yaml  # python3-yaml (tools/setup.sh)
+        with open(a.regions) as f:
+            region_table = yaml.safe_load(f)
+        default = checked_speeds(region_table)
+        for m in speeds_for:
+            every = sorted(set(speeds_for[m]) | set(speeds))
+            lo_hi = (min(default[m]), max(default[m])) if m in default else (0.0, 0.0)
+            used = used_tables(claimed_bearings(region_table.get(m), lo_hi), bearings)
+            for b in bearings:
+                bands = [used[x] for x in {b, wrap(-b)} if x in used and (x == b or a.mirror)]
+                lo = max([bd[0] for bd in bands], default=-math.inf)
+                hi = min([bd[1] for bd in bands], default=math.inf)
+                grid_for[(m, b)] = [v for v in every if lo - 1e-9 <= v <= hi + 1e-9]
     kept_mode, kept_lines, kept_from = None, [], ""
     if a.keep:
         kept_mode, _, kept_file = a.keep.partition(":")
@@ -240,7 +269,6 @@ def main():
         kept_from = next((line[len(origin):] for line in text if line.startswith(origin)),
                          f"{os.path.relpath(os.path.abspath(kept_file), ROOT)} (commit {meta['commit']}, {meta['date']})")
     decel = rolling_deceleration()
-    rng = random.Random(a.seed)
     jobs = []
     for mode in ("precise", "strong"):
         if mode == kept_mode:
@@ -251,22 +279,35 @@ def main():
                 print(f"{mode} {b} deg: no placement", file=sys.stderr)
                 continue
             poly = q["region"] if a.in_region else []
-            draw = (lambda: inside(poly, rng)) if poly else (lambda: around(q["placement"], a.jitter, rng))
             g, d = q["geometric_placement"], (math.cos(math.radians(b)), math.sin(math.radians(b)))
-            for v in speeds_for[mode]:
+            for v in grid_for[(mode, b)]:
+                rng = random.Random(f"{a.seed}:{mode}:{b}:{v:g}")  # this run's own draws
                 for _ in range(a.samples):
-                    ball = draw()  # u: its offset along the kick from the geometric placement
+                    ball = inside(poly, rng) if poly else around(q["placement"], a.jitter, rng)
+                    # u: its offset along the kick from the geometric placement
                     jobs.append((mode, b, ball, v, (ball[0] - g[0]) * d[0] + (ball[1] - g[1]) * d[1]))
+
+    def key(mode, b, ball, v):
+        return (mode, b, round(v, 6), round(ball[0], 9), round(ball[1], 9))
+
+    done = {}
     if a.runs and os.path.exists(a.runs):
         with open(a.runs) as f:
-            runs = [json.loads(line) for line in f if line.strip()]
-    else:
-        with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as ex:
-            runs = list(ex.map(lambda j: run(kick_sim, tmp, a.duration, *j), jobs))
-        runs = [r for r in runs if r is not None]
-        if a.runs:
-            with open(a.runs, "w") as f:
-                f.writelines(json.dumps(r) + "\n" for r in runs)
+            for line in f:
+                if line.strip():
+                    r = json.loads(line)
+                    done[key(r["mode"], r["bearing"], r["ball"], r["speed"])] = r
+    todo = [j for j in jobs if key(*j[:4]) not in done]
+    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as ex:
+        fresh = list(ex.map(lambda j: run(kick_sim, tmp, a.duration, *j), todo))
+    for j, r in zip(todo, fresh):
+        if r is not None:
+            done[key(*j[:4])] = r
+    runs = [done[key(*j[:4])] for j in jobs if key(*j[:4]) in done]
+    print(f"{len(jobs)} runs planned, {len(jobs) - len(todo)} reused from {a.runs}, {len(todo)} run", file=sys.stderr)
+    if a.runs:
+        with open(a.runs, "w") as f:
+            f.writelines(json.dumps(r) + "\n" for r in runs)
     runs = [r for r in runs if r["mode"] != kept_mode]  # (a --runs file may hold the kept strength's too)
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     with open(os.path.join(ROOT, "models", "kick_scene.xml"), "rb") as f:
@@ -280,7 +321,7 @@ def main():
         "# measured spreads (median |direction error| [deg], median |D / D_model - 1|), and the launch's",
         "# gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).",
         "provenance:",
-        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds}{f' --mode-speeds {a.mode_speeds}' if a.mode_speeds else ''}{f' --keep {a.keep}' if a.keep else ''} --max-error {a.max_error:g}"
+        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds}{f' --mode-speeds {a.mode_speeds}' if a.mode_speeds else ''}{f' --regions {os.path.relpath(os.path.abspath(a.regions), ROOT)}' if a.regions else ''}{f' --keep {a.keep}' if a.keep else ''} --max-error {a.max_error:g}"
         f"{'' if a.mirror else ' --no-mirror'} "
         f"--min-share {a.min_share:g} --jitter {a.jitter:g}{' --in-region' if a.in_region else ''}{'' if a.launch_gain else ' --no-launch-gain'} --samples {a.samples} --seed {a.seed} --duration {a.duration:g}",
         f"  date: {datetime.date.today().isoformat()}",
@@ -303,7 +344,7 @@ def main():
                 # directions' runs make the table of each (twice the runs per point)
                 same = (lambda r: abs(r["bearing"]) == abs(b)) if a.mirror else (lambda r: r["bearing"] == b)
                 t = table([r for r in runs if r["mode"] == mode and r["face"] == face and same(r)],
-                          speeds_for[mode], decel, a.max_error, a.min_share, a.launch_gain)
+                          grid_for[(mode, b)], decel, a.max_error, a.min_share, a.launch_gain)
                 if t is not None:
                     faces.setdefault(face, []).append((b, t))
         if not faces:

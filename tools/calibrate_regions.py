@@ -17,6 +17,15 @@ With --distances MODE:D1/D2/... every sample is also kicked under distance contr
 each of these distances (the speeds the shipped distance model would command there, up to its
 fastest for a distance beyond its range).
 
+With --fallback-speeds MODE:V1/V2/... a bearing of that strength that claims no region at its
+--foot-speeds is calibrated once more with only these speed commands (e.g. the fastest, 0.9/1.05:
+the backward heel kicks aim better the faster they go); a region found there is claimed for kicks
+between the slowest and the fastest of them only, written as the entry's foot_speeds_mps [lo, hi]
+(the library then claims nothing between it and a neighbour of another band, and
+tools/calibrate_distance.py --regions keeps the distance tables a claimed kick there uses within
+it). Such a region is not claimed within 30 deg of a region of the --foot-speeds band: kicks at both
+would share distance tables, which cannot lie in both bands.
+
 The claim is the largest rectangle of grid samples that all pass (sides through the outermost
 passing samples, so no part of it lies beyond a measured pass), among those that hold the 2 cm disk
 around their middle (half-sizes >= --min-half) and cover --min-area; ties go to the smaller mean
@@ -25,7 +34,7 @@ bearing without such a rectangle claims no region (zero sizes) and keeps the shi
 passing sample nearest the geometric placement (zero shift where none passes).
 
 Usage: tools/calibrate_regions.py BUILD_DIR [--out models/kick_regions.yaml] [--modes precise,strong]
-                                  [--jobs N] [--runs RUNS.jsonl]
+                                  [--jobs N] [--runs RUNS.jsonl] [--fallback-speeds MODE:V1/V2]
 """
 import argparse
 import datetime
@@ -44,6 +53,8 @@ from kick_run import outcome, per_mode, run_kick  # noqa: E402
 from placements import region_query  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# a region of another speed band closer than this [deg] would share distance tables with it
+CONFLICT_DEG = 30.0
 
 
 def kick(kick_sim, mode, leg, ball, bearing_deg, distance, extra):
@@ -86,8 +97,9 @@ def best_rectangle(passed, error, nu, nv, step, min_half, min_area):
 class Case:
     """One strength and bearing: its grid around the geometric placement and the claim."""
 
-    def __init__(self, a, mode, bearing_deg, geometric, leg):
+    def __init__(self, a, mode, bearing_deg, geometric, leg, band=None):
         self.a, self.mode, self.bearing, self.geometric, self.leg = a, mode, bearing_deg, geometric, leg
+        self.band = band  # the fallback pass's speed commands [m/s], or None: the main pass
         b = math.radians(bearing_deg)
         self.d = (math.cos(b), math.sin(b))
         self.n = (-self.d[1], self.d[0])
@@ -149,7 +161,12 @@ def main():
                     "to targets at each of these distances [m] (after any --foot-speeds); a distance beyond the placement's range "
                     "commands the face's fastest kick, one below it the slowest, so together they cover every speed the distance "
                     "model commands there")
-    ap.add_argument("--runs", help="append every run as a JSON line to this file (mode, bearing, u, v, ball, status, error)")
+    ap.add_argument("--fallback-speeds", help="MODE:V1/V2/...[,MODE:...]: a bearing of the strength without a region at "
+                    "--foot-speeds is calibrated again at these speed commands only, and a region found is claimed for "
+                    "them (the entry's foot_speeds_mps)")
+    ap.add_argument("--runs", help="append every sample's result as a JSON line to this file (mode, bearing, u, v, ball, "
+                    "status, error, pass); results already in it for the same strength, bearing, sample and pass are "
+                    "reused, not run again (the file must come from the same build and arguments)")
     ap.add_argument("--kick-sim-arg", action="append", help="one more kick_sim argument (repeatable), e.g. --kick-sim-arg=--distance-model=F")
     a = ap.parse_args()
     kick_sim = os.path.join(a.build_dir, "sim", "kick_sim")
@@ -172,6 +189,17 @@ def main():
             variants[mode].append((distance[mode], extra + ["--config", cfg]))
         variants[mode] += [(dist, extra) for dist in controlled.get(mode, [])]
         variants[mode] = variants[mode] or [(distance[mode], extra)]
+    fallback = per_mode(a.fallback_speeds)
+    fallback_variants = {}
+    for mode, values in fallback.items():
+        if mode not in variants:
+            sys.exit(f"calibrate_regions.py: --fallback-speeds: '{mode}' is not in --modes; accepted: one of {a.modes}")
+        fallback_variants[mode] = []
+        for v in values:
+            cfg = os.path.join(tmp.name, f"foot_speed_{v:g}.yaml")
+            with open(cfg, "w") as f:
+                f.write(f"distance:\n  foot_speed_mps: {v:g}\n")
+            fallback_variants[mode].append((distance[mode], extra + ["--config", cfg]))
     n = int(round(360.0 / a.step))
     bearings = sorted({round(math.remainder(-180.0 + a.step * i, 360.0), 6) for i in range(n)})
     bearings = sorted(180.0 if abs(b + 180.0) < 1e-9 else b for b in bearings)
@@ -184,29 +212,66 @@ def main():
                 print(f"{mode} {b:g} deg: naokick_region names no placement", file=sys.stderr)
                 continue
             cases.append(Case(a, mode, b, q["geometric_placement"], q["leg"]))
-    jobs = [(c, cell) for c in cases for cell in c.cells()]
+    def key(mode, bearing, u, v, pass_name):
+        return (mode, round(bearing, 6), round(u, 6), round(v, 6), pass_name)
+
+    known = {}  # results of an earlier run of this tool (--runs)
+    if a.runs and os.path.exists(a.runs):
+        with open(a.runs) as f:
+            for line in f:
+                if line.strip():
+                    r = json.loads(line)
+                    known[key(r["mode"], r["bearing_deg"], r["u"], r["v"], r.get("pass", "main"))] = (r["status"], r["error_deg"])
 
     def run(job):
         c, (i, j) = job
         ball = c.ball(c.us[i], c.vs[j])
         worst = None
-        for dist, args in variants[c.mode]:  # the sample's result: the first failure, else the largest error
+        for dist, args in (fallback_variants[c.mode] if c.band else variants[c.mode]):
             r = kick(kick_sim, c.mode, c.leg, ball, c.bearing, dist, args)
-            if not c.passed(r):
+            if not c.passed(r):  # the sample's result: the first failure, else the largest error
                 return r
             worst = r if worst is None or r[1] > worst[1] else worst
         return worst
 
-    with ThreadPoolExecutor(a.jobs) as ex:
-        results = list(ex.map(run, jobs))
-    for (c, cell), r in zip(jobs, results):
-        c.results[cell] = r
+    def calibrate(batch, pass_name):
+        """Runs (or reuses) every sample of the cases; returns the number run."""
+        jobs = [(c, cell) for c in batch for cell in c.cells()]
+        todo = [(c, (i, j)) for c, (i, j) in jobs if key(c.mode, c.bearing, c.us[i], c.vs[j], pass_name) not in known]
+        with ThreadPoolExecutor(a.jobs) as ex:
+            fresh = list(ex.map(run, todo))
+        for (c, (i, j)), r in zip(todo, fresh):
+            known[key(c.mode, c.bearing, c.us[i], c.vs[j], pass_name)] = r
+        if a.runs:
+            with open(a.runs, "a") as f:
+                for (c, (i, j)), r in zip(todo, fresh):
+                    f.write(json.dumps({"mode": c.mode, "bearing_deg": c.bearing, "u": c.us[i], "v": c.vs[j],
+                                        "ball": c.ball(c.us[i], c.vs[j]), "status": r[0], "error_deg": r[1],
+                                        "pass": pass_name}) + "\n")
+        for c, (i, j) in jobs:
+            c.results[(i, j)] = known[key(c.mode, c.bearing, c.us[i], c.vs[j], pass_name)]
+        return len(todo), len(jobs)
+
+    ran, total = calibrate(cases, "main")
+    # the fallback pass: the strength's bearings without a region at --foot-speeds, at the fallback speeds only
+    retry = [Case(a, c.mode, c.bearing, c.geometric, c.leg, fallback[c.mode])
+             for c in cases if c.mode in fallback and c.claim()[1] is None]
+    ran_fb, total_fb = calibrate(retry, "fallback")
+    main_claims = [c for c in cases if c.claim()[1] is not None]
+    for r in retry:
+        # the fallback's region replaces the case without one, unless a region of the main band lies
+        # within CONFLICT_DEG: kicks there and here would share distance tables (every 15 deg,
+        # blended, or the nearest within 20 deg), which cannot lie in both bands
+        near = sorted((c for c in main_claims if c.mode == r.mode and abs(math.remainder(c.bearing - r.bearing, 360.0)) < CONFLICT_DEG),
+                      key=lambda c: abs(math.remainder(c.bearing - r.bearing, 360.0)))
+        if r.claim()[1] is not None and not near:
+            cases[next(k for k, c in enumerate(cases) if c.mode == r.mode and c.bearing == r.bearing)] = r
+        elif r.claim()[1] is not None:
+            print(f"{r.mode} {r.bearing:g} deg: the region at --fallback-speeds is not claimed: {near[0].bearing:g} deg, "
+                  f"{abs(math.remainder(near[0].bearing - r.bearing, 360.0)):g} deg away, claims one at --foot-speeds",
+                  file=sys.stderr)
+    ran, total = ran + ran_fb, total + total_fb
     wall = time.time() - start
-    if a.runs:
-        with open(a.runs, "a") as f:
-            for (c, (i, j)), r in zip(jobs, results):
-                f.write(json.dumps({"mode": c.mode, "bearing_deg": c.bearing, "u": c.us[i], "v": c.vs[j],
-                                    "ball": c.ball(c.us[i], c.vs[j]), "status": r[0], "error_deg": r[1]}) + "\n")
 
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     # local changes to what the runs depend on (not the table being written, not the docs)
@@ -219,7 +284,8 @@ def main():
         scene_sha = hashlib.sha256(f.read()).hexdigest()[:16]
     args = (f"--modes {a.modes} --step {a.step:g} --distance {a.distance} --grid {a.grid:g} --u-min {a.u_min:g} "
             f"--u-max {a.u_max:g} --v-max {a.v_max:g} --max-error {a.max_error:g} --min-half {a.min_half:g} "
-            f"--min-area {a.min_area:g} --jobs {a.jobs}" + (f" --foot-speeds {a.foot_speeds}" if speeds else "") + (f" --distances {a.distances}" if controlled else "") + "".join(f" --kick-sim-arg={x}" for x in extra))
+            f"--min-area {a.min_area:g} --jobs {a.jobs}" + (f" --foot-speeds {a.foot_speeds}" if speeds else "")
+            + (f" --fallback-speeds {a.fallback_speeds}" if fallback else "") + (f" --distances {a.distances}" if controlled else "") + "".join(f" --kick-sim-arg={x}" for x in extra))
     lines = [
         "# naokick placement regions, per strength and bearing (kick frame: u along the kick direction, v to",
         "# its left [m]): the placement lies at (shift_u, shift_v) from the geometric placement, and the region",
@@ -236,29 +302,32 @@ def main():
         f"  date: {datetime.date.today().isoformat()}",
         f"  commit: {commit}{' (with local changes)' if dirty else ''}",
         f"  scene_sha256_16: {scene_sha}",
-        f"  runs: {len(jobs)}",
-        f"  wall_time_s: {wall:.0f}",
+        f"  runs: {total} samples ({total - ran} of them reused from an earlier run, {os.path.basename(a.runs)})" if ran < total else f"  runs: {total}",
+        f"  wall_time_s: {wall:.0f}" + (" (for the samples run here)" if ran < total else ""),
     ]
     summary = []
     for mode in a.modes.split(","):
         lines.append(f"{mode}:")
         for c in (c for c in cases if c.mode == mode):
             shift, sizes, fails, mean = c.claim()
-            total = len(c.results)
             if sizes:
                 area = (sizes["back"] + sizes["front"]) * (sizes["right"] + sizes["left"])
                 note = f"{area * 1e4:.0f} cm^2, samples inside {mean:.1f} deg mean"
+                if c.band:
+                    note += f", at {'/'.join(f'{v:g}' for v in c.band)} m/s only (--fallback-speeds)"
             else:
                 sizes = {s: 0.0 for s in ("back", "front", "right", "left")}
                 note = "no region: no passing rectangle holds the 2 cm disk and 16 cm^2"
             lines.append(f"  - {{bearing_deg: {c.bearing:g}, shift_u_m: {shift[0]:.4g}, shift_v_m: {shift[1]:.4g}, "
                          f"back_m: {sizes['back']:.4g}, front_m: {sizes['front']:.4g}, right_m: {sizes['right']:.4g}, "
-                         f"left_m: {sizes['left']:.4g}}}  # {note}; {fails} of {total} samples failed")
-            summary.append(f"{mode:7} {c.bearing:7g} deg: {note}; {fails} of {total} failed")
+                         f"left_m: {sizes['left']:.4g}"
+                         + (f", foot_speeds_mps: [{min(c.band):g}, {max(c.band):g}]" if c.band else "")
+                         + f"}}  # {note}; {fails} of {len(c.results)} samples failed")
+            summary.append(f"{mode:7} {c.bearing:7g} deg: {note}; {fails} of {len(c.results)} failed")
     with open(a.out, "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(summary))
-    print(f"wrote {a.out}: {len(jobs)} kick_sim runs in {wall:.0f} s")
+    print(f"wrote {a.out}: {total} samples ({ran} run here) in {wall:.0f} s")
 
 
 if __name__ == "__main__":

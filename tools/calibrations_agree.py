@@ -2,7 +2,9 @@
 """Checks that the two calibrations agree on the speeds they were measured at.
 
 The region table (models/kick_regions.yaml, tools/calibrate_regions.py --foot-speeds) claims its
-regions for kicks at the fixed speed commands it checked every sample at. The distance model
+regions for kicks at the fixed speed commands it checked every sample at: the range of its
+--foot-speeds, or an entry's own foot_speeds_mps band where a region was found only there
+(--fallback-speeds). The distance model
 (models/kick_distance.yaml, tools/calibrate_distance.py) chooses the speed command for a requested
 distance from its tables, and never a command outside a table's ends (a request beyond them gets
 the nearest end). So a strength's regions hold for every requested distance only when each of its
@@ -22,6 +24,7 @@ import yaml  # python3-yaml (tools/setup.sh)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from kick_run import per_mode  # noqa: E402
+from region_claims import claimed_bearings, used_tables  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -33,10 +36,6 @@ def checked_speeds(regions):
     if not m:
         return {}
     return per_mode(m.group(1))
-
-
-def claims_region(entries):
-    return any(all(e.get(k, 0) > 0 for k in ("back_m", "front_m", "right_m", "left_m")) for e in entries or [])
 
 
 def main():
@@ -55,7 +54,7 @@ def main():
     speeds = checked_speeds(regions)
     bad = 0
     for mode in ("precise", "strong"):
-        if not claims_region(regions.get(mode)):
+        if not claimed_bearings(regions.get(mode)):
             print(f"{mode}: claims no region, not checked")
             continue
         if mode not in speeds:
@@ -63,16 +62,26 @@ def main():
             bad += 1
             continue
         lo, hi = min(speeds[mode]), max(speeds[mode])
-        tables = 0
+        claims = claimed_bearings(regions.get(mode), (lo, hi))
+        bands = sorted({band for _, band in claims})
+        tables = unused = 0
         for face, entries in (distance.get(mode) or {}).items():
+            used = used_tables(claims, [t["bearing_deg"] for t in entries])
             for t in entries:
+                if t["bearing_deg"] not in used:
+                    unused += 1
+                    continue
                 tables += 1
                 v = t["foot_speed_mps"]
-                if min(v) < lo - 1e-9 or max(v) > hi + 1e-9:
+                t_lo, t_hi = used[t["bearing_deg"]]  # what every claim using the table was checked at
+                if min(v) < t_lo - 1e-9 or max(v) > t_hi + 1e-9:
+                    checked = f"{t_lo:g}..{t_hi:g} m/s" if t_lo <= t_hi else "no common speed (claims of different bands)"
                     print(f"{mode} {face} {t['bearing_deg']} deg: speed commands {min(v):g}..{max(v):g} m/s outside the "
-                          f"regions' checked {lo:g}..{hi:g} m/s")
+                          f"claims' checked {checked}")
                     bad += 1
-        print(f"{mode}: {tables} distance tables, regions checked at {lo:g}..{hi:g} m/s")
+        print(f"{mode}: {tables} distance tables used by claimed kicks, regions checked at "
+              f"{', '.join(f'{b[0]:g}..{b[1]:g}' for b in bands)} m/s "
+              f"({unused} tables no claimed kick uses, not checked)")
     print("agree" if bad == 0 else f"{bad} disagreements")
     return 1 if bad else 0
 
