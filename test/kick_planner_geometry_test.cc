@@ -448,7 +448,8 @@ TEST_F(KickPlannerGeometryTest, RectDistanceOfKnownPairs) {
 // Each check runs twice: the enabled test asserts the parts of the claim that hold; its DISABLED_
 // twin (the same requests, run with --gtest_also_run_disabled_tests) asserts the whole claim and
 // fails today — it documents a violation found here (issue 11), to be enabled once it is fixed.
-// The counts below are those of the seeds used (1200 requests each, ~310-360 accepted).
+// The counts below are those of the seeds used (1200 requests each, ~300-310 accepted; counted
+// again on 2026-12-23).
 
 // The face normal in the world, foot yaw θ + face normal n, against the kick direction's bearing
 // β. The planner turns the foot by θ = clamp(β − n, ±max_foot_yaw_rad) (kick_planner.h: "the
@@ -473,7 +474,7 @@ TEST_F(KickPlannerGeometryTest, EveryAcceptedFaceNormalPointsAlongTheKickDirecti
 // continuously there) — it holds (smallest 10.25 mm against 10 mm). The swing back as the engine
 // moves it (LerpPose from the unturned lifted neutral sole to the swing-back sole, smoothstep):
 // the planner checks its straight path at the final yaw only, so the turning foot comes closer.
-// Asserted: the feet never touch there. Found: 69 of 344 plans' swing backs come within the
+// Asserted: the feet never touch there. Found: 66 of 301 plans' swing backs come within the
 // margin, to 6.95 mm (test/kick_planner_test.cc keeps this deliberately, see there).
 TEST_F(KickPlannerGeometryTest, TheKickingSoleKeepsTheMarginToTheSupportSoleAlongTheWholeCurve) { CheckFootGap(false); }
 TEST_F(KickPlannerGeometryTest, DISABLED_TheSwingBackKeepsTheMarginToo) { CheckFootGap(true); }
@@ -486,8 +487,9 @@ TEST_F(KickPlannerGeometryTest, DISABLED_TheSwingBackKeepsTheMarginToo) { CheckF
 // Asserted: the orientation within 0.5° everywhere, and every sample within Plan()'s own 5 mm
 // (Plan() checks the swing back and 21 points of the curve; when it checked the swing back, the
 // curve's middle and end only, 10 of 348 plans left the leg's reach between them, 198 of 35148
-// samples beyond 1 mm, worst 6.6 mm). Found: 3 of 299 plans miss by more than 1 mm between
-// Plan()'s points (21 of 30199 samples, worst 3.9 mm): the strict claim stays disabled.
+// samples beyond 1 mm, worst 6.6 mm). Found: 3 of 303 plans miss by more than 1 mm (21 of 30603
+// samples, worst 3.93 mm, two of them at the curve's end, which Plan() checks at its 5 mm): the
+// strict claim stays disabled.
 TEST_F(KickPlannerGeometryTest, TheLegReachesTheWholeCurve) { CheckReach(false); }
 TEST_F(KickPlannerGeometryTest, DISABLED_TheLegReachesTheWholeCurveWithin1mm) { CheckReach(true); }
 
@@ -498,8 +500,8 @@ TEST_F(KickPlannerGeometryTest, DISABLED_TheLegReachesTheWholeCurveWithin1mm) { 
 // ball centre's height: the contact normal passes through the ball centre along d. Tolerance
 // 1.5 mm (the miss BezierPlanner::BuildKickCurve prefers). Asserted: the extreme point, every
 // curve reaches the plane and crosses it once. Found: BuildKickCurve falls back to the first curve
-// that keeps the margin when none passes within 1.5 mm: 130 of 355 plans meet the plane off c,
-// up to 84 mm beside the ball line and 5 mm off its height.
+// that keeps the margin when none passes within 1.5 mm: 119 of 308 plans meet the plane off c,
+// up to 26 mm beside the ball line and 4.5 mm off its height.
 TEST_F(KickPlannerGeometryTest, TheContactNormalPassesThroughTheBallCentreAlongTheKick) { CheckContact(false); }
 TEST_F(KickPlannerGeometryTest, DISABLED_EveryContactIsWithin1_5mmOfTheBallLine) { CheckContact(true); }
 
