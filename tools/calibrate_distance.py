@@ -46,7 +46,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from kick_run import per_mode, run_kick  # noqa: E402
+from kick_run import per_mode, run_kick, speed_config  # noqa: E402
 from placements import around, region_query  # noqa: E402
 from region_claims import claimed_bearings, used_tables, wrap  # noqa: E402
 from calibrations_agree import checked_speeds  # noqa: E402
@@ -80,10 +80,7 @@ def rolling_deceleration():
 
 
 def run(kick_sim, tmp, duration, mode, bearing, ball, speed, u):
-    cfg = os.path.join(tmp, f"v{speed:.3f}.yaml")
-    if not os.path.exists(cfg):
-        with open(cfg, "w") as f:
-            f.write(f"distance: {{foot_speed_mps: {speed}}}\n")
+    cfg = speed_config(tmp, speed)
     _, s, _ = run_kick(kick_sim, ball, bearing, 2.0, mode, digits=4,
                        extra=["--config", cfg, "--distance-model", "none", "--duration", f"{duration:g}"])
     if s is None:

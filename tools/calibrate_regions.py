@@ -49,7 +49,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from kick_run import outcome, per_mode, run_kick  # noqa: E402
+from kick_run import outcome, per_mode, run_kick, speed_config  # noqa: E402
 from placements import region_query  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -183,10 +183,7 @@ def main():
     for mode in a.modes.split(","):
         variants[mode] = []
         for v in speeds.get(mode, []):
-            cfg = os.path.join(tmp.name, f"foot_speed_{v:g}.yaml")
-            with open(cfg, "w") as f:
-                f.write(f"distance:\n  foot_speed_mps: {v:g}\n")
-            variants[mode].append((distance[mode], extra + ["--config", cfg]))
+            variants[mode].append((distance[mode], extra + ["--config", speed_config(tmp.name, v)]))
         variants[mode] += [(dist, extra) for dist in controlled.get(mode, [])]
         variants[mode] = variants[mode] or [(distance[mode], extra)]
     fallback = per_mode(a.fallback_speeds)
@@ -194,12 +191,7 @@ def main():
     for mode, values in fallback.items():
         if mode not in variants:
             sys.exit(f"calibrate_regions.py: --fallback-speeds: '{mode}' is not in --modes; accepted: one of {a.modes}")
-        fallback_variants[mode] = []
-        for v in values:
-            cfg = os.path.join(tmp.name, f"foot_speed_{v:g}.yaml")
-            with open(cfg, "w") as f:
-                f.write(f"distance:\n  foot_speed_mps: {v:g}\n")
-            fallback_variants[mode].append((distance[mode], extra + ["--config", cfg]))
+        fallback_variants[mode] = [(distance[mode], extra + ["--config", speed_config(tmp.name, v)]) for v in values]
     n = int(round(360.0 / a.step))
     bearings = sorted({round(math.remainder(-180.0 + a.step * i, 360.0), 6) for i in range(n)})
     bearings = sorted(180.0 if abs(b + 180.0) < 1e-9 else b for b in bearings)
@@ -235,7 +227,7 @@ def main():
         return worst
 
     def calibrate(batch, pass_name):
-        """Runs (or reuses) every sample of the cases; returns the number run."""
+        """Runs (or reuses) every sample of the cases: (samples run, samples in all)."""
         jobs = [(c, cell) for c in batch for cell in c.cells()]
         todo = [(c, (i, j)) for c, (i, j) in jobs if key(c.mode, c.bearing, c.us[i], c.vs[j], pass_name) not in known]
         with ThreadPoolExecutor(a.jobs) as ex:

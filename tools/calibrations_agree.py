@@ -7,10 +7,14 @@ regions for kicks at the fixed speed commands it checked every sample at: the ra
 (--fallback-speeds). The distance model
 (models/kick_distance.yaml, tools/calibrate_distance.py) chooses the speed command for a requested
 distance from its tables, and never a command outside a table's ends (a request beyond them gets
-the nearest end). So a strength's regions hold for every requested distance only when each of its
-distance tables lies within the speeds the regions were checked at: a faster side kick, for one,
-aims worse from the far part of a region than any checked speed did. A strength that claims no
-region is not checked.
+the nearest end). So a strength's regions hold for every requested distance only when each
+distance table a kick inside a claimed region uses lies within the speeds that region was checked
+at: a faster side kick, for one, aims worse from the far part of a region than any checked speed
+did. Which tables those are follows the library's blend (tools/region_claims.py: the tables
+bracketing, or nearest to, a claimed bearing, of every face, a bracketing one of weight 0
+included, since its end still bounds the speed the model may command); the others (the heel at
++-150 deg, where no region is claimed) may run faster. A strength that claims no region is not
+checked.
 
 Usage: tools/calibrations_agree.py [--regions models/kick_regions.yaml] [--distance models/kick_distance.yaml]
 Exit 1, with one line per table outside, when they disagree; 2 when a file cannot be read.

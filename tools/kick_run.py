@@ -2,13 +2,28 @@
 and what became of it (the JSON summary, or the refusal or failure without one)."""
 import json
 import math
+import os
 import subprocess
+import threading
 
 
 def per_mode(text):
     """A per-strength list option, "MODE:V1/V2/...[,MODE:...]" (e.g. --foot-speeds
     precise:0.25/0.9,strong:0.7/0.9), as {mode: [V1, V2, ...]} (floats); {} for an empty text."""
     return {mode: [float(v) for v in values.split("/")] for mode, values in (x.split(":") for x in text.split(","))} if text else {}
+
+
+def speed_config(directory, speed_mps):
+    """The path of a kick_sim --config file in `directory` that fixes the time law's speed command
+    (distance.foot_speed_mps) to speed_mps [m/s]; written once, atomically (runs in parallel threads
+    may ask for it at the same time)."""
+    path = os.path.join(directory, f"foot_speed_{speed_mps:g}.yaml")
+    if not os.path.exists(path):
+        part = f"{path}.{os.getpid()}.{threading.get_ident()}"
+        with open(part, "w") as f:
+            f.write(f"distance:\n  foot_speed_mps: {speed_mps:g}\n")
+        os.replace(part, path)
+    return path
 
 
 def target_from(ball, bearing_deg, distance_m):

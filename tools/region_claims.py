@@ -10,7 +10,7 @@ command from the distance tables KickDistanceModel::Select picks for its face an
 nearest table at or clockwise of the bearing and the nearest counter-clockwise of it, blended when
 they span at most 45 deg, else the nearer one when within 20 deg. The distance model's speeds
 matter for a claim only at those tables (tools/calibrations_agree.py, calibrate_distance.py
---claimed-speeds-only).
+--regions).
 """
 import math
 
