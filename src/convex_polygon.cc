@@ -86,5 +86,32 @@ double SignedDistance(const Eigen::Vector2d* v, int n, const Eigen::Vector2d& p,
   return inside ? -best : best;
 }
 
+namespace {
+
+// whether the segments [p, q] and [r, s] cross at a point inside both (touching ends included)
+bool SegmentsCross(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r,
+                   const Eigen::Vector2d& s) noexcept {
+  const double d1 = Cross(p, q, r), d2 = Cross(p, q, s), d3 = Cross(r, s, p), d4 = Cross(r, s, q);
+  return ((d1 <= 0.0 && d2 >= 0.0) || (d1 >= 0.0 && d2 <= 0.0)) && ((d3 <= 0.0 && d4 >= 0.0) || (d3 >= 0.0 && d4 <= 0.0)) &&
+         !(d1 == 0.0 && d2 == 0.0 && d3 == 0.0 && d4 == 0.0);
+}
+
+}  // namespace
+
+double Gap(const Eigen::Vector2d* a, int na, const Eigen::Vector2d* b, int nb) noexcept {
+  if (na <= 0 || nb <= 0) return std::numeric_limits<double>::infinity();
+  double gap = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < na; ++i) gap = std::min(gap, SignedDistance(b, nb, a[i]));
+  for (int j = 0; j < nb; ++j) gap = std::min(gap, SignedDistance(a, na, b[j]));
+  if (gap <= 0.0) return gap;
+  // no vertex inside the other: they overlap only if two edges cross (e.g. a cross of two bars)
+  for (int i = 0; i < na; ++i) {
+    for (int j = 0; j < nb; ++j) {
+      if (SegmentsCross(a[i], a[i + 1 < na ? i + 1 : 0], b[j], b[j + 1 < nb ? j + 1 : 0])) return 0.0;
+    }
+  }
+  return gap;
+}
+
 }  // namespace convex
 }  // namespace naokick

@@ -1,9 +1,11 @@
 #include "naokick/kick_planner.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
+#include "naokick/convex_polygon.h"
 #include "naokick/easing.h"
 #include "naokick/kick_engine_config.h"
 
@@ -21,7 +23,10 @@ constexpr int kSwingBackAngles = 36;
 constexpr int kSwingBackSamples = 8;
 constexpr double kSwingBackMaxTurnRad = 0.5 * M_PI;
 // Plan(): the leg reaches the kick curve at this many + 1 evenly spaced curve parameters
-constexpr int kReachSamples = 20;
+constexpr int kReachSamples = 100;
+// Plan()'s reach check of the kick curve: FK of the IK answer within 1 mm of the commanded sole
+// (with 5 mm, 3 of 303 sampled plans left the leg's reach by up to 3.93 mm, most at the curve's end)
+constexpr double kCurveReachM = 0.001;
 
 // The kick's direction, atan2 of target − ball in the robot frame [rad] (the distance model's bearing).
 double Bearing(const KickPlan& plan) noexcept {
@@ -104,14 +109,48 @@ Eigen::Isometry3d KickPlanner::TorsoOverSupport(Side support, double foot_yaw) c
   return t;
 }
 
-// the swing back, LerpPose(lifted neutral, SoleAtStrike(strike), SmoothStep(s)) as the engine
-// moves it, keeps `clearance_m` from the ball at kSwingBackSamples poses (MoveClearsBall)
-bool KickPlanner::SwingBackClearsBall(const KickPlan& plan, const Eigen::Vector2d& ball,
-                                      const Eigen::Vector3d& strike, double clearance_m) const noexcept {
+// the swing back, SwingBackMove(plan, strike, share) as the engine moves it, keeps `clearance_m`
+// from the ball at kSwingBackSamples poses (MoveClearsBall)
+bool KickPlanner::SwingBackClearsBall(const KickPlan& plan, const Eigen::Vector2d& ball, const Eigen::Vector3d& strike,
+                                      double share, double clearance_m) const noexcept {
+  return MoveClearsBall(plan.choice.kick_side, SwingBackMove(plan, strike, share), ball, Eigen::Vector2d::Zero(),
+                        clearance_m, kSwingBackSamples);
+}
+
+FootMove KickPlanner::SwingBackMove(const KickPlan& plan, const Eigen::Vector3d& strike, double share) const noexcept {
   FootMove move;
   move.from = stance_.LiftedNeutral(plan.choice.kick_side);
   move.to = SoleAtStrike(plan, strike);
-  return MoveClearsBall(plan.choice.kick_side, move, ball, Eigen::Vector2d::Zero(), clearance_m, kSwingBackSamples);
+  move.position_share = share;
+  return move;
+}
+
+bool KickPlanner::SwingBackKeepsGap(const KickPlan& plan, const Eigen::Vector3d& strike, double share) const noexcept {
+  const Side side = plan.choice.kick_side;
+  const FootMove move = SwingBackMove(plan, strike, share);
+  // the outline's corners in the sole frame (z = 0), counter-clockwise
+  auto corners = [this](Side s, const Eigen::Isometry3d& sole, std::array<Eigen::Vector2d, 4>* out) {
+    const Eigen::Vector2d h = 0.5 * config_.bezier.foot_size_m;
+    const Eigen::Vector2d c(config_.bezier.foot_center_m.x(), SideSign(s) * config_.bezier.foot_center_m.y());
+    const std::array<Eigen::Vector2d, 4> local = {Eigen::Vector2d(-h.x(), -h.y()), Eigen::Vector2d(h.x(), -h.y()),
+                                                  Eigen::Vector2d(h.x(), h.y()), Eigen::Vector2d(-h.x(), h.y())};
+    for (std::size_t i = 0; i < 4; ++i) {
+      (*out)[i] = (sole * Eigen::Vector3d(c.x() + local[i].x(), c.y() + local[i].y(), 0.0)).head<2>();
+    }
+  };
+  std::array<Eigen::Vector2d, 4> support{}, kick{};
+  corners(Other(side), stance_.ground_sole(Other(side)), &support);
+  for (int k = 0; k <= kSwingBackGapSamples; ++k) {
+    corners(side, move.At(static_cast<double>(k) / kSwingBackGapSamples), &kick);
+    if (convex::Gap(kick.data(), 4, support.data(), 4) < config_.bezier.support_margin_m) return false;
+  }
+  return true;
+}
+
+double KickPlanner::SwingBackShare(const KickPlan& plan, const Eigen::Vector3d& strike) const noexcept {
+  if (SwingBackKeepsGap(plan, strike, 1.0)) return 1.0;
+  if (SwingBackKeepsGap(plan, strike, kSwingBackPositionShare)) return kSwingBackPositionShare;
+  return -1.0;
 }
 
 bool KickPlanner::MoveClearsBall(Side side, const FootMove& move, const Eigen::Vector2d& ball_now,
@@ -160,7 +199,7 @@ bool KickPlanner::CurveEndReaches(const KickRequest& request, KickPlan* plan) co
   const Eigen::Vector3d end_f =
       bezier_.ContactPoint(f.ball_f, f.target_f) + FollowThrough(*plan) * Eigen::Vector3d(d_f.x(), d_f.y(), 0.0);
   const Eigen::Isometry3d torso = TorsoOverSupport(Other(plan->choice.kick_side), plan->foot_yaw_rad);
-  return body_.LegReaches(plan->choice.kick_side, torso, SoleAtStrike(*plan, f.to_f.inverse() * end_f));
+  return body_.LegReaches(plan->choice.kick_side, torso, SoleAtStrike(*plan, f.to_f.inverse() * end_f), kCurveReachM);
 }
 
 // The planner works in the frame F = the world turned by −θ about z (θ the foot yaw), where the
@@ -192,7 +231,8 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
   if (!cached) {
     p0_f = bezier_.SwingBackPoint(side, neutral_f, support_f, ball_f, target_f);
     plan->swing_back = to_f.inverse() * p0_f;
-    if (!SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, kBallTouchM)) {
+    double share = SwingBackShare(*plan, plan->swing_back);
+    if (share < 0.0 || !SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, share, kBallTouchM)) {
       // The swing back would push the ball before the kick (the support-foot crop moves its
       // point towards a ball beside the foot, and the yaw about the sole origin sweeps the toe
       // or heel through it). Instead: the candidate nearest (in angle, then radius) to the ideal
@@ -209,9 +249,12 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
             neutral + c.radius_m * Eigen::Vector3d(std::cos(base + c.turn_rad), std::sin(base + c.turn_rad), 0.0);
         const Eigen::Vector3d p_f = to_f * p;
         if (foot_gap(p_f) < need) continue;
-        if (!SwingBackClearsBall(*plan, request.ball_m, p, kBallClearanceM)) continue;
+        const double share_p = SwingBackShare(*plan, p);
+        if (share_p < 0.0) continue;
+        if (!SwingBackClearsBall(*plan, request.ball_m, p, share_p, kBallClearanceM)) continue;
         if (!body_.LegReaches(side, torso_guess, SoleAtStrike(*plan, p))) continue;
         plan->swing_back = p;  // the cheapest that passes
+        share = share_p;
         p0_f = p_f;
         break;
       }
@@ -221,9 +264,11 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
     plan->swing_back_dir = d;
     plan->swing_back_f = p0_f;
     plan->swing_back_cached = plan->swing_back;
+    plan->swing_back_share_cached = share > 0.0 ? share : 1.0;  // none keeps the margin: Plan() refuses
   } else {
     plan->swing_back = plan->swing_back_cached;
   }
+  plan->swing_back_position_share = plan->swing_back_share_cached;
   if (!with_curve) return true;
   BezierCurve curve_f;
   // a strong, straight kick with the toe drives further through the ball (the foot lags its
@@ -235,7 +280,11 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
     // the swing back is blocked (side kicks: the support foot is where the run-up would be):
     // kick from the lifted neutral position instead.
     ok = bezier_.BuildKickCurve(side, neutral_f, ball_f, target_f, n, support_f, plan->follow_through_m, &curve_f);
-    if (ok) plan->swing_back = to_f.inverse() * neutral_f;
+    if (ok) {
+      plan->swing_back = to_f.inverse() * neutral_f;
+      const double share = SwingBackShare(*plan, plan->swing_back);
+      plan->swing_back_position_share = share > 0.0 ? share : 1.0;
+    }
   }
   BezierCurve::ControlPoints points = curve_f.control_points();
   for (int i = 0; i < curve_f.num_control_points(); ++i) {
@@ -277,12 +326,17 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
       if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kFeetTooClose;
       continue;
     }
+    if (!SwingBackKeepsGap(plan, plan.swing_back, plan.swing_back_position_share)) {  // the feet would pass too close
+      if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kFeetTooClose;
+      continue;
+    }
     const Eigen::Isometry3d t = TorsoOverSupport(support, plan.foot_yaw_rad);
     // the swing back and the whole curve (kReachSamples + 1 points, its end first: where a
     // refused curve most often leaves the leg's reach)
     bool reaches = body_.LegReaches(choice.kick_side, t, SoleAtStrike(plan, plan.swing_back));
     for (int i = kReachSamples; i >= 0 && reaches; --i) {
-      reaches = body_.LegReaches(choice.kick_side, t, SoleAtStrike(plan, plan.curve.Evaluate(static_cast<double>(i) / kReachSamples)));
+      reaches = body_.LegReaches(choice.kick_side, t, SoleAtStrike(plan, plan.curve.Evaluate(static_cast<double>(i) / kReachSamples)),
+                                 kCurveReachM);
     }
     if (reaches) {
       plan.refusal = KickRefusal::kNone;
@@ -577,7 +631,7 @@ bool KickPlanner::SearchRings(const KickChoice& choice, KickRequest* request, Ki
   const Eigen::Vector2d center = request->ball_m, offset = request->target_m - request->ball_m;
   const int rings = static_cast<int>(std::lround(kPlacementSearchM / kPlacementStepM));
   for (int ring = 0; ring <= rings; ++ring) {
-    const int around = ring == 0 ? 1 : 8 * ring;
+    const int around = ring == 0 ? 1 : 16 * ring;
     for (int k = 0; k < around; ++k) {
       const double a = 2.0 * M_PI * k / around;
       request->ball_m = center + ring * kPlacementStepM * Eigen::Vector2d(std::cos(a), std::sin(a));

@@ -31,13 +31,13 @@ Eigen::Isometry3d WholeBodyIK::RelaxedKickSole(Side kick_side, const Eigen::Isom
   return out;
 }
 
-bool WholeBodyIK::LegReaches(Side kick_side, const Eigen::Isometry3d& torso,
-                             const Eigen::Isometry3d& sole) const noexcept {
+bool WholeBodyIK::LegReaches(Side kick_side, const Eigen::Isometry3d& torso, const Eigen::Isometry3d& sole,
+                             double tolerance_m) const noexcept {
   const Eigen::Isometry3d relaxed = RelaxedKickSole(kick_side, torso, sole);
   std::array<double, 6> q{};
   if (ik_.SolveLeg(kick_side, torso, relaxed, &q) == IkStatus::kInvalid) return false;
   const Eigen::Vector3d reached = torso * ik_.ForwardLeg(kick_side, q).translation();
-  return (reached - relaxed.translation()).norm() < 0.005;
+  return (reached - relaxed.translation()).norm() < tolerance_m;
 }
 
 Eigen::Isometry3d WholeBodyIK::CommandedSole(Side kick_side, const JointArray& q) const noexcept {

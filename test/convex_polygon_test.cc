@@ -1,4 +1,4 @@
-// convex::Hull and convex::SignedDistance against brute-force oracles over random point sets:
+// convex::Hull, convex::SignedDistance and convex::Gap against brute-force oracles over random point sets:
 // the hull's vertices are input points, turn left, contain every input point and reach as far
 // as the points in every direction; the signed distance has the sign of a ray-crossing
 // point-in-polygon test and the magnitude of the smallest point-to-segment distance (computed
@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 namespace naokick {
@@ -146,6 +147,63 @@ TEST(ConvexPolygonTest, DegenerateInputs) {
   std::array<Eigen::Vector2d, 4> sq = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1), Eigen::Vector2d(0, 1)};
   EXPECT_DOUBLE_EQ(convex::SignedDistance(sq.data(), 4, Eigen::Vector2d(0.5, 0.5)), -0.5);
   EXPECT_DOUBLE_EQ(convex::SignedDistance(sq.data(), 4, Eigen::Vector2d(2.0, 0.5)), 1.0);
+}
+
+// convex::Gap of random rectangle pairs (the use: two turned foot outlines) against sampling: they
+// overlap if a point of a 40 × 40 grid over one lies inside the other by ray crossing, and then
+// Gap ≤ 0; else Gap is their distance, the smallest distance from 400 points along each edge of one
+// to the other (within the sampling's 1e-6 m).
+TEST(ConvexPolygonTest, GapOfRectanglesMatchesSampling) {
+  std::mt19937 rng(11u);
+  std::uniform_real_distribution<double> pos(-0.2, 0.2), size(0.02, 0.2), yaw(-M_PI, M_PI);
+  auto rect = [&](Points* r) {
+    const Eigen::Vector2d c(pos(rng), pos(rng)), h(0.5 * size(rng), 0.5 * size(rng));
+    const Eigen::Rotation2Dd turn(yaw(rng));
+    *r = {c + turn * Eigen::Vector2d(-h.x(), -h.y()), c + turn * Eigen::Vector2d(h.x(), -h.y()),
+          c + turn * Eigen::Vector2d(h.x(), h.y()), c + turn * Eigen::Vector2d(-h.x(), h.y())};
+  };
+  int apart = 0, overlapping = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Points a, b;
+    rect(&a);
+    rect(&b);
+    bool overlap = false;
+    for (int i = 0; i <= 40 && !overlap; ++i) {
+      for (int j = 0; j <= 40 && !overlap; ++j) {
+        const Eigen::Vector2d p = a[0] + (i / 40.0) * (a[1] - a[0]) + (j / 40.0) * (a[3] - a[0]);
+        overlap = InsideByRayCrossing(b, p);
+      }
+    }
+    const double gap = convex::Gap(a.data(), 4, b.data(), 4);
+    if (overlap) {
+      ++overlapping;
+      EXPECT_LE(gap, 0.0) << "trial " << trial;
+      continue;
+    }
+    double sampled = std::numeric_limits<double>::infinity();
+    for (const Points* from : {&a, &b}) {
+      const Points& other = from == &a ? b : a;
+      for (std::size_t e = 0; e < 4; ++e) {
+        for (int k = 0; k <= 400; ++k) {
+          const Eigen::Vector2d p = (*from)[e] + (k / 400.0) * ((*from)[(e + 1) % 4] - (*from)[e]);
+          sampled = std::min(sampled, convex::SignedDistance(other.data(), 4, p));
+        }
+      }
+    }
+    if (sampled <= 0.0) continue;  // touching within the grid's resolution: not decided here
+    ++apart;
+    EXPECT_LE(gap, sampled + 1e-12) << "trial " << trial;
+    EXPECT_GE(gap, sampled - 1e-6) << "trial " << trial;
+  }
+  EXPECT_GT(apart, 50);
+  EXPECT_GT(overlapping, 50);
+  // two bars crossing like a plus sign: no vertex of either inside the other, yet they overlap
+  const std::array<Eigen::Vector2d, 4> h = {Eigen::Vector2d(-1, -0.1), Eigen::Vector2d(1, -0.1), Eigen::Vector2d(1, 0.1),
+                                            Eigen::Vector2d(-1, 0.1)};
+  const std::array<Eigen::Vector2d, 4> v = {Eigen::Vector2d(-0.1, -1), Eigen::Vector2d(0.1, -1), Eigen::Vector2d(0.1, 1),
+                                            Eigen::Vector2d(-0.1, 1)};
+  EXPECT_LE(convex::Gap(h.data(), 4, v.data(), 4), 0.0);
+  EXPECT_EQ(convex::Gap(h.data(), 0, v.data(), 4), std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

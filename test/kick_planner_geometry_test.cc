@@ -10,9 +10,9 @@
 //  - the strike point at contact: the foot's extreme point along the kick direction, where the
 //    curve crosses the contact plane it lies on the line through the ball centre along d.
 // Each check counts the plans (or samples) that break it and prints them and the worst. The
-// enabled tests assert the parts that hold; the claims found broken are asserted whole by
-// DISABLED_ twins, which document the violations (numbers at each test, below) until they are
-// fixed.
+// enabled tests assert the claims that hold; the one still found broken (the contact point) is
+// asserted whole by a DISABLED_ twin, which documents the violation (numbers at the test, below)
+// until it is fixed.
 #include "naokick/kick_planner.h"
 
 #include <algorithm>
@@ -192,7 +192,7 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
     }
   }
 
-  void CheckFootGap(bool strict) {
+  void CheckFootGap() {
     // the planner's outline is the model's
     for (Side s : {Side::kLeft, Side::kRight}) {
       EXPECT_NEAR(model_.foot_outline(s).size_m.x(), config_.bezier.foot_size_m.x(), 1e-9);
@@ -201,7 +201,7 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
       EXPECT_NEAR(model_.foot_outline(s).center_m.y(), SideSign(s) * config_.bezier.foot_center_m.y(), 1e-9);
     }
     const double margin = config_.bezier.support_margin_m;
-    int kick_violations = 0, swing_violations = 0, samples = 0;
+    int kick_violations = 0, swing_violations = 0, samples = 0, position_first = 0;
     double worst_kick = 1e9, worst_swing = 1e9;
     std::string worst_kick_case, worst_swing_case;
     const Counts n = ForAcceptedPlans(42u, 1200, [&](const KickRequest& r, const KickPlan& plan) {
@@ -226,36 +226,43 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
         std::printf("kick curve gap %.5f m < margin %.3f m: %s\n", plan_worst, margin, text);
       }
       if (plan_worst < worst_kick) worst_kick = plan_worst, worst_kick_case = text;
-      // the swing back: lifted neutral (no yaw) → swing-back sole (the plan's yaw), smoothstep
+      // the swing back: lifted neutral (no yaw) → swing-back sole (the plan's yaw), smoothstep,
+      // the position arriving at path progress swing_back_position_share (1, or where turning in
+      // step would come too close kSwingBackPositionShare), the yaw at 1
       const Eigen::Isometry3d from = stance_.LiftedNeutral(side);
       const Eigen::Isometry3d to = SoleFor(plan, plan.swing_back);
       const double from_yaw = std::atan2(from.linear()(1, 0), from.linear()(0, 0));
+      auto smooth = [](double x) {
+        x = std::clamp(x, 0.0, 1.0);
+        return x * x * (3.0 - 2.0 * x);
+      };
       double swing_worst = 1e9;
       for (int k = 0; k <= 400; ++k) {
-        const double u = k / 400.0, s = u * u * (3.0 - 2.0 * u);
-        const Eigen::Vector2d p = (1.0 - s) * from.translation().head<2>() + s * to.translation().head<2>();
-        const double yaw = from_yaw + s * Wrap(plan.foot_yaw_rad - from_yaw);
+        const double u = k / 400.0, s_p = smooth(u / plan.swing_back_position_share), s_y = smooth(u);
+        const Eigen::Vector2d p = (1.0 - s_p) * from.translation().head<2>() + s_p * to.translation().head<2>();
+        const double yaw = from_yaw + s_y * Wrap(plan.foot_yaw_rad - from_yaw);
         swing_worst = std::min(swing_worst, RectDistance(SoleRect(kick_foot, p, yaw), support));
       }
+      EXPECT_TRUE(plan.swing_back_position_share == 1.0 ||
+                  plan.swing_back_position_share == KickPlanner::kSwingBackPositionShare);
+      if (plan.swing_back_position_share < 1.0) ++position_first;
       if (swing_worst < margin - 1e-6) ++swing_violations;
       if (swing_worst < worst_swing) worst_swing = swing_worst, worst_swing_case = text;
       EXPECT_GT(swing_worst, 0.0) << "the feet touch in the swing back: " << text;
     });
     std::printf("%d samples; smallest gap along the kick curves %.5f m (%s), %d plans below the margin %.3f m\n", samples,
                 worst_kick, worst_kick_case.c_str(), kick_violations, margin);
-    std::printf("smallest gap along the swing backs %.5f m (%s), %d plans below the margin\n", worst_swing,
-                worst_swing_case.c_str(), swing_violations);
+    std::printf("smallest gap along the swing backs %.5f m (%s), %d plans below the margin, %d arriving before they turn\n",
+                worst_swing, worst_swing_case.c_str(), swing_violations, position_first);
     ExpectCoverage(n);
     EXPECT_EQ(kick_violations, 0);
-    if (strict) {
-      EXPECT_EQ(swing_violations, 0) << "swing backs closer to the support foot than the margin";
-    }
+    EXPECT_EQ(swing_violations, 0) << "swing backs closer to the support foot than the margin";
   }
 
-  void CheckReach(bool strict) {
+  void CheckReach() {
     constexpr double kPositionTol = 0.001, kAngleTol = 0.5 * M_PI / 180.0;
-    constexpr double kPlannerTol = 0.005;  // WholeBodyIK::LegReaches, at the points Plan() checks
-    int plans_missed = 0, samples_missed = 0, samples = 0, beyond_planner_tol = 0, angle_missed = 0, checked_missed = 0;
+    constexpr double kSwingBackTol = 0.005;  // WholeBodyIK::LegReaches's default, Plan()'s for the swing back
+    int plans_missed = 0, samples_missed = 0, samples = 0, angle_missed = 0, checked_missed = 0;
     double worst_p = 0.0, worst_a = 0.0;
     // FK of the IK's answer for the commanded (relaxed) sole at `strike`: position and angle errors
     auto miss = [&](Side side, const Eigen::Isometry3d& torso, const KickPlan& plan, const Eigen::Vector3d& strike,
@@ -281,17 +288,14 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
         miss(side, torso, plan, plan.curve.Evaluate(k / 100.0), &dp, &da);
         ++samples;
         if (dp > kPositionTol || da > kAngleTol) ++samples_missed;
-        if (dp > kPlannerTol) ++beyond_planner_tol;
         if (da > kAngleTol) ++angle_missed;
         if (dp > plan_p) plan_p = dp, plan_t = k / 100.0;
         worst_a = std::max(worst_a, da);
       }
-      // the swing back, the curve's middle and end (among the points the planner checks)
-      for (const Eigen::Vector3d& strike : {plan.swing_back, plan.curve.Evaluate(0.5), plan.curve.Evaluate(1.0)}) {
-        double dp = 0.0, da = 0.0;
-        miss(side, torso, plan, strike, &dp, &da);
-        if (dp > kPlannerTol) ++checked_missed;
-      }
+      // the swing back (Plan() checks it at LegReaches's 5 mm)
+      double dp = 0.0, da = 0.0;
+      miss(side, torso, plan, plan.swing_back, &dp, &da);
+      if (dp > kSwingBackTol) ++checked_missed;
       if (plan_p > kPositionTol) {
         ++plans_missed;
         std::printf("the leg misses the curve by %.2f mm at t %.2f: ball (%.3f, %.3f) target (%.3f, %.3f) %s %s, foot yaw "
@@ -302,17 +306,14 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
       }
       worst_p = std::max(worst_p, plan_p);
     });
-    std::printf("reach: %d samples, %d beyond %.1f mm / %.1f deg in %d plans (%d beyond the planner's %.0f mm); worst "
-                "%.2f mm, %.3f deg\n",
-                samples, samples_missed, kPositionTol * 1e3, kAngleTol * 180.0 / M_PI, plans_missed, beyond_planner_tol,
-                kPlannerTol * 1e3, worst_p * 1e3, worst_a * 180.0 / M_PI);
+    std::printf("reach: %d samples, %d beyond %.1f mm / %.1f deg in %d plans; worst %.2f mm, %.3f deg; %d swing backs "
+                "beyond %.0f mm\n",
+                samples, samples_missed, kPositionTol * 1e3, kAngleTol * 180.0 / M_PI, plans_missed, worst_p * 1e3,
+                worst_a * 180.0 / M_PI, checked_missed, kSwingBackTol * 1e3);
     ExpectCoverage(n);
     EXPECT_EQ(angle_missed, 0) << "samples whose sole orientation the leg misses by more than 0.5 deg";
-    EXPECT_EQ(checked_missed, 0) << "the planner's own reach points missed by more than 5 mm";
-    EXPECT_EQ(beyond_planner_tol, 0) << "curve samples missed by more than the planner's 5 mm";
-    if (strict) {
-      EXPECT_EQ(samples_missed, 0) << "curve samples the leg misses by more than 1 mm or 0.5 deg";
-    }
+    EXPECT_EQ(checked_missed, 0) << "swing backs the leg misses by more than 5 mm";
+    EXPECT_EQ(samples_missed, 0) << "curve samples the leg misses by more than 1 mm or 0.5 deg";
   }
 
   void CheckContact(bool strict) {
@@ -445,11 +446,11 @@ TEST_F(KickPlannerGeometryTest, RectDistanceOfKnownPairs) {
   EXPECT_NEAR(RectDistance(a, SoleRect(unit, {0.8, 0.0}, 0.0)), -0.2, 1e-12);
 }
 
-// Each check runs twice: the enabled test asserts the parts of the claim that hold; its DISABLED_
-// twin (the same requests, run with --gtest_also_run_disabled_tests) asserts the whole claim and
-// fails today — it documents a violation found here (issue 11), to be enabled once it is fixed.
-// The counts below are those of the seeds used (1200 requests each, ~300-310 accepted; counted
-// again on 2026-12-23).
+// The contact check runs twice: the enabled test asserts the parts of the claim that hold; its
+// DISABLED_ twin (the same requests, run with --gtest_also_run_disabled_tests) asserts the whole
+// claim and fails today — it documents a violation found here (issue 11), to be enabled once it
+// is fixed. The counts below are those of the seeds used (1200 requests each, ~300-310
+// accepted; counted again on 2026-12-24).
 
 // The face normal in the world, foot yaw θ + face normal n, against the kick direction's bearing
 // β. The planner turns the foot by θ = clamp(β − n, ±max_foot_yaw_rad) (kick_planner.h: "the
@@ -472,26 +473,23 @@ TEST_F(KickPlannerGeometryTest, EveryAcceptedFaceNormalPointsAlongTheKickDirecti
 // kicking sole at the plan's foot yaw (constant along the curve: the engine moves the sole by the
 // strike point only), must be ≥ support_margin_m (BezierPlanner::BuildKickCurve's claim, checked
 // continuously there) — it holds (smallest 10.25 mm against 10 mm). The swing back as the engine
-// moves it (LerpPose from the unturned lifted neutral sole to the swing-back sole, smoothstep):
-// the planner checks its straight path at the final yaw only, so the turning foot comes closer.
-// Asserted: the feet never touch there. Found: 66 of 301 plans' swing backs come within the
-// margin, to 6.95 mm (test/kick_planner_test.cc keeps this deliberately, see there).
-TEST_F(KickPlannerGeometryTest, TheKickingSoleKeepsTheMarginToTheSupportSoleAlongTheWholeCurve) { CheckFootGap(false); }
-TEST_F(KickPlannerGeometryTest, DISABLED_TheSwingBackKeepsTheMarginToo) { CheckFootGap(true); }
+// moves it (FootMove from the unturned lifted neutral sole to the swing-back sole, smoothstep, the
+// position arriving at the plan's swing_back_position_share) must keep the margin too: it holds
+// (smallest 10.02 mm, 63 of 296 plans arriving before they turn). Found here before the fix: the
+// foot turned in step with its move while Plan() checked the straight path at the final yaw
+// only, and 66 of 301 plans' swing backs came within the margin, to 6.95 mm.
+TEST_F(KickPlannerGeometryTest, TheKickingSoleKeepsTheMarginToTheSupportSoleAlongTheCurveAndTheSwingBack) { CheckFootGap(); }
 
 // Reach: along the whole curve (101 samples a plan) the kicking leg, from the torso the planner
 // reaches from (kick_planner.h, Plan(): over the support foot, turned by half the foot yaw), is
 // solved by the IK for the commanded sole (the strike-point sole, tilted about its x axis by
 // WholeBodyIK::RelaxedKickSole as the engine commands it), and the robot model's FK of that answer
-// must give the commanded sole within 1 mm and 0.5°: the curve is inside the leg's reach.
-// Asserted: the orientation within 0.5° everywhere, and every sample within Plan()'s own 5 mm
-// (Plan() checks the swing back and 21 points of the curve; when it checked the swing back, the
-// curve's middle and end only, 10 of 348 plans left the leg's reach between them, 198 of 35148
-// samples beyond 1 mm, worst 6.6 mm). Found: 3 of 303 plans miss by more than 1 mm (21 of 30603
-// samples, worst 3.93 mm, two of them at the curve's end, which Plan() checks at its 5 mm): the
-// strict claim stays disabled.
-TEST_F(KickPlannerGeometryTest, TheLegReachesTheWholeCurve) { CheckReach(false); }
-TEST_F(KickPlannerGeometryTest, DISABLED_TheLegReachesTheWholeCurveWithin1mm) { CheckReach(true); }
+// must give the commanded sole within 1 mm and 0.5°: the curve is inside the leg's reach. It
+// holds (worst 0.66 mm). Found here before the fixes: when Plan() checked the swing back, the
+// curve's middle and end only, 10 of 348 plans left the leg's reach between them (198 of 35148
+// samples beyond 1 mm, worst 6.6 mm); checking 21 points at 5 mm, 3 of 303 plans still missed by
+// more than 1 mm (worst 3.93 mm, at the curve's end). Plan() now checks 101 points at 1 mm.
+TEST_F(KickPlannerGeometryTest, TheLegReachesTheWholeCurveWithin1mm) { CheckReach(); }
 
 // The contact: the strike point is the foot's extreme point along the kick direction d (no point
 // of the sole rectangle, turned by the foot yaw, lies further along d), and where the curve
@@ -500,7 +498,7 @@ TEST_F(KickPlannerGeometryTest, DISABLED_TheLegReachesTheWholeCurveWithin1mm) { 
 // ball centre's height: the contact normal passes through the ball centre along d. Tolerance
 // 1.5 mm (the miss BezierPlanner::BuildKickCurve prefers). Asserted: the extreme point, every
 // curve reaches the plane and crosses it once. Found: BuildKickCurve falls back to the first curve
-// that keeps the margin when none passes within 1.5 mm: 119 of 308 plans meet the plane off c,
+// that keeps the margin when none passes within 1.5 mm: 113 of 302 plans meet the plane off c,
 // up to 26 mm beside the ball line and 4.5 mm off its height.
 TEST_F(KickPlannerGeometryTest, TheContactNormalPassesThroughTheBallCentreAlongTheKick) { CheckContact(false); }
 TEST_F(KickPlannerGeometryTest, DISABLED_EveryContactIsWithin1_5mmOfTheBallLine) { CheckContact(true); }

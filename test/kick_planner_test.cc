@@ -337,6 +337,31 @@ TEST_F(KickPlannerTest, BallAlongKickIsTheOffsetFromTheGeometricPlacementAlongTh
 }
 
 }  // namespace
+// FootMove::position_share: the position arrives at that path progress (smoothstep in
+// s / share), the rotation only at 1 (smoothstep in s); share 1 is LerpPose(from, to, e(s)).
+TEST_F(KickPlannerTest, AFootMoveWithAPositionShareArrivesBeforeItHasTurned) {
+  FootMove move;
+  move.from = stance_.LiftedNeutral(Side::kLeft);
+  move.to = move.from;
+  move.to.translation() += Eigen::Vector3d(-0.06, 0.04, 0.0);
+  move.to.linear() = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()).toRotationMatrix() * move.from.linear();
+  auto yaw = [](const Eigen::Isometry3d& p) { return std::atan2(p.linear()(1, 0), p.linear()(0, 0)); };
+  for (double s : {0.0, 0.2, 0.5, 0.9, 1.0}) {
+    const Eigen::Isometry3d lerp = LerpPose(move.from, move.to, SmoothStep(s));
+    EXPECT_TRUE(move.At(s).isApprox(lerp, 1e-12)) << s;
+  }
+  move.position_share = 2.0 / 3.0;
+  EXPECT_TRUE(move.At(0.0).isApprox(move.from, 1e-12));
+  EXPECT_TRUE(move.At(1.0).isApprox(move.to, 1e-12));
+  const Eigen::Isometry3d arrived = move.At(2.0 / 3.0);
+  EXPECT_NEAR((arrived.translation() - move.to.translation()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(yaw(arrived) - yaw(move.from), 0.6 * SmoothStep(2.0 / 3.0), 1e-9);  // 0.44 of 0.6 rad turned
+  const Eigen::Isometry3d half = move.At(1.0 / 3.0);
+  EXPECT_NEAR((half.translation() - move.from.translation()).norm(), 0.5 * (move.to.translation() - move.from.translation()).norm(),
+              1e-12);
+  EXPECT_NEAR(yaw(half) - yaw(move.from), 0.6 * SmoothStep(1.0 / 3.0), 1e-9);
+}
+
 // KickPlanner::TimeMove: a move the joints can make at its nominal length keeps it (the uniform
 // time law); one they cannot is lengthened where it needs to be, and then, stepped tick by tick
 // through the whole-body IK (independently of the planner's samples), no leg joint moves faster

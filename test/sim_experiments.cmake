@@ -99,7 +99,7 @@ set_tests_properties(experiment_central_ball_straight PROPERTIES LABELS "sim;exp
 # 5. cross kick: the right foot's inside kicks the ball 65° to the left, from the ball kick_sim names
 #    for the request with the ball in front of the left foot (kick_sim_cli_cross_kick_feet_too_close)
 naokick_experiment(cross_kick CHECKS --status ok --leg right --max-error 10 --min-distance 0.5
-                   ARGS --ball 0.162165,-0.0145261 --target 0.992165,1.7354739)
+                   ARGS --ball 0.152516,-0.0177812 --target 0.982516,1.7322188)
 # 6. strong kick at full speed (no distance control): farther than the thesis' 1.6 m, and farther than the precise kick (2.8 m).
 naokick_experiment(strong_kick CHECKS --status ok --min-distance 3.2 --max-error 10
                    ARGS --kick strong --distance-model none)

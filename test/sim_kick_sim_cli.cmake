@@ -118,7 +118,7 @@ case "$err" in "kick_sim: "*"; accepted: "*) ;; *) echo "CHECK FAILED: not 'kick
   # the ball in front of the left foot, kicked 65° to the left: the right foot's inside (the only
   # face the foot yaw turns there) would pass too close to the left foot; refused with the nearest
   # ball for the same kick (experiment_cross_kick kicks from there)
-  kick_sim_bad_case(cross_kick_feet_too_close "--ball: .*refused: the kicking foot would pass too close to the support foot.*the nearest ball for this kick .target moved with it. is 0.162[0-9]*,-0.014[0-9]*, 65 mm away"
+  kick_sim_bad_case(cross_kick_feet_too_close "--ball: .*refused: the kicking foot would pass too close to the support foot.*the nearest ball for this kick .target moved with it. is 0.152[0-9]*,-0.017[0-9]*, 70 mm away"
                     --ball 0.17,0.05 --target 1.0,1.8)
 
   # ---- the fault flags ----

@@ -27,5 +27,12 @@ int Hull(Eigen::Vector2d* points, int n, Eigen::Vector2d* hull, int max_vertices
 double SignedDistance(const Eigen::Vector2d* v, int n, const Eigen::Vector2d& p,
                       Eigen::Vector2d* nearest = nullptr, Eigen::Vector2d* normal = nullptr) noexcept;
 
+/// Gap between the convex polygons `a[0, na)` and `b[0, nb)` (counter-clockwise) [m]: their
+/// distance when they are apart (the smallest distance of a vertex of one to the other, where
+/// the distance of disjoint convex polygons is attained); ≤ 0 when they touch or overlap (a
+/// vertex inside the other, or two edges crossing: then 0 or the deepest vertex's −depth, not a
+/// penetration depth). +∞ if either is empty.
+double Gap(const Eigen::Vector2d* a, int na, const Eigen::Vector2d* b, int nb) noexcept;
+
 }  // namespace convex
 }  // namespace naokick

@@ -37,6 +37,10 @@ struct KickPlan {
   Eigen::Vector3d strike_offset = Eigen::Vector3d::Zero();  ///< strike point in the sole frame
   double follow_through_m = 0.0;     ///< the curve ends this far past the contact point
   Eigen::Vector3d swing_back = Eigen::Vector3d::Zero();     ///< strike point at the swing-back point (P0)
+  /// FootMove::position_share of the swing back: 1 (the foot turns in step with its move), or
+  /// KickPlanner::kSwingBackPositionShare where turning in step would take it within the margin
+  /// of the support foot (KickPlanner::SwingBackShare)
+  double swing_back_position_share = 1.0;
   BezierCurve curve;                 ///< strike point's path from P0 through the ball
   /// time_s[i]: time the kicking leg needs at kick_speed_fraction of its joints' velocity limits
   /// from C(0) to C(i / kTimingSamples); followed when `time_scaled`.
@@ -94,6 +98,7 @@ struct KickPlan {
   Eigen::Vector2d swing_back_dir = Eigen::Vector2d::Zero();
   Eigen::Vector3d swing_back_f = Eigen::Vector3d::Zero();   ///< P0 in the frame turned by −foot yaw
   Eigen::Vector3d swing_back_cached = Eigen::Vector3d::Zero();  ///< P0 as planned for that ball
+  double swing_back_share_cached = 1.0;                          ///< its position share
 
   bool accepted() const noexcept { return refusal == KickRefusal::kNone; }
 };
@@ -173,6 +178,27 @@ class KickPlanner {
   bool MoveClearsBall(Side side, const FootMove& move, const Eigen::Vector2d& ball,
                       const Eigen::Vector2d& ball_velocity, double clearance_m, int samples) const noexcept;
 
+  /// The swing back's FootMove::position_share where the foot, turning in step with its move,
+  /// would come within the margin of the support foot: the sole reaches the swing-back point at
+  /// 2/3 of the move and turns to the foot yaw over all of it, so it leaves the support foot
+  /// before it is fully turned. (Turning in step, the toe or heel of the yawed foot swept
+  /// towards the support foot: 66 of 301 sampled plans came within the margin, to 6.95 mm;
+  /// kick_planner_geometry_test.)
+  static constexpr double kSwingBackPositionShare = 2.0 / 3.0;
+  /// The swing back as the engine moves it: from the lifted neutral sole to the sole whose
+  /// strike point is at `strike` (the plan's foot yaw), at FootMove::position_share `share`
+  /// and the nominal time law (no times: the path only).
+  FootMove SwingBackMove(const KickPlan& plan, const Eigen::Vector3d& strike, double share) const noexcept;
+  /// Whether SwingBackMove(plan, strike, share) keeps bezier.support_margin_m [m] between the
+  /// kicking and the support sole's outlines (bezier.foot_size_m about foot_center_m, mirrored
+  /// for the left foot, projected on the ground; convex::Gap) at kSwingBackGapSamples + 1
+  /// poses, its ends included.
+  bool SwingBackKeepsGap(const KickPlan& plan, const Eigen::Vector3d& strike, double share) const noexcept;
+  /// The position share of a swing back to `strike` that keeps the margin: 1 if turning in step
+  /// does, else kSwingBackPositionShare if that does, else −1 (none).
+  double SwingBackShare(const KickPlan& plan, const Eigen::Vector3d& strike) const noexcept;
+  static constexpr int kSwingBackGapSamples = 100;
+
   /// Ticks of a kick phase that lasts `kick_time_s`: ⌈kick_time_s / Δt⌉ in [1, max_kick_ticks].
   int TicksFor(double kick_time_s) const noexcept;
 
@@ -238,7 +264,7 @@ class KickPlanner {
   void RankFaces(Side side, const Eigen::Vector2d& d, std::array<double, 4>* normals) const noexcept;
   double FootYawFor(double face_normal, const Eigen::Vector2d& d) const noexcept;
   bool SwingBackClearsBall(const KickPlan& plan, const Eigen::Vector2d& ball, const Eigen::Vector3d& strike,
-                           double clearance_m) const noexcept;
+                           double share, double clearance_m) const noexcept;
   Eigen::Isometry3d TorsoOverSupport(Side support, double foot_yaw) const noexcept;
 
   /// The curve parameter where the strike point reaches the ball (KickPlan::contact_parameter).

@@ -45,8 +45,10 @@ class WholeBodyIK {
   /// Where the joints `q` place the kicking sole (ground frame): FK of both legs, the support
   /// sole on its ground pose, T = G_support · S_support(q)⁻¹ · S_kick(q).
   Eigen::Isometry3d CommandedSole(Side kick_side, const JointArray& q) const noexcept;
-  /// The kicking leg reaches the relaxed `sole` from `torso` within 5 mm (FK of the IK answer).
-  bool LegReaches(Side kick_side, const Eigen::Isometry3d& torso, const Eigen::Isometry3d& sole) const noexcept;
+  /// The kicking leg reaches the relaxed `sole` from `torso` within `tolerance_m` [m] (FK of the
+  /// IK answer; KickPlanner::Plan() holds the kick curve to 1 mm, the other checks to 5 mm).
+  bool LegReaches(Side kick_side, const Eigen::Isometry3d& torso, const Eigen::Isometry3d& sole,
+                  double tolerance_m = 0.005) const noexcept;
 
   const Eigen::Isometry3d& torso() const noexcept { return torso_; }
   double torso_yaw() const noexcept { return torso_yaw_; }
