@@ -7,8 +7,10 @@
 //    the URDF collision box) along the whole kick curve, by a separating-axis rectangle distance;
 //  - the leg's reach along the whole curve: FK (RobotModel) of the IK's answer reproduces the
 //    commanded sole pose;
-//  - the strike point at contact: the foot's extreme point along the kick direction, where the
-//    curve crosses the contact plane it lies on the line through the ball centre along d.
+//  - the contact: the strike point is the foot's extreme point along the kick direction; where
+//    the curve crosses the contact plane, the ball touches the flat of the face (so the contact
+//    normal is the face normal, along d, through the ball centre), and the strike point lies on
+//    the line through the ball centre along d.
 // Each check counts the plans (or samples) that break it and prints them and the worst. The
 // enabled tests assert the claims that hold; the one still found broken (the contact point) is
 // asserted whole by a DISABLED_ twin, which documents the violation (numbers at the test, below)
@@ -21,6 +23,7 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -320,8 +323,11 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
     constexpr double kTol = 0.0015;
     const double r_ball = config_.bezier.ball_radius_m;  // nao_facts spl_ball: 0.1 m diameter
     EXPECT_DOUBLE_EQ(r_ball, 0.05);
-    int off_line = 0, never_crosses = 0, crosses_twice = 0, checked = 0;
-    double worst_lateral = 0.0, worst_height = 0.0;
+    // nao.urdf: the foot's collision box is 0.035 m high, its bottom on the sole plane
+    constexpr double kFootBoxHeightM = 0.035, kFaceMarginM = 0.005;
+    int off_line = 0, never_crosses = 0, crosses_twice = 0, checked = 0, off_face = 0;
+    double worst_lateral = 0.0, worst_height = 0.0, least_side = 1e9, least_height = 1e9;
+    std::vector<double> path_angles;
     std::string worst_case;
     const Counts n = ForAcceptedPlans(44u, 1200, [&](const KickRequest& r, const KickPlan& plan) {
       const Eigen::Vector2d d = (r.target_m - r.ball_m).normalized();
@@ -374,6 +380,36 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
       const Eigen::Vector2d rel = p.head<2>() - c;
       const double lateral = std::abs(d.x() * rel.y() - d.y() * rel.x());
       const double height = std::abs(p.z() - r_ball);
+      // the flat of the face there: the sole rectangle with its strike point at p; its edge whose
+      // outward normal lies nearest d; where c falls along that edge, and the face's height span
+      // (the sole, strike_offset.z below p, up by the collision box's height) about the ball centre
+      const Eigen::Vector2d sole_xy = p.head<2>() - Eigen::Rotation2Dd(plan.foot_yaw_rad) * plan.strike_offset.head<2>();
+      const Rect outline = SoleRect(model_.foot_outline(plan.choice.kick_side), sole_xy, plan.foot_yaw_rad);
+      std::size_t face = 0;
+      double best = -2.0;
+      for (std::size_t i = 0; i < 4; ++i) {
+        const Eigen::Vector2d e = outline[(i + 1) % 4] - outline[i];
+        const double facing = Eigen::Vector2d(e.y(), -e.x()).normalized().dot(d);
+        if (facing > best) best = facing, face = i;
+      }
+      const Eigen::Vector2d e = outline[(face + 1) % 4] - outline[face];
+      const double u = (c - outline[face]).dot(e) / e.squaredNorm();
+      const double side_margin = std::min(u, 1.0 - u) * e.norm();
+      const double sole_z = p.z() - plan.strike_offset.z();
+      const double height_margin = std::min(r_ball - sole_z, sole_z + kFootBoxHeightM - r_ball);
+      if (side_margin < kFaceMarginM || height_margin < kFaceMarginM) {
+        ++off_face;
+        std::printf("the ball meets the face %.1f mm inside its end, %.1f mm inside its top or bottom: ball (%.3f, %.3f) "
+                    "target (%.3f, %.3f) %s\n",
+                    side_margin * 1e3, height_margin * 1e3, r.ball_m.x(), r.ball_m.y(), r.target_m.x(), r.target_m.y(),
+                    plan.choice.strong ? "strong" : "precise");
+      }
+      // the foot's direction there, against d (printed, not asserted: the curve ends along d,
+      // but the swing back is not on the ball line, so the foot may still be turning at contact)
+      const Eigen::Vector3d v = plan.curve.Evaluate(std::min(1.0, last + 1e-5)) - plan.curve.Evaluate(std::max(0.0, last - 1e-5));
+      path_angles.push_back(std::atan2(std::abs(d.x() * v.y() - d.y() * v.x()), d.dot(v.head<2>())) * 180.0 / M_PI);
+      least_side = std::min(least_side, side_margin);
+      least_height = std::min(least_height, height_margin);
       if (std::hypot(lateral, height) > kTol) {
         ++off_line;
         if (off_line <= 10) {
@@ -394,9 +430,18 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
     std::printf("contact: %d plans, %d never reach the contact plane, %d reach it earlier than at the contact, %d "
                 "off the contact point by more than %.1f mm; worst lateral %.2f mm, height %.2f mm (%s)\n",
                 checked, never_crosses, crosses_twice, off_line, kTol * 1e3, worst_lateral * 1e3, worst_height * 1e3, worst_case.c_str());
+    std::printf("the ball meets the flat of the face at least %.1f mm inside its ends and %.1f mm inside its top and bottom; "
+                "%d plans within %.0f mm\n",
+                least_side * 1e3, least_height * 1e3, off_face, kFaceMarginM * 1e3);
+    std::sort(path_angles.begin(), path_angles.end());
+    if (!path_angles.empty()) {
+      std::printf("the foot's path there is off d by median %.1f deg, 90th percentile %.1f deg, at most %.1f deg\n",
+                  path_angles[path_angles.size() / 2], path_angles[path_angles.size() * 9 / 10], path_angles.back());
+    }
     ExpectCoverage(n);
     EXPECT_EQ(never_crosses, 0);
     EXPECT_EQ(crosses_twice, 0);
+    EXPECT_EQ(off_face, 0) << "plans whose face meets the ball near its end, top or bottom";
     if (strict) {
       EXPECT_EQ(off_line, 0) << "plans whose strike point meets the contact plane off the contact point";
     }
@@ -494,12 +539,16 @@ TEST_F(KickPlannerGeometryTest, TheLegReachesTheWholeCurveWithin1mm) { CheckReac
 // The contact: the strike point is the foot's extreme point along the kick direction d (no point
 // of the sole rectangle, turned by the foot yaw, lies further along d), and where the curve
 // crosses the plane through the contact point c = ball − r·d normal to d (found here by bisection
-// on the curve; r = 0.05 m, models/nao_facts.yaml spl_ball) the strike point lies at c, at the
-// ball centre's height: the contact normal passes through the ball centre along d. Tolerance
-// 1.5 mm (the miss BezierPlanner::BuildKickCurve prefers). Asserted: the extreme point, every
-// curve reaches the plane and crosses it once. Found: BuildKickCurve falls back to the first curve
-// that keeps the margin when none passes within 1.5 mm: 113 of 302 plans meet the plane off c,
-// up to 26 mm beside the ball line and 4.5 mm off its height.
+// on the curve; r = 0.05 m, models/nao_facts.yaml spl_ball) the ball touches the flat of the face:
+// c lies on the face edge of the sole rectangle (the edge whose outward normal is nearest d) at
+// least 5 mm inside its ends, and the ball centre at least 5 mm inside the face's height (the
+// sole up by nao.urdf's 0.035 m collision box). Then the contact normal is the face normal, along
+// d within the face-normal bound above, through the ball centre. Asserted, with every curve
+// reaching the plane and crossing it once: it holds (at least 22.0 mm inside the ends, 14.7 mm
+// inside the top and bottom). The stricter claim, that the strike point itself meets c within
+// 1.5 mm (the miss BezierPlanner::BuildKickCurve prefers), is broken: BuildKickCurve falls back to
+// the first curve that keeps the margin when none passes within 1.5 mm, and 116 of 304 plans meet
+// the plane off c, up to 26 mm beside the ball line and 4.5 mm off its height (DISABLED_ twin).
 TEST_F(KickPlannerGeometryTest, TheContactNormalPassesThroughTheBallCentreAlongTheKick) { CheckContact(false); }
 TEST_F(KickPlannerGeometryTest, DISABLED_EveryContactIsWithin1_5mmOfTheBallLine) { CheckContact(true); }
 
