@@ -730,6 +730,8 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
     out.region = {out.placement - size.back_m * d - size.right_m * n, out.placement + size.front_m * d - size.right_m * n,
                   out.placement + size.front_m * d + size.left_m * n, out.placement - size.back_m * d + size.left_m * n};
     out.region_size = 4;
+    out.region_min_foot_speed_mps = size.min_foot_speed_mps;
+    out.region_max_foot_speed_mps = size.max_foot_speed_mps;
   }
   return out;
 }

@@ -93,7 +93,11 @@ int main(int argc, char** argv) {
           ", \"placement\": " + Point(p.placement) + ", \"geometric_placement\": " + Point(p.geometric) +
           ", \"region\": [";
     for (int i = 0; i < p.region_size; ++i) out += (i ? ", " : "") + Point(p.region[static_cast<std::size_t>(i)]);
-    out += "], \"duration_s\": " + Number(p.duration_s) + ", \"distance_range_m\": " +
+    out += "]";
+    if (p.region_max_foot_speed_mps > 0.0) {
+      out += ", \"region_foot_speeds_mps\": " + Point(Eigen::Vector2d(p.region_min_foot_speed_mps, p.region_max_foot_speed_mps));
+    }
+    out += ", \"duration_s\": " + Number(p.duration_s) + ", \"distance_range_m\": " +
            Point(Eigen::Vector2d(p.min_distance_m, p.max_distance_m)) + ", \"direction_spread_deg\": " +
            Number(p.direction_spread_deg) + ", \"distance_spread\": " + Number(p.distance_spread) + "}\n";
   } catch (const std::exception& e) {

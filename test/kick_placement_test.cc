@@ -170,6 +170,20 @@ TEST(KickRegionTable, ABandedRegionIsClaimedBetweenNeighboursOfTheSameBandOnly) 
     ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 0.0, 0.27, &e));  // each its own
     EXPECT_DOUBLE_EQ(e.back_m, 0.03);
   }
+  // the placement query passes the band on with the region it claims (none: 0, 0)
+  const std::string urdf = std::string(NAOKICK_MODEL_DIR) + "/nao.urdf";
+  const KickEngine banded(Controlled(), urdf,
+                          Write("regions_band_engine.yaml",
+                                "precise:\n"
+                                "  - {bearing_deg: 0, back_m: 0.03, front_m: 0.03, right_m: 0.02, left_m: 0.05, foot_speeds_mps: [0.9, 1.2]}\n"
+                                "  - {bearing_deg: 30, back_m: 0.05, front_m: 0.02, right_m: 0.03, left_m: 0.03, foot_speeds_mps: [0.9, 1.2]}\n"));
+  const KickPlacement q = banded.Placement(10.0 * M_PI / 180.0);
+  ASSERT_EQ(q.region_size, 4);
+  EXPECT_DOUBLE_EQ(q.region_min_foot_speed_mps, 0.9);
+  EXPECT_DOUBLE_EQ(q.region_max_foot_speed_mps, 1.2);
+  const KickPlacement none = banded.Placement(M_PI / 2);
+  EXPECT_EQ(none.region_size, 0);
+  EXPECT_DOUBLE_EQ(none.region_max_foot_speed_mps, 0.0);
   for (const char* bad : {"[1.2, 0.9]", "[0, 1]", "[0.9]", "0.9", "[0.9, 9]", "[a, 1]"}) {
     EXPECT_NE(Refusal(std::string("precise: [{bearing_deg: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0, "
                                   "foot_speeds_mps: ") + bad + "}]\n").find("precise[0].foot_speeds_mps"),

@@ -87,6 +87,11 @@ struct KickPlacement {
   /// bearing or it was measured to have none: then only the placement itself is claimed.
   std::array<Eigen::Vector2d, kMaxRegionVertices> region{};
   int region_size = 0;
+  /// The speed commands [m/s] the region was measured at, where it holds for those only (the
+  /// entry's foot_speeds_mps: the distance tables of such a bearing stay inside them); both 0
+  /// for a region measured over the whole range the distance model commands, or no region.
+  double region_min_foot_speed_mps = 0.0;
+  double region_max_foot_speed_mps = 0.0;
   /// What the behaviour can expect of the kick from the placement (issue 13):
   /// the kick phase's length as planned there [ticks], and the whole kick's nominal duration,
   /// lean start to center end [s] (the lean may last longer until the CoM is over the support
