@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """tools/calibrations_agree.py itself: a table a claimed kick uses that runs faster than the
-regions were checked at is caught, one no claimed kick uses is not, on copies of the shipped models.
+regions were checked at is caught, one no claimed kick uses is not; with the library's placement
+query (naokick_region), a claimed bearing whose face has no distance table is caught; on copies of
+the shipped models.
 
-Usage: calibrations_agree_test.py SOURCE_DIR WORK_DIR
+Usage: calibrations_agree_test.py SOURCE_DIR WORK_DIR NAOKICK_REGION
 """
 import os
 import subprocess
@@ -10,19 +12,20 @@ import sys
 
 import yaml  # python3-yaml (tools/setup.sh)
 
-src, work = sys.argv[1], sys.argv[2]
+src, work, region_tool = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(work, exist_ok=True)
 regions = os.path.join(src, "models", "kick_regions.yaml")
 with open(os.path.join(src, "models", "kick_distance.yaml")) as f:
     shipped = yaml.safe_load(f)
 
 
-def agree(model, name):
+def agree(model, name, ask_library=False):
     path = os.path.join(work, name)
     with open(path, "w") as f:
         yaml.safe_dump(model, f)
     p = subprocess.run(["/usr/bin/python3", os.path.join(src, "tools", "calibrations_agree.py"), "--regions", regions,
-                        "--distance", path], capture_output=True, text=True)
+                        "--distance", path] + (["--region-tool", region_tool] if ask_library else []),
+                       capture_output=True, text=True)
     return p.returncode, p.stdout
 
 
@@ -50,5 +53,18 @@ for face, bearing, used in (("toe", 0, True), ("outside", 135, True), ("heel", 1
         print(f"FAIL: {face} table at {bearing} deg up to 2.5 m/s: exit {code}, expected "
               f"{'a disagreement naming it' if used else 'agreement'}:\n{out}")
         failed += 1
+# the 172.5-180 deg claims blend the heel tables at +-165 and 180 deg: without them the nearest heel
+# tables (+-150) are 22.5-30 deg away, beyond the model's reach, so those kicks would go at full
+# speed; only the library's query sees that (the table check has no table left to check there)
+model = yaml.safe_load(yaml.safe_dump(shipped))
+model["precise"]["heel"] = [t for t in model["precise"]["heel"] if abs(t["bearing_deg"]) not in (165, 180)]
+code, out = agree(model, "no_heel_165.yaml", ask_library=True)
+if not (code == 1 and "precise 180 deg: claimed, but no distance table" in out):
+    print(f"FAIL: without the heel tables at +-165 and 180 deg: exit {code}, expected the 180 deg claim named:\n{out}")
+    failed += 1
+code, out = agree(shipped, "shipped_asked.yaml", ask_library=True)
+if code != 0:
+    print(f"FAIL: the shipped models disagree with the library asked:\n{out}")
+    failed += 1
 print("PASS" if failed == 0 else f"{failed} failed")
 sys.exit(1 if failed else 0)

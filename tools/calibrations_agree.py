@@ -16,12 +16,21 @@ included, since its end still bounds the speed the model may command); the other
 +-150 deg, where no region is claimed) may run faster. A strength that claims no region is not
 checked.
 
+With --region-tool (build/src/naokick_region), each claimed bearing is also asked of the library
+itself, with both files: its placement query must find the kick and give it a distance range. A
+bearing whose face has no distance table near it (the range 0, 0) would be kicked at full speed,
+at which no region was checked.
+
 Usage: tools/calibrations_agree.py [--regions models/kick_regions.yaml] [--distance models/kick_distance.yaml]
-Exit 1, with one line per table outside, when they disagree; 2 when a file cannot be read.
+                                   [--region-tool build/src/naokick_region]
+Exit 1, with one line per table outside or bearing without a table, when they disagree; 2 when a
+file cannot be read or the region tool cannot be run.
 """
 import argparse
+import json
 import os
 import re
+import subprocess
 import sys
 
 import yaml  # python3-yaml (tools/setup.sh)
@@ -42,10 +51,28 @@ def checked_speeds(regions):
     return per_mode(m.group(1))
 
 
+def tableless(tool, mode, claims, regions_path, distance_path):
+    """The claimed bearings [deg] the library's placement query (naokick_region) finds no kick
+    for, or no distance table: [(bearing, why)]. Raises OSError when the tool cannot be run."""
+    out = []
+    for b in sorted({round(b, 1) for b, _ in claims}):
+        p = subprocess.run([tool, f"--bearing={b:g}", "--mode", mode, "--regions", regions_path,
+                            "--distance-model", distance_path, "--json", "-"], capture_output=True, text=True)
+        if p.returncode != 0:
+            out.append((b, f"the placement query finds no kick ({p.stderr.strip()})"))
+            continue
+        q = json.loads(p.stdout)
+        if max(q["distance_range_m"]) <= 0.0:
+            out.append((b, f"no distance table for its face (face normal {q['face_normal_deg']:g} deg): "
+                           "kicked at full speed"))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--regions", default=os.path.join(ROOT, "models", "kick_regions.yaml"))
     ap.add_argument("--distance", default=os.path.join(ROOT, "models", "kick_distance.yaml"))
+    ap.add_argument("--region-tool", help="naokick_region: ask the library for each claimed bearing")
     a = ap.parse_args()
     try:
         with open(a.regions) as f:
@@ -83,6 +110,17 @@ def main():
                     print(f"{mode} {face} {t['bearing_deg']} deg: speed commands {min(v):g}..{max(v):g} m/s outside the "
                           f"claims' checked {checked}")
                     bad += 1
+        if a.region_tool:
+            try:
+                missing = tableless(a.region_tool, mode, claims, a.regions, a.distance)
+            except OSError as e:
+                print(f"calibrations_agree.py: --region-tool: {e}; accepted: the naokick_region binary", file=sys.stderr)
+                return 2
+            for b, why in missing:
+                print(f"{mode} {b:g} deg: claimed, but {why}")
+            bad += len(missing)
+            print(f"{mode}: {len({round(b, 1) for b, _ in claims})} claimed bearings asked of the library, "
+                  f"{len(missing)} without a distance table or kick")
         print(f"{mode}: {tables} distance tables used by claimed kicks, regions checked at "
               f"{', '.join(f'{b[0]:g}..{b[1]:g}' for b in bands)} m/s "
               f"({unused} tables no claimed kick uses, not checked)")
