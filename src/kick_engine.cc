@@ -301,6 +301,7 @@ struct KickEngine::Impl {
     move.rise_m = 0.0;
     // kept for the whole move (a share changed on the way would make the pose jump)
     move.position_share = machine.record().foot == FootMotion::kToSwingBack ? plan.swing_back_position_share : 1.0;
+    move.rotation_share = machine.record().foot == FootMotion::kOverBall ? plan.return_rotation_share : 1.0;
     move.Nominal(machine.PhaseTicks(machine.phase()) * config.dt_s);
     switch (machine.record().foot) {
       case FootMotion::kToLifted: move.to = stance.LiftedNeutral(kick_side); break;

@@ -126,8 +126,24 @@ FootMove KickPlanner::SwingBackMove(const KickPlan& plan, const Eigen::Vector3d&
 }
 
 bool KickPlanner::SwingBackKeepsGap(const KickPlan& plan, const Eigen::Vector3d& strike, double share) const noexcept {
-  const Side side = plan.choice.kick_side;
-  const FootMove move = SwingBackMove(plan, strike, share);
+  return MoveKeepsGap(plan.choice.kick_side, SwingBackMove(plan, strike, share));
+}
+
+FootMove KickPlanner::ReturnMove(const KickPlan& plan, double share) const noexcept {
+  FootMove move;
+  move.from = SoleAtStrike(plan, plan.curve.Evaluate(1.0));
+  move.to = stance_.LiftedNeutral(plan.choice.kick_side);
+  move.rotation_share = share;
+  return move;
+}
+
+double KickPlanner::ReturnShare(const KickPlan& plan) const noexcept {
+  if (MoveKeepsGap(plan.choice.kick_side, ReturnMove(plan, 1.0))) return 1.0;
+  if (MoveKeepsGap(plan.choice.kick_side, ReturnMove(plan, kReturnRotationShare))) return kReturnRotationShare;
+  return -1.0;
+}
+
+bool KickPlanner::MoveKeepsGap(Side side, const FootMove& move) const noexcept {
   // the outline's corners in the sole frame (z = 0), counter-clockwise
   auto corners = [this](Side s, const Eigen::Isometry3d& sole, std::array<Eigen::Vector2d, 4>* out) {
     const Eigen::Vector2d h = 0.5 * config_.bezier.foot_size_m;
@@ -338,7 +354,14 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
       reaches = body_.LegReaches(choice.kick_side, t, SoleAtStrike(plan, plan.curve.Evaluate(static_cast<double>(i) / kReachSamples)),
                                  kCurveReachM);
     }
+    // the return to the lifted neutral pose keeps the margin too (turning back first if need be)
+    const double return_share = reaches ? ReturnShare(plan) : -1.0;
+    if (reaches && return_share < 0.0) {
+      if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kFeetTooClose;
+      continue;
+    }
     if (reaches) {
+      plan.return_rotation_share = return_share;
       plan.refusal = KickRefusal::kNone;
       plan.replans = 0;  // trying the faces is one planning step
       return plan;

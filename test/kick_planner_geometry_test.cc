@@ -204,7 +204,9 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
       EXPECT_NEAR(model_.foot_outline(s).center_m.y(), SideSign(s) * config_.bezier.foot_center_m.y(), 1e-9);
     }
     const double margin = config_.bezier.support_margin_m;
-    int kick_violations = 0, swing_violations = 0, samples = 0, position_first = 0;
+    int kick_violations = 0, swing_violations = 0, samples = 0, position_first = 0, return_violations = 0, turn_first = 0;
+    double worst_return = 1e9;
+    std::string worst_return_case;
     double worst_kick = 1e9, worst_swing = 1e9;
     std::string worst_kick_case, worst_swing_case;
     const Counts n = ForAcceptedPlans(42u, 1200, [&](const KickRequest& r, const KickPlan& plan) {
@@ -250,6 +252,21 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
                   plan.swing_back_position_share == KickPlanner::kSwingBackPositionShare);
       if (plan.swing_back_position_share < 1.0) ++position_first;
       if (swing_worst < margin - 1e-6) ++swing_violations;
+      // the return: from the sole at the curve's end (the plan's yaw) back to the lifted neutral
+      // sole, smoothstep, the yaw arriving at return_rotation_share (1, or where turning in step
+      // would come too close kReturnRotationShare), the position at 1
+      EXPECT_TRUE(plan.return_rotation_share == 1.0 || plan.return_rotation_share == KickPlanner::kReturnRotationShare);
+      if (plan.return_rotation_share < 1.0) ++turn_first;
+      const Eigen::Isometry3d end = SoleFor(plan, plan.curve.Evaluate(1.0));
+      double return_worst = 1e9;
+      for (int k = 0; k <= 400; ++k) {
+        const double u = k / 400.0, s_p = smooth(u), s_y = smooth(u / plan.return_rotation_share);
+        const Eigen::Vector2d p = (1.0 - s_p) * end.translation().head<2>() + s_p * from.translation().head<2>();
+        const double yaw = plan.foot_yaw_rad + s_y * Wrap(from_yaw - plan.foot_yaw_rad);
+        return_worst = std::min(return_worst, RectDistance(SoleRect(kick_foot, p, yaw), support));
+      }
+      if (return_worst < margin - 1e-6) ++return_violations;
+      if (return_worst < worst_return) worst_return = return_worst, worst_return_case = text;
       if (swing_worst < worst_swing) worst_swing = swing_worst, worst_swing_case = text;
       EXPECT_GT(swing_worst, 0.0) << "the feet touch in the swing back: " << text;
     });
@@ -257,9 +274,12 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
                 worst_kick, worst_kick_case.c_str(), kick_violations, margin);
     std::printf("smallest gap along the swing backs %.5f m (%s), %d plans below the margin, %d arriving before they turn\n",
                 worst_swing, worst_swing_case.c_str(), swing_violations, position_first);
+    std::printf("smallest gap along the returns %.5f m (%s), %d plans below the margin, %d turning back first\n",
+                worst_return, worst_return_case.c_str(), return_violations, turn_first);
     ExpectCoverage(n);
     EXPECT_EQ(kick_violations, 0);
     EXPECT_EQ(swing_violations, 0) << "swing backs closer to the support foot than the margin";
+    EXPECT_EQ(return_violations, 0) << "returns closer to the support foot than the margin";
   }
 
   void CheckReach() {
@@ -523,7 +543,7 @@ TEST_F(KickPlannerGeometryTest, EveryAcceptedFaceNormalPointsAlongTheKickDirecti
 // (smallest 10.02 mm, 63 of 296 plans arriving before they turn). Found here before the fix: the
 // foot turned in step with its move while Plan() checked the straight path at the final yaw
 // only, and 66 of 301 plans' swing backs came within the margin, to 6.95 mm.
-TEST_F(KickPlannerGeometryTest, TheKickingSoleKeepsTheMarginToTheSupportSoleAlongTheCurveAndTheSwingBack) { CheckFootGap(); }
+TEST_F(KickPlannerGeometryTest, TheKickingSoleKeepsTheMarginToTheSupportSoleAlongTheSwingBackCurveAndReturn) { CheckFootGap(); }
 
 // Reach: along the whole curve (101 samples a plan) the kicking leg, from the torso the planner
 // reaches from (kick_planner.h, Plan(): over the support foot, turned by half the foot yaw), is

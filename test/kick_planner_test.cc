@@ -338,8 +338,9 @@ TEST_F(KickPlannerTest, BallAlongKickIsTheOffsetFromTheGeometricPlacementAlongTh
 
 }  // namespace
 // FootMove::position_share: the position arrives at that path progress (smoothstep in
-// s / share), the rotation only at 1 (smoothstep in s); share 1 is LerpPose(from, to, e(s)).
-TEST_F(KickPlannerTest, AFootMoveWithAPositionShareArrivesBeforeItHasTurned) {
+// s / share), the rotation only at 1 (smoothstep in s); share 1 is LerpPose(from, to, e(s));
+// rotation_share the same for the rotation.
+TEST_F(KickPlannerTest, AFootMoveWithAPositionOrRotationShareArrivesOrTurnsFirst) {
   FootMove move;
   move.from = stance_.LiftedNeutral(Side::kLeft);
   move.to = move.from;
@@ -360,6 +361,14 @@ TEST_F(KickPlannerTest, AFootMoveWithAPositionShareArrivesBeforeItHasTurned) {
   EXPECT_NEAR((half.translation() - move.from.translation()).norm(), 0.5 * (move.to.translation() - move.from.translation()).norm(),
               1e-12);
   EXPECT_NEAR(yaw(half) - yaw(move.from), 0.6 * SmoothStep(1.0 / 3.0), 1e-9);
+  // rotation_share: the mirror, turned at 2/3, arrived at 1
+  move.position_share = 1.0;
+  move.rotation_share = 2.0 / 3.0;
+  const Eigen::Isometry3d turned = move.At(2.0 / 3.0);
+  EXPECT_NEAR(yaw(turned) - yaw(move.from), 0.6, 1e-9);
+  EXPECT_NEAR((turned.translation() - move.from.translation()).norm(),
+              SmoothStep(2.0 / 3.0) * (move.to.translation() - move.from.translation()).norm(), 1e-12);
+  EXPECT_TRUE(move.At(1.0).isApprox(move.to, 1e-12));
 }
 
 // KickPlanner::TimeMove: a move the joints can make at its nominal length keeps it (the uniform

@@ -29,8 +29,9 @@ inline Eigen::Isometry3d LerpPose(const Eigen::Isometry3d& a, const Eigen::Isome
 
 /// A point-to-point move of the kicking sole in a timed phase (lift, swing back, return, put
 /// down) along one path in space: at path progress s ∈ [0, 1] the position of
-/// LerpPose(from, to, e(s / position_share)) and the rotation of LerpPose(from, to, e(s)) (with
-/// position_share < 1 the sole arrives before it has finished turning), raised by
+/// LerpPose(from, to, e(s / position_share)) and the rotation of LerpPose(from, to,
+/// e(s / rotation_share)) (with position_share < 1 the sole arrives before it has finished
+/// turning, with rotation_share < 1 it turns before it has arrived), raised by
 /// rise_m · sin(π e(s / position_share)) (rise_m > 0: over the ball's path after a kick), so the
 /// foot starts and stops at rest in every direction. Its time law: s(t) linear between the samples
 /// (i / kSamples, time_s[i]); time_s[i] = i T / kSamples for the nominal phase of T seconds, and
@@ -41,13 +42,15 @@ struct FootMove {
   Eigen::Isometry3d to = Eigen::Isometry3d::Identity();
   double rise_m = 0.0;                       ///< [m]
   double position_share = 1.0;               ///< path progress at which the position arrives, (0, 1]
+  double rotation_share = 1.0;               ///< path progress at which the rotation arrives, (0, 1]
   std::array<double, kSamples + 1> time_s{};  ///< [s] elapsed at path progress i / kSamples
 
   /// The pose at path progress `s` (clamped to [0, 1]).
   Eigen::Isometry3d At(double s) const noexcept {
     const double e = SmoothStep(s);
     const double e_p = position_share > 0.0 && position_share < 1.0 ? SmoothStep(s / position_share) : e;
-    Eigen::Isometry3d p = LerpPose(from, to, e);
+    const double e_r = rotation_share > 0.0 && rotation_share < 1.0 ? SmoothStep(s / rotation_share) : e;
+    Eigen::Isometry3d p = LerpPose(from, to, e_r);
     p.translation() = from.translation() + e_p * (to.translation() - from.translation());
     if (rise_m != 0.0) p.translation().z() += rise_m * std::sin(3.14159265358979323846 * e_p);
     return p;

@@ -41,6 +41,10 @@ struct KickPlan {
   /// KickPlanner::kSwingBackPositionShare where turning in step would take it within the margin
   /// of the support foot (KickPlanner::SwingBackShare)
   double swing_back_position_share = 1.0;
+  /// FootMove::rotation_share of the return from the curve's end to the lifted neutral pose: 1
+  /// (turning in step), or KickPlanner::kReturnRotationShare where that would take the foot within
+  /// the margin of the support foot: it turns back first (KickPlanner::ReturnShare)
+  double return_rotation_share = 1.0;
   BezierCurve curve;                 ///< strike point's path from P0 through the ball
   /// time_s[i]: time the kicking leg needs at kick_speed_fraction of its joints' velocity limits
   /// from C(0) to C(i / kTimingSamples); followed when `time_scaled`.
@@ -194,9 +198,24 @@ class KickPlanner {
   /// for the left foot, projected on the ground; convex::Gap) at kSwingBackGapSamples + 1
   /// poses, its ends included.
   bool SwingBackKeepsGap(const KickPlan& plan, const Eigen::Vector3d& strike, double share) const noexcept;
+  /// Whether the kicking sole's outline keeps bezier.support_margin_m to the support sole's at
+  /// kSwingBackGapSamples + 1 poses of `move` (SwingBackKeepsGap's check, for any move).
+  bool MoveKeepsGap(Side kick_side, const FootMove& move) const noexcept;
   /// The position share of a swing back to `strike` that keeps the margin: 1 if turning in step
   /// does, else kSwingBackPositionShare if that does, else −1 (none).
   double SwingBackShare(const KickPlan& plan, const Eigen::Vector3d& strike) const noexcept;
+  /// The return's FootMove::rotation_share where turning in step would come within the margin:
+  /// the foot turns back to the neutral yaw by 2/3 of the move, at the far end of it first (the
+  /// mirror of the swing back's).
+  static constexpr double kReturnRotationShare = 2.0 / 3.0;
+  /// The return as planned: from the sole at the curve's end to the lifted neutral sole, at
+  /// FootMove::rotation_share `share`, nominal time law (the engine starts it where the command
+  /// is after the kick phase, and raises it over a ball still in the way).
+  FootMove ReturnMove(const KickPlan& plan, double share) const noexcept;
+  /// The rotation share of the return that keeps bezier.support_margin_m to the support sole
+  /// (as SwingBackKeepsGap): 1 if turning in step does, else kReturnRotationShare if that does,
+  /// else −1 (none).
+  double ReturnShare(const KickPlan& plan) const noexcept;
   static constexpr int kSwingBackGapSamples = 100;
 
   /// Ticks of a kick phase that lasts `kick_time_s`: ⌈kick_time_s / Δt⌉ in [1, max_kick_ticks].
