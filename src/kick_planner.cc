@@ -27,6 +27,10 @@ constexpr int kReachSamples = 100;
 // Plan()'s reach check of the kick curve: FK of the IK answer within 1 mm of the commanded sole
 // (with 5 mm, 3 of 303 sampled plans left the leg's reach by up to 3.93 mm, most at the curve's end)
 constexpr double kCurveReachM = 0.001;
+// MoveKeepsGap's allowance for the gap between its kSwingBackGapSamples poses (a pose every 1 %
+// of the move, the outline's corners moving up to ~1.5 mm between two: without it, a 400-pose
+// check of the swing backs found 10.00 mm, at the margin; with it 10.25 mm)
+constexpr double kMoveGapGuardM = 2.5e-4;
 
 // The kick's direction, atan2 of target − ball in the robot frame [rad] (the distance model's bearing).
 double Bearing(const KickPlan& plan) noexcept {
@@ -156,9 +160,20 @@ bool KickPlanner::MoveKeepsGap(Side side, const FootMove& move) const noexcept {
   };
   std::array<Eigen::Vector2d, 4> support{}, kick{};
   corners(Other(side), stance_.ground_sole(Other(side)), &support);
-  for (int k = 0; k <= kSwingBackGapSamples; ++k) {
-    corners(side, move.At(static_cast<double>(k) / kSwingBackGapSamples), &kick);
-    if (convex::Gap(kick.data(), 4, support.data(), 4) < config_.bezier.support_margin_m) return false;
+  const double need = config_.bezier.support_margin_m + kMoveGapGuardM;
+  const double reach = 0.5 * config_.bezier.foot_size_m.norm();  // the outline's corners from its centre
+  // every 10th pose first, then the others: a move that comes too close most often fails early
+  constexpr int kStride = 10;
+  for (int first = 0; first < kStride; ++first) {
+    for (int k = first; k <= kSwingBackGapSamples; k += kStride) {
+      corners(side, move.At(static_cast<double>(k) / kSwingBackGapSamples), &kick);
+      // the outline holds its centre and lies within `reach` of it: bounds on the gap either way
+      const Eigen::Vector2d centre = 0.5 * (kick[0] + kick[2]);
+      const double centre_gap = convex::SignedDistance(support.data(), 4, centre);
+      if (centre_gap < need) return false;
+      if (centre_gap - reach >= need) continue;
+      if (convex::Gap(kick.data(), 4, support.data(), 4) < need) return false;
+    }
   }
   return true;
 }
@@ -264,11 +279,16 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
         const Eigen::Vector3d p =
             neutral + c.radius_m * Eigen::Vector3d(std::cos(base + c.turn_rad), std::sin(base + c.turn_rad), 0.0);
         const Eigen::Vector3d p_f = to_f * p;
+        // the cheap checks first: the point's gap, the leg's reach, the paths' clearance from the
+        // ball (8 poses each), and last their gap to the support foot (up to 101 poses each)
         if (foot_gap(p_f) < need) continue;
-        const double share_p = SwingBackShare(*plan, p);
-        if (share_p < 0.0) continue;
-        if (!SwingBackClearsBall(*plan, request.ball_m, p, share_p, kBallClearanceM)) continue;
         if (!body_.LegReaches(side, torso_guess, SoleAtStrike(*plan, p))) continue;
+        const bool clear_in_step = SwingBackClearsBall(*plan, request.ball_m, p, 1.0, kBallClearanceM);
+        const bool clear_first =
+            SwingBackClearsBall(*plan, request.ball_m, p, kSwingBackPositionShare, kBallClearanceM);
+        if (!clear_in_step && !clear_first) continue;
+        const double share_p = SwingBackShare(*plan, p);
+        if (share_p < 0.0 || !(share_p == 1.0 ? clear_in_step : clear_first)) continue;
         plan->swing_back = p;  // the cheapest that passes
         share = share_p;
         p0_f = p_f;
@@ -280,7 +300,7 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
     plan->swing_back_dir = d;
     plan->swing_back_f = p0_f;
     plan->swing_back_cached = plan->swing_back;
-    plan->swing_back_share_cached = share > 0.0 ? share : 1.0;  // none keeps the margin: Plan() refuses
+    plan->swing_back_share_cached = share > 0.0 ? share : 1.0;  // none keeps the margin: Plan()'s check refuses
   } else {
     plan->swing_back = plan->swing_back_cached;
   }
@@ -297,9 +317,14 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
     // kick from the lifted neutral position instead.
     ok = bezier_.BuildKickCurve(side, neutral_f, ball_f, target_f, n, support_f, plan->follow_through_m, &curve_f);
     if (ok) {
+      // and swing back there: cached, so the swing back that follows the ball (with_curve false)
+      // keeps this point and its share for an unchanged ball instead of the blocked one
       plan->swing_back = to_f.inverse() * neutral_f;
       const double share = SwingBackShare(*plan, plan->swing_back);
       plan->swing_back_position_share = share > 0.0 ? share : 1.0;
+      plan->swing_back_f = neutral_f;
+      plan->swing_back_cached = plan->swing_back;
+      plan->swing_back_share_cached = plan->swing_back_position_share;
     }
   }
   BezierCurve::ControlPoints points = curve_f.control_points();
@@ -348,11 +373,15 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
     }
     const Eigen::Isometry3d t = TorsoOverSupport(support, plan.foot_yaw_rad);
     // the swing back and the whole curve (kReachSamples + 1 points, its end first: where a
-    // refused curve most often leaves the leg's reach)
+    // refused curve most often leaves the leg's reach; every 5th point first, then the others, so
+    // a refused curve costs few IK solutions)
     bool reaches = body_.LegReaches(choice.kick_side, t, SoleAtStrike(plan, plan.swing_back));
-    for (int i = kReachSamples; i >= 0 && reaches; --i) {
-      reaches = body_.LegReaches(choice.kick_side, t, SoleAtStrike(plan, plan.curve.Evaluate(static_cast<double>(i) / kReachSamples)),
-                                 kCurveReachM);
+    constexpr int kReachStride = 5;
+    for (int first = 0; first < kReachStride && reaches; ++first) {
+      for (int i = kReachSamples - first; i >= 0 && reaches; i -= kReachStride) {
+        reaches = body_.LegReaches(choice.kick_side, t,
+                                   SoleAtStrike(plan, plan.curve.Evaluate(static_cast<double>(i) / kReachSamples)), kCurveReachM);
+      }
     }
     // the return to the lifted neutral pose keeps the margin too (turning back first if need be)
     const double return_share = reaches ? ReturnShare(plan) : -1.0;
@@ -384,6 +413,10 @@ bool KickPlanner::StartCurve(const KickRequest& request, const Eigen::Isometry3d
   points[0] = start;
   const bool ok = plan->curve.Set(points, plan->curve.num_control_points());
   plan->swing_back = start;
+  // the curve's end may have moved with the ball: the return's share for this curve (none that
+  // keeps the margin: the planned one; the kick is under way)
+  const double return_share = ReturnShare(*plan);
+  if (return_share > 0.0) plan->return_rotation_share = return_share;
   return ok;
 }
 

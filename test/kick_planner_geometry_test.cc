@@ -306,13 +306,13 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
       torso.translation().head<2>() += stance_.SoleCenter(support) - stance_.Center();  // over the support sole
       torso.linear() = Eigen::AngleAxisd(0.5 * plan.foot_yaw_rad, Eigen::Vector3d::UnitZ()) * stance_.torso().linear();
       double plan_p = 0.0, plan_t = 0.0;
-      for (int k = 0; k <= 100; ++k) {
+      for (int k = 0; k <= 1000; ++k) {
         double dp = 0.0, da = 0.0;
-        miss(side, torso, plan, plan.curve.Evaluate(k / 100.0), &dp, &da);
+        miss(side, torso, plan, plan.curve.Evaluate(k / 1000.0), &dp, &da);
         ++samples;
         if (dp > kPositionTol || da > kAngleTol) ++samples_missed;
         if (da > kAngleTol) ++angle_missed;
-        if (dp > plan_p) plan_p = dp, plan_t = k / 100.0;
+        if (dp > plan_p) plan_p = dp, plan_t = k / 1000.0;
         worst_a = std::max(worst_a, da);
       }
       // the swing back (Plan() checks it at LegReaches's 5 mm)
@@ -540,17 +540,18 @@ TEST_F(KickPlannerGeometryTest, EveryAcceptedFaceNormalPointsAlongTheKickDirecti
 // continuously there) — it holds (smallest 10.25 mm against 10 mm). The swing back as the engine
 // moves it (FootMove from the unturned lifted neutral sole to the swing-back sole, smoothstep, the
 // position arriving at the plan's swing_back_position_share) must keep the margin too: it holds
-// (smallest 10.02 mm, 63 of 296 plans arriving before they turn). Found here before the fix: the
+// (smallest 10.25 mm, 76 of 294 plans arriving before they turn). Found here before the fix: the
 // foot turned in step with its move while Plan() checked the straight path at the final yaw
 // only, and 66 of 301 plans' swing backs came within the margin, to 6.95 mm.
 TEST_F(KickPlannerGeometryTest, TheKickingSoleKeepsTheMarginToTheSupportSoleAlongTheSwingBackCurveAndReturn) { CheckFootGap(); }
 
-// Reach: along the whole curve (101 samples a plan) the kicking leg, from the torso the planner
+// Reach: along the whole curve (1001 samples a plan, ten times as dense as Plan()'s 101, so the
+// points between its samples are checked too) the kicking leg, from the torso the planner
 // reaches from (kick_planner.h, Plan(): over the support foot, turned by half the foot yaw), is
 // solved by the IK for the commanded sole (the strike-point sole, tilted about its x axis by
 // WholeBodyIK::RelaxedKickSole as the engine commands it), and the robot model's FK of that answer
 // must give the commanded sole within 1 mm and 0.5°: the curve is inside the leg's reach. It
-// holds (worst 0.66 mm). Found here before the fixes: when Plan() checked the swing back, the
+// holds (worst 0.67 mm). Found here before the fixes: when Plan() checked the swing back, the
 // curve's middle and end only, 10 of 348 plans left the leg's reach between them (198 of 35148
 // samples beyond 1 mm, worst 6.6 mm); checking 21 points at 5 mm, 3 of 303 plans still missed by
 // more than 1 mm (worst 3.93 mm, at the curve's end). Plan() now checks 101 points at 1 mm.

@@ -105,26 +105,28 @@ class KickPlannerTest : public KickPlannerWorld {
   }
 };
 
-// The kick curve keeps support_margin_m (the planner checks it continuously). The swing back is
-// checked in the unturned frame F, but the foot also turns to its yaw on the way, so its corners
-// come closer: there the feet must not touch, and the smallest gap is reported (measured over
-// these plans: 1.0 mm against the 10 mm margin; enforcing the margin on the turning path made
-// tools/direction_suite.py's ±30° kicks err 16-20° and refused its ±120° ones, issue 11).
+// The kick curve keeps support_margin_m (the planner checks it continuously), and so does the
+// swing back as the engine moves it: FootMove from the lifted neutral sole to the swing-back sole
+// at the plan's swing_back_position_share (where turning in step would come too close, the foot
+// arrives first and turns there). Before the planner checked the turning path, its corners came
+// within 1.0 mm of the support foot over these plans.
 TEST_F(KickPlannerTest, TheFeetKeepTheirGapAlongTheWholeSwingBackAndKick) {
   double worst = 1e9, worst_swing = 1e9;
   const int accepted = ForAcceptedPlans(11u, 1500, [&](const KickRequest&, const KickPlan& plan) {
     const Side side = plan.choice.kick_side;
     const Quad support = Outline(model_.foot_outline(Other(side)), stance_.ground_sole(Other(side)));
-    const Eigen::Isometry3d lifted = stance_.LiftedNeutral(side);
-    const Eigen::Isometry3d at_swing_back = KickPlanner::SoleAtStrike(plan, plan.swing_back);
+    FootMove swing_back;
+    swing_back.from = stance_.LiftedNeutral(side);
+    swing_back.to = KickPlanner::SoleAtStrike(plan, plan.swing_back);
+    swing_back.position_share = plan.swing_back_position_share;
     for (int k = 0; k <= 400; ++k) {
       const double t = k / 400.0;
-      const double swing = QuadDistance(Outline(model_.foot_outline(side), LerpPose(lifted, at_swing_back, SmoothStep(t))), support);
+      const double swing = QuadDistance(Outline(model_.foot_outline(side), swing_back.At(t)), support);
       const double kick = QuadDistance(
           Outline(model_.foot_outline(side), KickPlanner::SoleAtStrike(plan, plan.curve.Evaluate(t))), support);
       worst = std::min(worst, kick);
       worst_swing = std::min(worst_swing, swing);
-      ASSERT_GT(swing, 0.0) << "the feet touch in the swing back, t " << t;
+      ASSERT_GE(swing, config_.bezier.support_margin_m - 1e-6) << "swing back, t " << t;
       ASSERT_GE(kick, config_.bezier.support_margin_m - 1e-6) << "kick, t " << t;
     }
   });
