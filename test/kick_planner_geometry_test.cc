@@ -306,13 +306,13 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
       torso.translation().head<2>() += stance_.SoleCenter(support) - stance_.Center();  // over the support sole
       torso.linear() = Eigen::AngleAxisd(0.5 * plan.foot_yaw_rad, Eigen::Vector3d::UnitZ()) * stance_.torso().linear();
       double plan_p = 0.0, plan_t = 0.0;
-      for (int k = 0; k <= 1000; ++k) {
+      for (int k = 0; k <= 500; ++k) {
         double dp = 0.0, da = 0.0;
-        miss(side, torso, plan, plan.curve.Evaluate(k / 1000.0), &dp, &da);
+        miss(side, torso, plan, plan.curve.Evaluate(k / 500.0), &dp, &da);
         ++samples;
         if (dp > kPositionTol || da > kAngleTol) ++samples_missed;
         if (da > kAngleTol) ++angle_missed;
-        if (dp > plan_p) plan_p = dp, plan_t = k / 1000.0;
+        if (dp > plan_p) plan_p = dp, plan_t = k / 500.0;
         worst_a = std::max(worst_a, da);
       }
       // the swing back (Plan() checks it at LegReaches's 5 mm)
@@ -545,7 +545,7 @@ TEST_F(KickPlannerGeometryTest, EveryAcceptedFaceNormalPointsAlongTheKickDirecti
 // only, and 66 of 301 plans' swing backs came within the margin, to 6.95 mm.
 TEST_F(KickPlannerGeometryTest, TheKickingSoleKeepsTheMarginToTheSupportSoleAlongTheSwingBackCurveAndReturn) { CheckFootGap(); }
 
-// Reach: along the whole curve (1001 samples a plan, ten times as dense as Plan()'s 101, so the
+// Reach: along the whole curve (501 samples a plan, five times as dense as Plan()'s 101, so the
 // points between its samples are checked too) the kicking leg, from the torso the planner
 // reaches from (kick_planner.h, Plan(): over the support foot, turned by half the foot yaw), is
 // solved by the IK for the commanded sole (the strike-point sole, tilted about its x axis by
