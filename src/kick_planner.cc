@@ -129,10 +129,6 @@ FootMove KickPlanner::SwingBackMove(const KickPlan& plan, const Eigen::Vector3d&
   return move;
 }
 
-bool KickPlanner::SwingBackKeepsGap(const KickPlan& plan, const Eigen::Vector3d& strike, double share) const noexcept {
-  return MoveKeepsGap(plan.choice.kick_side, SwingBackMove(plan, strike, share));
-}
-
 FootMove KickPlanner::ReturnMove(const KickPlan& plan, double share) const noexcept {
   FootMove move;
   move.from = SoleAtStrike(plan, plan.curve.Evaluate(1.0));
@@ -142,8 +138,15 @@ FootMove KickPlanner::ReturnMove(const KickPlan& plan, double share) const noexc
 }
 
 double KickPlanner::ReturnShare(const KickPlan& plan) const noexcept {
-  if (MoveKeepsGap(plan.choice.kick_side, ReturnMove(plan, 1.0))) return 1.0;
-  if (MoveKeepsGap(plan.choice.kick_side, ReturnMove(plan, kReturnRotationShare))) return kReturnRotationShare;
+  return FirstShareKeepingGap(plan.choice.kick_side, ReturnMove(plan, 1.0), &FootMove::rotation_share, kReturnRotationShare);
+}
+
+double KickPlanner::FirstShareKeepingGap(Side side, FootMove move, double FootMove::*share,
+                                         double alternative) const noexcept {
+  for (const double s : {1.0, alternative}) {
+    move.*share = s;
+    if (MoveKeepsGap(side, move)) return s;
+  }
   return -1.0;
 }
 
@@ -179,9 +182,8 @@ bool KickPlanner::MoveKeepsGap(Side side, const FootMove& move) const noexcept {
 }
 
 double KickPlanner::SwingBackShare(const KickPlan& plan, const Eigen::Vector3d& strike) const noexcept {
-  if (SwingBackKeepsGap(plan, strike, 1.0)) return 1.0;
-  if (SwingBackKeepsGap(plan, strike, kSwingBackPositionShare)) return kSwingBackPositionShare;
-  return -1.0;
+  return FirstShareKeepingGap(plan.choice.kick_side, SwingBackMove(plan, strike, 1.0), &FootMove::position_share,
+                              kSwingBackPositionShare);
 }
 
 bool KickPlanner::MoveClearsBall(Side side, const FootMove& move, const Eigen::Vector2d& ball_now,
@@ -300,7 +302,7 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
     plan->swing_back_dir = d;
     plan->swing_back_f = p0_f;
     plan->swing_back_cached = plan->swing_back;
-    plan->swing_back_share_cached = share > 0.0 ? share : 1.0;  // none keeps the margin: Plan()'s check refuses
+    plan->swing_back_share_cached = share;  // −1: none keeps the margin, Plan() refuses
   } else {
     plan->swing_back = plan->swing_back_cached;
   }
@@ -320,8 +322,7 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
       // and swing back there: cached, so the swing back that follows the ball (with_curve false)
       // keeps this point and its share for an unchanged ball instead of the blocked one
       plan->swing_back = to_f.inverse() * neutral_f;
-      const double share = SwingBackShare(*plan, plan->swing_back);
-      plan->swing_back_position_share = share > 0.0 ? share : 1.0;
+      plan->swing_back_position_share = SwingBackShare(*plan, plan->swing_back);
       plan->swing_back_f = neutral_f;
       plan->swing_back_cached = plan->swing_back;
       plan->swing_back_share_cached = plan->swing_back_position_share;
@@ -367,7 +368,7 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
       if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kFeetTooClose;
       continue;
     }
-    if (!SwingBackKeepsGap(plan, plan.swing_back, plan.swing_back_position_share)) {  // the feet would pass too close
+    if (plan.swing_back_position_share < 0.0) {  // no swing back keeps the margin to the support foot
       if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kFeetTooClose;
       continue;
     }

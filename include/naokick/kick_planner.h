@@ -39,7 +39,8 @@ struct KickPlan {
   Eigen::Vector3d swing_back = Eigen::Vector3d::Zero();     ///< strike point at the swing-back point (P0)
   /// FootMove::position_share of the swing back: 1 (the foot turns in step with its move), or
   /// KickPlanner::kSwingBackPositionShare where turning in step would take it within the margin
-  /// of the support foot (KickPlanner::SwingBackShare)
+  /// of the support foot (KickPlanner::SwingBackShare); −1 where neither keeps it (Plan() refuses
+  /// such a plan; a FootMove treats a share ≤ 0 as 1)
   double swing_back_position_share = 1.0;
   /// FootMove::rotation_share of the return from the curve's end to the lifted neutral pose: 1
   /// (turning in step), or KickPlanner::kReturnRotationShare where that would take the foot within
@@ -193,13 +194,9 @@ class KickPlanner {
   /// strike point is at `strike` (the plan's foot yaw), at FootMove::position_share `share`
   /// and the nominal time law (no times: the path only).
   FootMove SwingBackMove(const KickPlan& plan, const Eigen::Vector3d& strike, double share) const noexcept;
-  /// Whether SwingBackMove(plan, strike, share) keeps bezier.support_margin_m [m] between the
-  /// kicking and the support sole's outlines (bezier.foot_size_m about foot_center_m, mirrored
-  /// for the left foot, projected on the ground; convex::Gap) at kSwingBackGapSamples + 1
-  /// poses, its ends included.
-  bool SwingBackKeepsGap(const KickPlan& plan, const Eigen::Vector3d& strike, double share) const noexcept;
-  /// Whether the kicking sole's outline keeps bezier.support_margin_m to the support sole's at
-  /// kSwingBackGapSamples + 1 poses of `move` (SwingBackKeepsGap's check, for any move).
+  /// Whether `move` keeps bezier.support_margin_m [m] between the kicking and the support sole's
+  /// outlines (bezier.foot_size_m about foot_center_m, mirrored for the left foot, projected on the
+  /// ground; convex::Gap) at kSwingBackGapSamples + 1 poses, its ends included.
   bool MoveKeepsGap(Side kick_side, const FootMove& move) const noexcept;
   /// The position share of a swing back to `strike` that keeps the margin: 1 if turning in step
   /// does, else kSwingBackPositionShare if that does, else −1 (none).
@@ -213,8 +210,8 @@ class KickPlanner {
   /// is after the kick phase, and raises it over a ball still in the way).
   FootMove ReturnMove(const KickPlan& plan, double share) const noexcept;
   /// The rotation share of the return that keeps bezier.support_margin_m to the support sole
-  /// (as SwingBackKeepsGap): 1 if turning in step does, else kReturnRotationShare if that does,
-  /// else −1 (none).
+  /// (MoveKeepsGap): 1 if turning in step does, else kReturnRotationShare if that does, else −1
+  /// (none).
   double ReturnShare(const KickPlan& plan) const noexcept;
   static constexpr int kSwingBackGapSamples = 100;
 
@@ -284,6 +281,9 @@ class KickPlanner {
   double FootYawFor(double face_normal, const Eigen::Vector2d& d) const noexcept;
   bool SwingBackClearsBall(const KickPlan& plan, const Eigen::Vector2d& ball, const Eigen::Vector3d& strike,
                            double share, double clearance_m) const noexcept;
+  /// 1 if `move` with its `share` field (position_share or rotation_share) at 1 keeps the gap
+  /// (MoveKeepsGap), else `alternative` if it does with that share, else −1.
+  double FirstShareKeepingGap(Side side, FootMove move, double FootMove::*share, double alternative) const noexcept;
   Eigen::Isometry3d TorsoOverSupport(Side support, double foot_yaw) const noexcept;
 
   /// The curve parameter where the strike point reaches the ball (KickPlan::contact_parameter).
