@@ -40,8 +40,7 @@ struct FootObstacle {
   }
 };
 
-// extra gap kept beyond support_margin_m so that rounding and sampling never eat the margin
-constexpr double kGuardM = 2.5e-4;
+constexpr double kGuardM = BezierPlanner::kGapGuardM;
 // the strike point slides from the facing corner to the middle of the facing face when the kick
 // direction is within this angle of the face normal (continuity across the axes)
 constexpr double kStrikeBlendRad = 10.0 * 3.14159265358979323846 / 180.0;

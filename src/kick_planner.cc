@@ -29,8 +29,9 @@ constexpr int kReachSamples = 100;
 constexpr double kCurveReachM = 0.001;
 // MoveKeepsGap's allowance for the gap between its kSwingBackGapSamples poses (a pose every 1 %
 // of the move, the outline's corners moving up to ~1.5 mm between two: without it, a 400-pose
-// check of the swing backs found 10.00 mm, at the margin; with it 10.25 mm)
-constexpr double kMoveGapGuardM = 2.5e-4;
+// check of the swing backs found 10.00 mm, at the margin; with it 10.25 mm): the guard of the kick
+// curve's checks
+constexpr double kMoveGapGuardM = BezierPlanner::kGapGuardM;
 
 // The kick's direction, atan2 of target − ball in the robot frame [rad] (the distance model's bearing).
 double Bearing(const KickPlan& plan) noexcept {
@@ -63,6 +64,9 @@ KickPlanner::KickPlanner(const KickEngineConfig& config, const Stance& stance, c
     }
   }
   num_swing_back_candidates_ = n;
+  for (Side s : {Side::kLeft, Side::kRight}) {
+    ground_outline_[static_cast<std::size_t>(s)] = OutlineCorners(s, stance_.ground_sole(s));
+  }
   std::array<int, kMaxSwingBackCandidates> order{};
   for (int k = 0; k < n; ++k) order[static_cast<std::size_t>(k)] = k;
   std::stable_sort(order.begin(), order.begin() + n, [&cost](int a, int b) {
@@ -150,26 +154,33 @@ double KickPlanner::FirstShareKeepingGap(Side side, FootMove move, double FootMo
   return -1.0;
 }
 
+KickPlanner::FootRect KickPlanner::OutlineOf(Side side) const noexcept {
+  return {Eigen::Vector2d(config_.bezier.foot_center_m.x(), SideSign(side) * config_.bezier.foot_center_m.y()),
+          0.5 * config_.bezier.foot_size_m};
+}
+
+KickPlanner::Corners KickPlanner::OutlineCorners(Side side, const Eigen::Isometry3d& sole) const noexcept {
+  const FootRect r = OutlineOf(side);
+  const Eigen::Vector2d& h = r.half;
+  const std::array<Eigen::Vector2d, 4> local = {Eigen::Vector2d(-h.x(), -h.y()), Eigen::Vector2d(h.x(), -h.y()),
+                                                Eigen::Vector2d(h.x(), h.y()), Eigen::Vector2d(-h.x(), h.y())};
+  Corners out{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    out[i] = (sole * Eigen::Vector3d(r.center.x() + local[i].x(), r.center.y() + local[i].y(), 0.0)).head<2>();
+  }
+  return out;
+}
+
 bool KickPlanner::MoveKeepsGap(Side side, const FootMove& move) const noexcept {
-  // the outline's corners in the sole frame (z = 0), counter-clockwise
-  auto corners = [this](Side s, const Eigen::Isometry3d& sole, std::array<Eigen::Vector2d, 4>* out) {
-    const Eigen::Vector2d h = 0.5 * config_.bezier.foot_size_m;
-    const Eigen::Vector2d c(config_.bezier.foot_center_m.x(), SideSign(s) * config_.bezier.foot_center_m.y());
-    const std::array<Eigen::Vector2d, 4> local = {Eigen::Vector2d(-h.x(), -h.y()), Eigen::Vector2d(h.x(), -h.y()),
-                                                  Eigen::Vector2d(h.x(), h.y()), Eigen::Vector2d(-h.x(), h.y())};
-    for (std::size_t i = 0; i < 4; ++i) {
-      (*out)[i] = (sole * Eigen::Vector3d(c.x() + local[i].x(), c.y() + local[i].y(), 0.0)).head<2>();
-    }
-  };
-  std::array<Eigen::Vector2d, 4> support{}, kick{};
-  corners(Other(side), stance_.ground_sole(Other(side)), &support);
+  const Corners& support = ground_outline_[static_cast<std::size_t>(Other(side))];
+  Corners kick{};
   const double need = config_.bezier.support_margin_m + kMoveGapGuardM;
   const double reach = 0.5 * config_.bezier.foot_size_m.norm();  // the outline's corners from its centre
   // every 10th pose first, then the others: a move that comes too close most often fails early
   constexpr int kStride = 10;
   for (int first = 0; first < kStride; ++first) {
     for (int k = first; k <= kSwingBackGapSamples; k += kStride) {
-      corners(side, move.At(static_cast<double>(k) / kSwingBackGapSamples), &kick);
+      kick = OutlineCorners(side, move.At(static_cast<double>(k) / kSwingBackGapSamples));
       // the outline holds its centre and lies within `reach` of it: bounds on the gap either way
       const Eigen::Vector2d centre = 0.5 * (kick[0] + kick[2]);
       const double centre_gap = convex::SignedDistance(support.data(), 4, centre);
@@ -189,8 +200,9 @@ double KickPlanner::SwingBackShare(const KickPlan& plan, const Eigen::Vector3d& 
 bool KickPlanner::MoveClearsBall(Side side, const FootMove& move, const Eigen::Vector2d& ball_now,
                                  const Eigen::Vector2d& ball_velocity, double clearance_m, int samples) const noexcept {
   if (!ball_now.allFinite() || !ball_velocity.allFinite()) return false;
-  const Eigen::Vector2d half = 0.5 * config_.bezier.foot_size_m;
-  const Eigen::Vector2d center(config_.bezier.foot_center_m.x(), SideSign(side) * config_.bezier.foot_center_m.y());
+  const FootRect outline = OutlineOf(side);
+  const Eigen::Vector2d& half = outline.half;
+  const Eigen::Vector2d& center = outline.center;
   const double clear = config_.bezier.ball_radius_m + clearance_m;
   for (int k = 1; k <= samples; ++k) {
     const double s = static_cast<double>(k) / samples;

@@ -84,6 +84,10 @@ Eigen::Vector3d Interpolate(const Eigen::Vector3d& a, const Eigen::Vector3d& b, 
 /// inputs are replaced by safe values and reported by BuildKickCurve's return value).
 class BezierPlanner {
  public:
+  /// Gap kept beyond support_margin_m [m] wherever a sampled path is checked against the support
+  /// foot, so that rounding and the path between samples never eat the margin.
+  static constexpr double kGapGuardM = 2.5e-4;
+
   /// Validates the configuration (throws std::invalid_argument).
   explicit BezierPlanner(const BezierPlannerConfig& config);
 

@@ -117,9 +117,11 @@ class KickPlanner {
   /// foot; else the strike faces whose normal the foot yaw turns along the kick direction (to the
   /// best-ranked face's bound: a face that stays further off would send the ball off by about as
   /// much) are tried best first and the first whose curve keeps the gap
-  /// to the support foot and whose swing-back point and curve (at 21 evenly spaced parameters,
-  /// WholeBodyIK::LegReaches: FK of the IK answer within 5 mm) the kicking leg reaches (the torso
-  /// over the support foot, turned by half the foot yaw) is taken.
+  /// to the support foot, whose swing back and return keep it too (turning first or arriving first
+  /// where in step would not, KickPlan::swing_back_position_share, return_rotation_share), and whose
+  /// swing-back point (WholeBodyIK::LegReaches: FK of the IK answer within 5 mm) and curve (at 101
+  /// evenly spaced parameters, within 1 mm) the kicking leg reaches (the torso over the support foot,
+  /// turned by half the foot yaw) is taken.
   KickPlan Plan(const KickRequest& request, const KickChoice& choice) const noexcept;
 
   /// The swing-back point for the latest ball (reused while ball and direction stay within
@@ -285,6 +287,15 @@ class KickPlanner {
   /// (MoveKeepsGap), else `alternative` if it does with that share, else −1.
   double FirstShareKeepingGap(Side side, FootMove move, double FootMove::*share, double alternative) const noexcept;
   Eigen::Isometry3d TorsoOverSupport(Side support, double foot_yaw) const noexcept;
+  /// The foot outline of `side` (BezierPlannerConfig::foot_center_m, foot_size_m) in its sole
+  /// frame: centre and half size [m].
+  struct FootRect {
+    Eigen::Vector2d center, half;
+  };
+  FootRect OutlineOf(Side side) const noexcept;
+  /// That outline's corners on the ground for the sole pose `sole` (z dropped), counter-clockwise.
+  using Corners = std::array<Eigen::Vector2d, 4>;
+  Corners OutlineCorners(Side side, const Eigen::Isometry3d& sole) const noexcept;
 
   /// The curve parameter where the strike point reaches the ball (KickPlan::contact_parameter).
   double ContactParameter(const KickPlan& plan) const noexcept;
@@ -315,6 +326,9 @@ class KickPlanner {
   static constexpr int kMaxSwingBackCandidates = 7 * 36;
   std::array<SwingBackCandidate, kMaxSwingBackCandidates> swing_back_candidates_{};
   int num_swing_back_candidates_ = 0;
+  /// Each standing foot's outline corners (OutlineCorners of its ground sole), built once: the
+  /// support foot MoveKeepsGap checks against.
+  std::array<Corners, 2> ground_outline_{};
 };
 
 }  // namespace naokick
