@@ -642,6 +642,13 @@ KickPlacement KickEngine::NearestPlacement(const KickRequest& request) const noe
   return out;
 }
 
+bool KickEngine::Accepts(const KickRequest& request) const noexcept {
+  KickRequest r = request;
+  r.action = KickAction::kKick;
+  if (!r.ball_m.allFinite() || !r.target_m.allFinite()) return false;
+  return impl_->planner.Plan(r, impl_->Choose(r)).accepted();
+}
+
 void KickEngine::SetDistanceModel(const KickDistanceModel& model) noexcept {
   impl_->distance = model;
   impl_->planner.SetDistanceModel(impl_->distance.empty() ? nullptr : &impl_->distance);

@@ -2,7 +2,11 @@
 // engine's kicks were measured to go within 10° of the aim (KickEngine::Placement), as JSON.
 //
 //   naokick_region --bearing DEG [--mode precise|strong] [--leg auto|left|right] [--config F]
-//                  [--urdf F] [--regions F] --json PATH|-
+//                  [--urdf F] [--regions F] [--room] --json PATH|-
+//
+// --room adds the planner's room around the placement (placement_room.h): the largest disk of ball
+// positions, on a 4 mm grid within 12 cm of it, from each of which the engine accepts the same
+// kick (2 m along the bearing, the placement's leg and strength). A region needs 2 cm of it.
 //
 // Exit status: 0 with the JSON written; 1 when no placement exists for the kick; 2 on bad input
 // (one line on stderr naming the flag and what is accepted).
@@ -16,6 +20,7 @@
 #include <CLI/CLI.hpp>
 
 #include "naokick/kick_engine.h"
+#include "naokick/placement_room.h"
 
 namespace {
 
@@ -41,6 +46,7 @@ int main(int argc, char** argv) {
   std::string urdf = NAOKICK_DEFAULT_MODEL_DIR "/nao.urdf";
   std::string regions = NAOKICK_DEFAULT_MODEL_DIR "/kick_regions.yaml";
   std::string distance_model = NAOKICK_DEFAULT_MODEL_DIR "/kick_distance.yaml";
+  bool room = false;
   app.add_option("--bearing", bearing_deg, "kick direction atan2(y, x) [deg], [-180, 180]")->required();
   app.add_option("--mode", mode, "precise|strong (default precise)");
   app.add_option("--leg", leg, "auto|left|right (default auto)");
@@ -48,6 +54,7 @@ int main(int argc, char** argv) {
   app.add_option("--urdf", urdf, "robot model (default models/nao.urdf)");
   app.add_option("--regions", regions, "region calibration (default models/kick_regions.yaml; 'none': the geometric placement, no region)");
   app.add_option("--distance-model", distance_model, "distance calibration for the distance range (default models/kick_distance.yaml; 'none': no range, and a kick at full speed: the geometric placement, no region)");
+  app.add_flag("--room", room, "also the planner's room around the placement: the largest disk of ball positions (4 mm grid, within 12 cm) from which the kick is accepted");
   app.add_option("--json", json_path, "write the JSON to PATH, or '-' for stdout")->required();
   try {
     app.parse(argc, argv);
@@ -99,7 +106,25 @@ int main(int argc, char** argv) {
     }
     out += ", \"duration_s\": " + Number(p.duration_s) + ", \"distance_range_m\": " +
            Point(Eigen::Vector2d(p.min_distance_m, p.max_distance_m)) + ", \"direction_spread_deg\": " +
-           Number(p.direction_spread_deg) + ", \"distance_spread\": " + Number(p.distance_spread) + "}\n";
+           Number(p.direction_spread_deg) + ", \"distance_spread\": " + Number(p.distance_spread);
+    if (room) {
+      const Eigen::Vector2d d(std::cos(p.bearing_rad), std::sin(p.bearing_rad));
+      naokick::KickRequest request;
+      request.action = naokick::KickAction::kKick;
+      request.mode = m;
+      request.leg = p.leg == naokick::Side::kLeft ? naokick::KickLeg::kLeft : naokick::KickLeg::kRight;
+      const auto accepts = [&](const Eigen::Vector2d& ball) {
+        request.ball_m = ball;
+        request.target_m = ball + 2.0 * d;
+        return engine.Accepts(request);
+      };
+      constexpr double kGridM = 0.004, kExtentM = 0.12;
+      const naokick::PlacementRoom r = naokick::PlacementRoomNear(accepts, p.placement, kExtentM, kGridM);
+      out += ", \"room\": {\"radius_m\": " + Number(r.radius_m) + ", \"center\": " + Point(r.center) +
+             ", \"accepted_area_m2\": " + Number(r.accepted_area_m2) + ", \"grid_m\": " + Number(kGridM) +
+             ", \"extent_m\": " + Number(kExtentM) + "}";
+    }
+    out += "}\n";
   } catch (const std::exception& e) {
     return Fail(e.what());
   }

@@ -69,6 +69,12 @@ class KickEngine {
   /// the request is accepted as it is. Not for the 10 ms tick (up to ~5 ms: the same search as
   /// Placement()); noexcept and allocation-free.
   KickPlacement NearestPlacement(const KickRequest& request) const noexcept;
+  /// Whether the engine would accept `request` as it stands (a kick with the leg and strength it
+  /// would choose: the ball off the feet, the curve and swing back within reach, the gap to the
+  /// support foot kept), without NearestPlacement()'s search; false for a non-finite ball or
+  /// target. For analysis (naokick_region --room, placement_room.h), not the 10 ms tick (one
+  /// plan); noexcept and allocation-free.
+  bool Accepts(const KickRequest& request) const noexcept;
 
   /// Distance control from `model` (models/kick_distance.yaml, KickDistanceModel::Load): each
   /// kick's foot speed at contact is chosen for |target − ball| (an empty model: the fixed
