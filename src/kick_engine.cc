@@ -645,7 +645,7 @@ KickPlacement KickEngine::NearestPlacement(const KickRequest& request) const noe
 bool KickEngine::Accepts(const KickRequest& request) const noexcept {
   KickRequest r = request;
   r.action = KickAction::kKick;
-  if (!r.ball_m.allFinite() || !r.target_m.allFinite()) return false;
+  if (!impl_->ValidRequest(r)) return false;  // what Tick() answers with kInvalidInput
   return impl_->planner.Plan(r, impl_->Choose(r)).accepted();
 }
 

@@ -6,7 +6,8 @@
 //
 // --room adds the planner's room around the placement (placement_room.h): the largest disk of ball
 // positions, on a 4 mm grid within 12 cm of it, from each of which the engine accepts the same
-// kick (2 m along the bearing, the placement's leg and strength). A region needs 2 cm of it.
+// kick (2 m along the bearing, the placement's leg and strength), and the room at the placement
+// itself. A region around the placement needs 2 cm of the latter.
 //
 // Exit status: 0 with the JSON written; 1 when no placement exists for the kick; 2 on bad input
 // (one line on stderr naming the flag and what is accepted).
@@ -118,11 +119,12 @@ int main(int argc, char** argv) {
         request.target_m = ball + 2.0 * d;
         return engine.Accepts(request);
       };
-      constexpr double kGridM = 0.004, kExtentM = 0.12;
-      const naokick::PlacementRoom r = naokick::PlacementRoomNear(accepts, p.placement, kExtentM, kGridM);
+      const naokick::PlacementRoom r =
+          naokick::PlacementRoomNear(accepts, p.placement, naokick::kRoomExtentM, naokick::kRoomGridM);
       out += ", \"room\": {\"radius_m\": " + Number(r.radius_m) + ", \"center\": " + Point(r.center) +
-             ", \"accepted_area_m2\": " + Number(r.accepted_area_m2) + ", \"grid_m\": " + Number(kGridM) +
-             ", \"extent_m\": " + Number(kExtentM) + "}";
+             ", \"radius_at_placement_m\": " + Number(r.radius_at_around_m) + ", \"accepted_area_m2\": " +
+             Number(r.accepted_area_m2) + ", \"grid_m\": " + Number(naokick::kRoomGridM) + ", \"extent_m\": " +
+             Number(naokick::kRoomExtentM) + "}";
     }
     out += "}\n";
   } catch (const std::exception& e) {

@@ -1,5 +1,6 @@
 #include "naokick/placement_room.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -48,6 +49,7 @@ PlacementRoom PlacementRoomNear(const std::function<bool(const Eigen::Vector2d&)
       for (const Eigen::Vector2i& b : refused) {
         r = std::min(r, grid_m * std::hypot(b.x() - i, b.y() - j));
       }
+      if (i == half && j == half) room.radius_at_around_m = r;
       if (r > room.radius_m) {
         room.radius_m = r;
         room.center = cell(i, j);

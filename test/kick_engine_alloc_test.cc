@@ -96,6 +96,17 @@ TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
   g_counting = false;
   EXPECT_EQ(nearest.status, PlacementStatus::kOk);
   EXPECT_EQ(g_allocations.load(), 0) << "heap allocations in NearestPlacement";
+  // the planner's verdict alone (naokick_region --room asks it thousands of times)
+  KickRequest accepted = refused;
+  accepted.ball_m = nearest.placement;
+  accepted.target_m = nearest.placement + (refused.target_m - refused.ball_m);
+  g_allocations = 0;
+  g_counting = true;
+  const bool refused_ok = engine.Accepts(refused), accepted_ok = engine.Accepts(accepted);
+  g_counting = false;
+  EXPECT_FALSE(refused_ok);
+  EXPECT_TRUE(accepted_ok);
+  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations in Accepts";
   EXPECT_GT(n.waiting, 0) << "the start gate's wait was exercised";
   EXPECT_GT(n.gave_up, 0) << "the start gate's give-up was exercised";
 }

@@ -488,6 +488,28 @@ TEST_F(KickEngineTest, RefusedKicksNameTheNearestAcceptedBall) {
   EXPECT_EQ(engine_.NearestPlacement(Kick(std::nan(""), -0.05, 3.0, 0.0)).status, PlacementStatus::kNoKick);
 }
 
+// Accepts() is the verdict the first tick gives, without the search: true where the engine starts
+// the lean, false where it answers kUnreachable, and false for what Tick() calls kInvalidInput.
+TEST_F(KickEngineTest, AcceptsAgreesWithTheFirstTickAndRefusesInvalidRequests) {
+  struct Case {
+    double bx, by, tx, ty;
+  };
+  for (const Case& c : {Case{0.17, -0.05, 2.0, 0.0}, Case{0.17, -0.04, 2.17, -0.04}, Case{0.14, -0.05, 2.0, -0.05},
+                        Case{0.05, 0.18, 0.05, 2.18}, Case{0.07, 0.17, 2.07, 0.17}, Case{-0.14, -0.08, -2.0, 0.5}}) {
+    engine_.Reset(false);
+    const KickRequest asked = Kick(c.bx, c.by, c.tx, c.ty);
+    const bool accepts = engine_.Accepts(asked);
+    const JointCommand first = RunKick(asked, 5).commands.back();
+    EXPECT_EQ(accepts, first.status != KickStatus::kUnreachable) << c.bx << "," << c.by << " status " << static_cast<int>(first.status);
+  }
+  EXPECT_FALSE(engine_.Accepts(Kick(std::nan(""), -0.05, 2.0, 0.0)));
+  EXPECT_FALSE(engine_.Accepts(Kick(0.17, -0.05, 0.17, -0.03)));  // the target 2 cm from the ball
+  EXPECT_FALSE(engine_.Accepts(Kick(0.17, -0.05, 50.0, 0.0)));    // beyond request.max_abs_m
+  KickRequest bad_leg = Kick(0.17, -0.05, 2.0, 0.0);
+  bad_leg.leg = static_cast<KickLeg>(7);
+  EXPECT_FALSE(engine_.Accepts(bad_leg));
+}
+
 // The done signal (issue 13): the kick's id and outcome on every command, the tick it ended at
 // (back in the stand phase), and motion_stable false from the lean until the body has settled.
 TEST_F(KickEngineTest, DoneSignalAndMotionStableOfADefaultKick) {

@@ -28,20 +28,18 @@ for d in rows:
 print("ok", [tuple(round(v, 3) for v in d["placement"]) for d in rows])
 ']=] ${_region})
 
-  # --room: the planner's room around the placement, a disk of accepted balls within the grid;
-  # straight ahead (a region claimed there) it holds the region's 2 cm disk
+  # --room: the planner's room; straight ahead, where a region is claimed, the placement has room
+  # for the region's 2 cm disk, and no disk anywhere is smaller than that
   add_test(NAME naokick_region_room
     COMMAND /bin/sh -c [=[
 "$0" --bearing 0 --room --json - | /usr/bin/python3 -c '
-import json, math, sys
+import json, sys
 d = json.load(sys.stdin)
 r = d["room"]
+assert d["region"], d
 assert r["grid_m"] == 0.004 and r["extent_m"] == 0.12, r
-assert 0.02 <= r["radius_m"] <= r["extent_m"] + r["grid_m"], r
-px, py = d["placement"]
-cx, cy = r["center"]
-assert max(abs(cx - px), abs(cy - py)) <= r["extent_m"] + 1e-9, (r, d["placement"])
-assert math.pi * r["radius_m"] ** 2 <= r["accepted_area_m2"] * 1.2, r
+assert r["radius_at_placement_m"] >= 0.02 - 1e-9, r
+assert r["radius_m"] >= r["radius_at_placement_m"], r
 print("ok", r)
 ']=] ${_region})
 

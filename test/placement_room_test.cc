@@ -1,6 +1,8 @@
 // PlacementRoomNear against shapes whose largest inscribed disk is known, and against the
 // engine's planner: the room around a claimed region's placement holds the region's 2 cm disk.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +26,8 @@ TEST(PlacementRoomTest, ADiskOfAcceptedBallsHasItsRadiusAndCentre) {
     EXPECT_LE((room.center - c).norm(), 0.002 + 1e-9) << r;
     EXPECT_NEAR(room.accepted_area_m2, M_PI * r * r, 2.0 * M_PI * r * 0.002) << r;
     EXPECT_EQ(room.cells, 121 * 121);
+    // the queried point (0.1, 0) lies 5 cm from the disk's centre: inside only the largest disk
+    EXPECT_NEAR(room.radius_at_around_m, std::max(0.0, r - 0.05), 0.0025) << r;
   }
 }
 
@@ -56,8 +60,9 @@ TEST(PlacementRoomTest, BadGridIsRefusedWithTheRange) {
   EXPECT_THROW((void)PlacementRoomNear(any, Eigen::Vector2d(std::nan(""), 0.0), 0.1, 0.004), std::invalid_argument);
 }
 
-// Every claimed region needs the room for its 2 cm disk; a region is measured in kick_sim, the
-// room comes from the planner alone, so the two are independent checks of one claim.
+// Every claimed region needs the room for its 2 cm disk around its placement, and the planner
+// must accept every ball in it; a region is measured in kick_sim, the room comes from the planner
+// alone, so the two are independent checks of one claim.
 TEST(PlacementRoomTest, EveryClaimedRegionAtThe30DegreeBearingsHasRoomForItsDisk) {
   KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
   engine.SetRegionTable(LoadKickRegionTable(std::string(NAOKICK_MODEL_DIR) + "/kick_regions.yaml"));
@@ -76,14 +81,36 @@ TEST(PlacementRoomTest, EveryClaimedRegionAtThe30DegreeBearingsHasRoomForItsDisk
       request.target_m = ball + 2.0 * d;
       return engine.Accepts(request);
     };
-    const PlacementRoom room = PlacementRoomNear(accepts, p.placement, 0.08, 0.004);
-    std::printf("bearing %4d deg: room %.1f cm at (%.3f, %.3f), %s\n", k * 30, 100.0 * room.radius_m, room.center.x(),
-                room.center.y(), p.region_size > 0 ? "region claimed" : "no region");
+    const PlacementRoom room = PlacementRoomNear(accepts, p.placement, kRoomExtentM, kRoomGridM);
+    std::printf("bearing %4d deg: room %.1f cm at (%.3f, %.3f), %.1f cm at the placement, %s\n", k * 30,
+                100.0 * room.radius_m, room.center.x(), room.center.y(), 100.0 * room.radius_at_around_m,
+                p.region_size > 0 ? "region claimed" : "no region");
     if (p.region_size == 0) continue;
     ++claimed;
-    EXPECT_GE(room.radius_m, kMinRegionHalfM) << k * 30;
-    // and the planner accepts the kick from every corner of the claimed region
-    for (int i = 0; i < p.region_size; ++i) EXPECT_TRUE(accepts(p.region[static_cast<std::size_t>(i)])) << k * 30 << " corner " << i;
+    // the grid cells within 2 cm of the placement lie in the region's disk: all accepted
+    EXPECT_GE(room.radius_at_around_m, kMinRegionHalfM - 1e-9) << k * 30;
+    // and every ball of the region (a 2 mm grid over its bounding box, the points inside it)
+    Eigen::Vector2d lo = p.region[0], hi = p.region[0];
+    for (int i = 1; i < p.region_size; ++i) {
+      lo = lo.cwiseMin(p.region[static_cast<std::size_t>(i)]);
+      hi = hi.cwiseMax(p.region[static_cast<std::size_t>(i)]);
+    }
+    int inside = 0, refused = 0;
+    for (double x = lo.x(); x <= hi.x() + 1e-12; x += 0.002) {
+      for (double y = lo.y(); y <= hi.y() + 1e-12; y += 0.002) {
+        bool in = true;  // counter-clockwise polygon: left of every edge
+        for (int i = 0; i < p.region_size && in; ++i) {
+          const Eigen::Vector2d e0 = p.region[static_cast<std::size_t>(i)];
+          const Eigen::Vector2d e1 = p.region[static_cast<std::size_t>((i + 1) % p.region_size)];
+          in = (e1 - e0).x() * (y - e0.y()) - (e1 - e0).y() * (x - e0.x()) >= -1e-12;
+        }
+        if (!in) continue;
+        ++inside;
+        if (!accepts(Eigen::Vector2d(x, y))) ++refused;
+      }
+    }
+    EXPECT_GT(inside, 300) << k * 30;  // 16 cm² at least: about 400 points
+    EXPECT_EQ(refused, 0) << k * 30 << ": " << refused << " of " << inside << " balls in the claimed region refused";
   }
   EXPECT_GE(claimed, 8);
 }

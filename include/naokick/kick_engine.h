@@ -71,8 +71,9 @@ class KickEngine {
   KickPlacement NearestPlacement(const KickRequest& request) const noexcept;
   /// Whether the engine would accept `request` as it stands (a kick with the leg and strength it
   /// would choose: the ball off the feet, the curve and swing back within reach, the gap to the
-  /// support foot kept), without NearestPlacement()'s search; false for a non-finite ball or
-  /// target. For analysis (naokick_region --room, placement_room.h), not the 10 ms tick (one
+  /// support foot kept), without NearestPlacement()'s search; false for a request Tick() would
+  /// answer with kInvalidInput (ball or target not finite, beyond request.max_abs_m, or within
+  /// request.min_target_distance_m of each other; enums out of range). For analysis (naokick_region --room, placement_room.h), not the 10 ms tick (one
   /// plan); noexcept and allocation-free.
   bool Accepts(const KickRequest& request) const noexcept;
 
