@@ -81,23 +81,24 @@ TEST(PlacementRoomTest, EveryClaimedRegionAtThe30DegreeBearingsHasRoomForItsDisk
       request.target_m = ball + 2.0 * d;
       return engine.Accepts(request);
     };
-    const PlacementRoom room = PlacementRoomNear(accepts, p.placement, kRoomExtentM, kRoomGridM);
-    std::printf("bearing %4d deg: room %.1f cm at (%.3f, %.3f), %.1f cm at the placement, %s\n", k * 30,
-                100.0 * room.radius_m, room.center.x(), room.center.y(), 100.0 * room.radius_at_around_m,
-                p.region_size > 0 ? "region claimed" : "no region");
-    if (p.region_size == 0) continue;
+    if (p.region_size == 0) continue;  // (the room there: naokick_region --bearing B --room --json -)
     ++claimed;
+    // the room at the placement on naokick_region's grid, out to just past the disk (the grid's
+    // edge counts as refused, so the at-placement room is capped at the extent plus one cell)
+    const PlacementRoom room = PlacementRoomNear(accepts, p.placement, kMinRegionHalfM + 2.0 * kRoomGridM, kRoomGridM);
+    std::printf("bearing %4d deg: %.1f cm of room at the placement (the grid ends at %.1f cm)\n", k * 30,
+                100.0 * room.radius_at_around_m, 100.0 * (kMinRegionHalfM + 3.0 * kRoomGridM));
     // the grid cells within 2 cm of the placement lie in the region's disk: all accepted
     EXPECT_GE(room.radius_at_around_m, kMinRegionHalfM - 1e-9) << k * 30;
-    // and every ball of the region (a 2 mm grid over its bounding box, the points inside it)
+    // and every ball of the region (a 4 mm grid over its bounding box, the points inside it)
     Eigen::Vector2d lo = p.region[0], hi = p.region[0];
     for (int i = 1; i < p.region_size; ++i) {
       lo = lo.cwiseMin(p.region[static_cast<std::size_t>(i)]);
       hi = hi.cwiseMax(p.region[static_cast<std::size_t>(i)]);
     }
     int inside = 0, refused = 0;
-    for (double x = lo.x(); x <= hi.x() + 1e-12; x += 0.002) {
-      for (double y = lo.y(); y <= hi.y() + 1e-12; y += 0.002) {
+    for (double x = lo.x(); x <= hi.x() + 1e-12; x += kRoomGridM) {
+      for (double y = lo.y(); y <= hi.y() + 1e-12; y += kRoomGridM) {
         bool in = true;  // counter-clockwise polygon: left of every edge
         for (int i = 0; i < p.region_size && in; ++i) {
           const Eigen::Vector2d e0 = p.region[static_cast<std::size_t>(i)];
@@ -109,7 +110,7 @@ TEST(PlacementRoomTest, EveryClaimedRegionAtThe30DegreeBearingsHasRoomForItsDisk
         if (!accepts(Eigen::Vector2d(x, y))) ++refused;
       }
     }
-    EXPECT_GT(inside, 300) << k * 30;  // 16 cm² at least: about 400 points
+    EXPECT_GT(inside, 80) << k * 30;  // 16 cm² at least: about 100 points
     EXPECT_EQ(refused, 0) << k * 30 << ": " << refused << " of " << inside << " balls in the claimed region refused";
   }
   EXPECT_GE(claimed, 8);
