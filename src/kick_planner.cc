@@ -27,11 +27,6 @@ constexpr int kReachSamples = 100;
 // Plan()'s reach check of the kick curve: FK of the IK answer within 1 mm of the commanded sole
 // (with 5 mm, 3 of 303 sampled plans left the leg's reach by up to 3.93 mm, most at the curve's end)
 constexpr double kCurveReachM = 0.001;
-// MoveKeepsGap's allowance for the gap between its kSwingBackGapSamples poses (a pose every 1 %
-// of the move, the outline's corners moving up to ~1.5 mm between two: without it, a 400-pose
-// check of the swing backs found 10.00 mm, at the margin; with it 10.25 mm): the guard of the kick
-// curve's checks
-constexpr double kMoveGapGuardM = BezierPlanner::kGapGuardM;
 
 // The kick's direction, atan2 of target − ball in the robot frame [rad] (the distance model's bearing).
 double Bearing(const KickPlan& plan) noexcept {
@@ -174,7 +169,10 @@ KickPlanner::Corners KickPlanner::OutlineCorners(Side side, const Eigen::Isometr
 bool KickPlanner::MoveKeepsGap(Side side, const FootMove& move) const noexcept {
   const Corners& support = ground_outline_[static_cast<std::size_t>(Other(side))];
   Corners kick{};
-  const double need = config_.bezier.support_margin_m + kMoveGapGuardM;
+  // the kick curve's guard also covers the gap between the kSwingBackGapSamples poses (a pose every
+  // 1 % of the move, the outline's corners moving up to ~1.5 mm between two: without it, a 400-pose
+  // check of the swing backs found 10.00 mm, at the margin; with it 10.25 mm)
+  const double need = config_.bezier.support_margin_m + BezierPlanner::kGapGuardM;
   const double reach = 0.5 * config_.bezier.foot_size_m.norm();  // the outline's corners from its centre
   // every 10th pose first, then the others: a move that comes too close most often fails early
   constexpr int kStride = 10;

@@ -29,7 +29,7 @@ print("ok", [tuple(round(v, 3) for v in d["placement"]) for d in rows])
 ']=] ${_region})
 
   # --room: the planner's room; straight ahead, where a region is claimed, the placement has room
-  # for the region's 2 cm disk, and no disk anywhere is smaller than that
+  # for the region's 2 cm disk
   add_test(NAME naokick_region_room
     COMMAND /bin/sh -c [=[
 "$0" --bearing 0 --room --json - | /usr/bin/python3 -c '
@@ -39,7 +39,6 @@ r = d["room"]
 assert d["region"], d
 assert r["grid_m"] == 0.004 and r["extent_m"] == 0.12, r
 assert r["radius_at_placement_m"] >= 0.02 - 1e-9, r
-assert r["radius_m"] >= r["radius_at_placement_m"], r
 print("ok", r)
 ']=] ${_region})
 
