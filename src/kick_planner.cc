@@ -731,10 +731,18 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   const double b = std::remainder(bearing_rad, 2.0 * M_PI);
   out.bearing_rad = b;
   out.strong = mode == KickMode::kStrong;
-  const Side side = leg == KickLeg::kLeft    ? Side::kLeft
-                    : leg == KickLeg::kRight ? Side::kRight
-                    : (b > 1e-9 && b < M_PI - 1e-9) ? Side::kLeft
-                                                    : Side::kRight;
+  const Side rule = (b > 1e-9 && b < M_PI - 1e-9) ? Side::kLeft : Side::kRight;  // the default leg
+  // the table was measured for speed-controlled kicks (a distance model, or a fixed speed
+  // command): a kick at full speed aims differently there, so it gets the geometric placement
+  const bool controlled = distance_ != nullptr || config_.distance.foot_speed_mps > 0.0;
+  KickRegionEntry size;
+  bool calibrated =
+      controlled && (out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)
+                                : RegionSizeFor(table.precise, table.precise_count, b, kRegionGapRad, &size));
+  // the table was measured with the default leg: another leg's kick is not calibrated (its faces,
+  // strike points and reach differ; the shift and region would be another leg's)
+  const Side side = leg == KickLeg::kLeft ? Side::kLeft : leg == KickLeg::kRight ? Side::kRight : rule;
+  calibrated = calibrated && side == rule;
   out.leg = side;
   KickChoice choice;
   choice.kick_side = side;
@@ -750,13 +758,6 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   out.geometric = ideal;
   // the calibrated placement: shifted from the geometric one to the middle of the measured region
   const Eigen::Vector2d n(-d.y(), d.x());
-  KickRegionEntry size;
-  // the table was measured for speed-controlled kicks (a distance model, or a fixed speed
-  // command): a kick at full speed aims differently there, so it gets the geometric placement
-  const bool controlled = distance_ != nullptr || config_.distance.foot_speed_mps > 0.0;
-  const bool calibrated =
-      controlled && (out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)
-                                : RegionSizeFor(table.precise, table.precise_count, b, kRegionGapRad, &size));
   const Eigen::Vector2d start = calibrated ? Eigen::Vector2d(ideal + size.shift_u_m * d + size.shift_v_m * n) : ideal;
   // the nearest position from which the planner accepts the kick
   KickRequest request;

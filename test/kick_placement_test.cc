@@ -132,6 +132,38 @@ TEST(KickPlacementQuery, TheCalibratedShiftMovesThePlacementInTheKickFrame) {
   EXPECT_NEAR(p.region[2].y(), p.placement.y() + 0.02, 1e-9);
 }
 
+// The table was measured with the default leg (left for bearings in (0, pi), else right): the same
+// leg asked for by name gets the same answer, the other leg neither the shift nor a region.
+TEST(KickPlacementQuery, TheTableHoldsForTheLegItWasMeasuredWithOnly) {
+  const KickEngine engine(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
+                          Write("regions_leg.yaml", kTwoLarge));
+  for (const double deg : {0.0, 10.0, 20.0, 30.0}) {
+    const double b = deg * M_PI / 180.0;
+    const KickPlacement a = engine.Placement(b);
+    const Side measured = deg > 0.0 ? Side::kLeft : Side::kRight;
+    ASSERT_EQ(a.status, PlacementStatus::kOk) << deg;
+    EXPECT_EQ(a.leg, measured) << deg;
+    EXPECT_EQ(a.region_size, 4) << deg << " deg: the table covers it";
+    const KickPlacement same = engine.Placement(b, KickMode::kPrecise, measured == Side::kLeft ? KickLeg::kLeft : KickLeg::kRight);
+    EXPECT_LT((same.placement - a.placement).norm(), 1e-12) << deg;
+    EXPECT_EQ(same.region_size, 4) << deg;
+    const KickPlacement other = engine.Placement(b, KickMode::kPrecise, measured == Side::kLeft ? KickLeg::kRight : KickLeg::kLeft);
+    EXPECT_NE(other.leg, measured) << deg;
+    EXPECT_EQ(other.region_size, 0) << deg << " deg: a region measured with the other leg";
+    if (other.status == PlacementStatus::kOk && (other.placement - other.geometric).norm() > 1e-12) {
+      // moved off the geometric placement only by the ring search (to a ball the planner accepts)
+      KickEngine probe(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+      KickRequest r;
+      r.action = KickAction::kKick;
+      r.mode = KickMode::kPrecise;
+      r.leg = measured == Side::kLeft ? KickLeg::kRight : KickLeg::kLeft;
+      r.ball_m = other.geometric;
+      r.target_m = other.geometric + 2.0 * Eigen::Vector2d(std::cos(b), std::sin(b));
+      EXPECT_FALSE(probe.Accepts(r)) << deg << " deg: the placement moved off an accepted geometric one";
+    }
+  }
+}
+
 // Without speed control (no distance model, no fixed speed command) the kick runs at full speed,
 // for which the table was not measured: the geometric placement, no region.
 TEST(KickPlacementQuery, AKickAtFullSpeedIgnoresTheTable) {

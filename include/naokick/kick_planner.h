@@ -231,7 +231,8 @@ class KickPlanner {
   /// ball at speed; KickPlacement::geometric). Where the kick's speed is controlled (a distance
   /// model, or distance.foot_speed_mps > 0: the table was measured at speed commands, and a kick
   /// at full speed aims differently) and the table covers the bearing (RegionSizeFor,
-  /// at most kRegionGapRad from a calibrated bearing) the placement is shifted from there by the
+  /// at most kRegionGapRad from a calibrated bearing, measured with the default leg: another leg
+  /// gets neither shift nor region) the placement is shifted from there by the
   /// calibrated shift (kick frame), to the middle of the region measured in kick_sim. If Plan()
   /// refuses a kick from there, the nearest accepted position on rings of kPlacementStepM up to
   /// kPlacementSearchM around it. The region: the table's rectangle about the shifted placement
