@@ -307,16 +307,20 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
         break;
       }
     }
+    // the swing back kept (the planned one where no candidate passes) may still push the ball
+    const bool clear = share >= 0.0 && SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, share, kBallTouchM);
     plan->swing_back_valid = true;
     plan->swing_back_ball = request.ball_m;
     plan->swing_back_dir = d;
     plan->swing_back_f = p0_f;
     plan->swing_back_cached = plan->swing_back;
     plan->swing_back_share_cached = share;  // −1: none keeps the margin, Plan() refuses
+    plan->swing_back_clear_cached = clear;
   } else {
     plan->swing_back = plan->swing_back_cached;
   }
   plan->swing_back_position_share = plan->swing_back_share_cached;
+  plan->swing_back_clears_ball = plan->swing_back_clear_cached;
   if (!with_curve) return true;
   BezierCurve curve_f;
   // a strong, straight kick with the toe drives further through the ball (the foot lags its
@@ -336,6 +340,8 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
       plan->swing_back_f = neutral_f;
       plan->swing_back_cached = plan->swing_back;
       plan->swing_back_share_cached = plan->swing_back_position_share;
+      // (the foot stays at the lifted neutral pose, off the ball: Plan() refused a ball on a foot)
+      plan->swing_back_clears_ball = plan->swing_back_clear_cached = true;
     }
   }
   BezierCurve::ControlPoints points = curve_f.control_points();
@@ -380,6 +386,10 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
     }
     if (plan.swing_back_position_share < 0.0) {  // no swing back keeps the margin to the support foot
       if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kFeetTooClose;
+      continue;
+    }
+    if (!plan.swing_back_clears_ball) {  // every swing back would push the ball before the kick
+      if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kBallInSwingPath;
       continue;
     }
     const Eigen::Isometry3d t = TorsoOverSupport(support, plan.foot_yaw_rad);

@@ -451,6 +451,12 @@ TEST_F(KickEngineTest, BallOutOfReachIsRefusedWithItsReason) {
   const JointCommand inside = RunKick(Kick(0.17, -0.04, 2.17, -0.04), 20).commands.back();
   EXPECT_EQ(inside.status, KickStatus::kUnreachable);
   EXPECT_EQ(inside.refusal, KickRefusal::kFeetTooClose);
+  // the ball beside the left foot's outside, kicked 30° to the left with the toe: every swing back
+  // would sweep the turning foot into the ball (kick_sim: it went 98° off before this was refused)
+  engine_.Reset();
+  const JointCommand swept = RunKick(Kick(0.04, 0.16, 0.04 + 2.0 * std::cos(M_PI / 6), 0.16 + 2.0 * std::sin(M_PI / 6)), 20).commands.back();
+  EXPECT_EQ(swept.status, KickStatus::kUnreachable);
+  EXPECT_EQ(swept.refusal, KickRefusal::kBallInSwingPath);
   // an accepted kick clears the reason
   engine_.Reset();
   const Run ok = RunKick(Kick(0.17, -0.05, 2.0, 0.0));

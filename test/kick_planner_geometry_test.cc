@@ -88,6 +88,19 @@ double RectDistance(const Rect& a, const Rect& b) {
   return best;
 }
 
+// Distance from a point to a convex quadrilateral (counter-clockwise corners): to its nearest edge
+// outside, negative (minus the distance to the nearest edge) inside.
+double PointRectDistance(const Rect& r, const Eigen::Vector2d& p) {
+  bool inside = true;
+  double edge = 1e9;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector2d e = r[(i + 1) % 4] - r[i];
+    if (e.x() * (p.y() - r[i].y()) - e.y() * (p.x() - r[i].x()) < 0.0) inside = false;
+    edge = std::min(edge, SegmentPointDistance(r[i], r[(i + 1) % 4], p));
+  }
+  return inside ? -edge : edge;
+}
+
 double Wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 // the kicking sole whose strike point (plan.strike_offset in the sole frame) is at `strike`,
@@ -280,6 +293,45 @@ class KickPlannerGeometryTest : public KickPlannerWorld {
     EXPECT_EQ(kick_violations, 0);
     EXPECT_EQ(swing_violations, 0) << "swing backs closer to the support foot than the margin";
     EXPECT_EQ(return_violations, 0) << "returns closer to the support foot than the margin";
+  }
+
+  // The swing back as the engine moves it (as in CheckFootGap) must keep the kicking sole's outline
+  // off the ball's ground disk (radius r): a foot that sweeps over the ball pushes it before the kick.
+  void CheckSwingBackClearsBall() {
+    const double r_ball = config_.bezier.ball_radius_m;
+    int violations = 0;
+    double worst = 1e9;
+    std::string worst_case;
+    auto smooth = [](double x) {
+      x = std::clamp(x, 0.0, 1.0);
+      return x * x * (3.0 - 2.0 * x);
+    };
+    const Counts n = ForAcceptedPlans(44u, 1200, [&](const KickRequest& r, const KickPlan& plan) {
+      const Side side = plan.choice.kick_side;
+      const FootOutline& kick_foot = model_.foot_outline(side);
+      const Eigen::Isometry3d from = stance_.LiftedNeutral(side);
+      const Eigen::Isometry3d to = SoleFor(plan, plan.swing_back);
+      const double from_yaw = std::atan2(from.linear()(1, 0), from.linear()(0, 0));
+      double plan_worst = 1e9;
+      for (int k = 0; k <= 400; ++k) {
+        const double u = k / 400.0, s_p = smooth(u / plan.swing_back_position_share), s_y = smooth(u);
+        const Eigen::Vector2d p = (1.0 - s_p) * from.translation().head<2>() + s_p * to.translation().head<2>();
+        const double yaw = from_yaw + s_y * Wrap(plan.foot_yaw_rad - from_yaw);
+        plan_worst = std::min(plan_worst, PointRectDistance(SoleRect(kick_foot, p, yaw), r.ball_m) - r_ball);
+      }
+      char text[160];
+      std::snprintf(text, sizeof text, "ball (%.3f, %.3f) target (%.3f, %.3f) %s %s", r.ball_m.x(), r.ball_m.y(),
+                    r.target_m.x(), r.target_m.y(), side == Side::kLeft ? "left" : "right", plan.choice.strong ? "strong" : "precise");
+      if (plan_worst < 0.0) {
+        ++violations;
+        std::printf("the swing back sweeps %.2f mm into the ball: %s\n", -plan_worst * 1e3, text);
+      }
+      if (plan_worst < worst) worst = plan_worst, worst_case = text;
+    });
+    std::printf("smallest clearance of the swing backs from the ball %.2f mm (%s), %d plans touch it\n", worst * 1e3,
+                worst_case.c_str(), violations);
+    ExpectCoverage(n);
+    EXPECT_EQ(violations, 0) << "accepted swing backs that push the ball before the kick";
   }
 
   void CheckReach() {
@@ -556,6 +608,15 @@ TEST_F(KickPlannerGeometryTest, TheKickingSoleKeepsTheMarginToTheSupportSoleAlon
 // samples beyond 1 mm, worst 6.6 mm); checking 21 points at 5 mm, 3 of 303 plans still missed by
 // more than 1 mm (worst 3.93 mm, at the curve's end). Plan() now checks 101 points at 1 mm.
 TEST_F(KickPlannerGeometryTest, TheLegReachesTheWholeCurveWithin1mm) { CheckReach(); }
+
+// The ball's clearance from the kicking sole along the swing back (400 poses of the engine's
+// FootMove, the outline from the model): the sole never overlaps the ball's disk on the ground
+// (the ball sits in front of a lifted foot's side or toe at the height of the sole's box, so an
+// overlap on the ground is a push). Found here before the fix: where no swing-back candidate kept
+// the ball clear, Plan() kept the planned one, and kick_sim showed the turning foot pushing the
+// ball aside before the kick (ball 0.04, 0.16 to 30 deg: 98 deg off; 0, 0.16 to 150 deg: 86 deg).
+// Plan() now refuses such a kick (KickRefusal::kBallInSwingPath).
+TEST_F(KickPlannerGeometryTest, TheSwingBackKeepsTheKickingFootOffTheBall) { CheckSwingBackClearsBall(); }
 
 // The contact: the strike point is the foot's extreme point along the kick direction d (no point
 // of the sole rectangle, turned by the foot yaw, lies further along d), and where the curve

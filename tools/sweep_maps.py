@@ -31,7 +31,8 @@ OUTCOME_COLORS = ["#4caf50", "#ff9800", "#e53935", "#bdbdbd"]
 
 
 REASONS = {"touches a foot": "ball_on_foot", "out of the kicking leg's reach": "out_of_reach",
-           "too close to the support foot": "feet_too_close", "ball or target is invalid": "invalid_request"}
+           "too close to the support foot": "feet_too_close", "push the ball while swinging back": "ball_in_swing_path",
+           "ball or target is invalid": "invalid_request"}
 
 
 def refusal_reason(rec):

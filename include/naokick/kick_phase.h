@@ -110,6 +110,7 @@ enum class KickRefusal : int {
   kOutOfReach,      ///< the kicking leg cannot reach the curve's points (IK and FK within 5 mm)
   kFeetTooClose,    ///< every kick curve would pass the kicking foot closer to the support foot
                     ///< than bezier.support_margin_m
+  kBallInSwingPath, ///< every swing back would push the ball with the kicking foot before the kick
 };
 
 /// A phrase for messages: "the ball touches a foot", ...
@@ -120,6 +121,7 @@ constexpr std::string_view KickRefusalText(KickRefusal r) noexcept {
     case KickRefusal::kBallOnFoot: return "the ball touches a foot";
     case KickRefusal::kOutOfReach: return "it is out of the kicking leg's reach";
     case KickRefusal::kFeetTooClose: return "the kicking foot would pass too close to the support foot";
+    case KickRefusal::kBallInSwingPath: return "the kicking foot would push the ball while swinging back";
   }
   return "refused";
 }

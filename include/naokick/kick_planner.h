@@ -42,6 +42,10 @@ struct KickPlan {
   /// of the support foot (KickPlanner::SwingBackShare); −1 where neither keeps it (Plan() refuses
   /// such a plan; a FootMove treats a share ≤ 0 as 1)
   double swing_back_position_share = 1.0;
+  /// Whether the swing back's path (at its share) keeps the kicking foot's outline off the ball
+  /// (KickPlanner::SwingBackClearsBall); false where neither the planned point nor a re-planned one
+  /// does: the foot would push the ball before the kick, and Plan() refuses (kBallInSwingPath)
+  bool swing_back_clears_ball = true;
   /// FootMove::rotation_share of the return from the curve's end to the lifted neutral pose: 1
   /// (turning in step), or KickPlanner::kReturnRotationShare where that would take the foot within
   /// the margin of the support foot: it turns back first (KickPlanner::ReturnShare)
@@ -104,6 +108,7 @@ struct KickPlan {
   Eigen::Vector3d swing_back_f = Eigen::Vector3d::Zero();   ///< P0 in the frame turned by −foot yaw
   Eigen::Vector3d swing_back_cached = Eigen::Vector3d::Zero();  ///< P0 as planned for that ball
   double swing_back_share_cached = 1.0;                          ///< its position share
+  bool swing_back_clear_cached = true;                           ///< and whether it clears the ball
 
   bool accepted() const noexcept { return refusal == KickRefusal::kNone; }
 };
