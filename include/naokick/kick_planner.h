@@ -123,7 +123,8 @@ class KickPlanner {
   /// best-ranked face's bound: a face that stays further off would send the ball off by about as
   /// much) are tried best first and the first whose curve keeps the gap
   /// to the support foot, whose swing back and return keep it too (turning first or arriving first
-  /// where in step would not, KickPlan::swing_back_position_share, return_rotation_share), and whose
+  /// where in step would not, KickPlan::swing_back_position_share, return_rotation_share), whose
+  /// swing back keeps the foot off the ball (KickPlan::swing_back_clears_ball), and whose
   /// swing-back point (WholeBodyIK::LegReaches: FK of the IK answer within 5 mm) and curve (at 101
   /// evenly spaced parameters, within 1 mm) the kicking leg reaches (the torso over the support foot,
   /// turned by half the foot yaw) is taken.
