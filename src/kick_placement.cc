@@ -89,15 +89,25 @@ KickRegionTable LoadKickRegionTable(const std::string& yaml_path) {
   return t;
 }
 
-bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count,
-                   double bearing_rad, double max_gap_rad, KickRegionEntry* out) noexcept {
-  if (count < 2 || !std::isfinite(bearing_rad) || out == nullptr) return false;
+bool RegionNeighbours(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count,
+                      double bearing_rad, int* lo, int* hi) noexcept {
+  if (count < 2 || !std::isfinite(bearing_rad) || lo == nullptr || hi == nullptr) return false;
   const double b = std::remainder(bearing_rad, 2.0 * M_PI);
-  // the entries before and after b, cyclically
   int after = 0;
   while (after < count && entries[static_cast<std::size_t>(after)].bearing_rad < b) ++after;
-  const KickRegionEntry& hi = entries[static_cast<std::size_t>(after % count)];
-  const KickRegionEntry& lo = entries[static_cast<std::size_t>((after + count - 1) % count)];
+  *hi = after % count;
+  *lo = (after + count - 1) % count;
+  return true;
+}
+
+bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count,
+                   double bearing_rad, double max_gap_rad, KickRegionEntry* out) noexcept {
+  int i_lo = 0, i_hi = 0;
+  if (out == nullptr || !RegionNeighbours(entries, count, bearing_rad, &i_lo, &i_hi)) return false;
+  const double b = std::remainder(bearing_rad, 2.0 * M_PI);
+  // the entries before and after b, cyclically
+  const KickRegionEntry& hi = entries[static_cast<std::size_t>(i_hi)];
+  const KickRegionEntry& lo = entries[static_cast<std::size_t>(i_lo)];
   const double gap_lo = std::abs(std::remainder(b - lo.bearing_rad, 2.0 * M_PI));
   const double gap_hi = std::abs(std::remainder(hi.bearing_rad - b, 2.0 * M_PI));
   if (gap_hi < 1e-9 || gap_lo < 1e-9) {  // a calibrated bearing (−180° is 180°): its own entry

@@ -21,12 +21,24 @@ constexpr double kBallClearanceM = 0.005;
 constexpr int kSwingBackRadii = 7;
 constexpr int kSwingBackAngles = 36;
 constexpr int kSwingBackSamples = 8;
+// the swing back kept is checked once more, densely: at this many poses (the gap check's 101; at 8
+// the turning toe moves up to ~15 mm between poses) its outline must not overlap the ball's disk
+// (with kBallTouchM there, a ball kick_sim showed untouched inside the 30° region was refused)
+constexpr int kSwingBackFinalSamples = 101;
+constexpr double kBallOverlapM = 0.0;
 constexpr double kSwingBackMaxTurnRad = 0.5 * M_PI;
 // Plan(): the leg reaches the kick curve at this many + 1 evenly spaced curve parameters
 constexpr int kReachSamples = 100;
 // Plan()'s reach check of the kick curve: FK of the IK answer within 1 mm of the commanded sole
 // (with 5 mm, 3 of 303 sampled plans left the leg's reach by up to 3.93 mm, most at the curve's end)
 constexpr double kCurveReachM = 0.001;
+
+// The placement query's default leg for a kick along `bearing` [rad] (the region table's): left
+// for bearings in (0, π), else right.
+Side DefaultLeg(double bearing) noexcept {
+  const double b = std::remainder(bearing, 2.0 * M_PI);
+  return (b > 1e-9 && b < M_PI - 1e-9) ? Side::kLeft : Side::kRight;
+}
 
 // The kick's direction, atan2 of target − ball in the robot frame [rad] (the distance model's bearing).
 double Bearing(const KickPlan& plan) noexcept {
@@ -115,9 +127,9 @@ Eigen::Isometry3d KickPlanner::TorsoOverSupport(Side support, double foot_yaw) c
 // the swing back, SwingBackMove(plan, strike, share) as the engine moves it, keeps `clearance_m`
 // from the ball at kSwingBackSamples poses (MoveClearsBall)
 bool KickPlanner::SwingBackClearsBall(const KickPlan& plan, const Eigen::Vector2d& ball, const Eigen::Vector3d& strike,
-                                      double share, double clearance_m) const noexcept {
+                                      double share, double clearance_m, int samples) const noexcept {
   return MoveClearsBall(plan.choice.kick_side, SwingBackMove(plan, strike, share), ball, Eigen::Vector2d::Zero(),
-                        clearance_m, kSwingBackSamples);
+                        clearance_m, samples);
 }
 
 FootMove KickPlanner::SwingBackMove(const KickPlan& plan, const Eigen::Vector3d& strike, double share) const noexcept {
@@ -275,7 +287,7 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
     p0_f = bezier_.SwingBackPoint(side, neutral_f, support_f, ball_f, target_f);
     plan->swing_back = to_f.inverse() * p0_f;
     double share = SwingBackShare(*plan, plan->swing_back);
-    if (share < 0.0 || !SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, share, kBallTouchM)) {
+    if (share < 0.0 || !SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, share, kBallTouchM, kSwingBackSamples)) {
       // The swing back would push the ball before the kick (the support-foot crop moves its
       // point towards a ball beside the foot, and the yaw about the sole origin sweeps the toe
       // or heel through it). Instead: the candidate nearest (in angle, then radius) to the ideal
@@ -295,9 +307,9 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
         // ball (8 poses each), and last their gap to the support foot (up to 101 poses each)
         if (foot_gap(p_f) < need) continue;
         if (!body_.LegReaches(side, torso_guess, SoleAtStrike(*plan, p))) continue;
-        const bool clear_in_step = SwingBackClearsBall(*plan, request.ball_m, p, 1.0, kBallClearanceM);
+        const bool clear_in_step = SwingBackClearsBall(*plan, request.ball_m, p, 1.0, kBallClearanceM, kSwingBackSamples);
         const bool clear_first =
-            SwingBackClearsBall(*plan, request.ball_m, p, kSwingBackPositionShare, kBallClearanceM);
+            SwingBackClearsBall(*plan, request.ball_m, p, kSwingBackPositionShare, kBallClearanceM, kSwingBackSamples);
         if (!clear_in_step && !clear_first) continue;
         const double share_p = SwingBackShare(*plan, p);
         if (share_p < 0.0 || !(share_p == 1.0 ? clear_in_step : clear_first)) continue;
@@ -308,7 +320,8 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
       }
     }
     // the swing back kept (the planned one where no candidate passes) may still push the ball
-    const bool clear = share >= 0.0 && SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, share, kBallTouchM);
+    const bool clear = share >= 0.0 && SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, share, kBallOverlapM,
+                                                           kSwingBackFinalSamples);
     plan->swing_back_valid = true;
     plan->swing_back_ball = request.ball_m;
     plan->swing_back_dir = d;
@@ -340,8 +353,11 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
       plan->swing_back_f = neutral_f;
       plan->swing_back_cached = plan->swing_back;
       plan->swing_back_share_cached = plan->swing_back_position_share;
-      // (the foot stays at the lifted neutral pose, off the ball: Plan() refused a ball on a foot)
-      plan->swing_back_clears_ball = plan->swing_back_clear_cached = true;
+      // (the foot turns there to the foot yaw, about the sole origin: its toe or heel may still sweep the ball)
+      plan->swing_back_clears_ball = plan->swing_back_clear_cached =
+          plan->swing_back_position_share >= 0.0 &&
+          SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, plan->swing_back_position_share, kBallOverlapM,
+                              kSwingBackFinalSamples);
     }
   }
   BezierCurve::ControlPoints points = curve_f.control_points();
@@ -741,7 +757,7 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   const double b = std::remainder(bearing_rad, 2.0 * M_PI);
   out.bearing_rad = b;
   out.strong = mode == KickMode::kStrong;
-  const Side rule = (b > 1e-9 && b < M_PI - 1e-9) ? Side::kLeft : Side::kRight;  // the default leg
+  const Side rule = DefaultLeg(b);
   // the table was measured for speed-controlled kicks (a distance model, or a fixed speed
   // command): a kick at full speed aims differently there, so it gets the geometric placement
   const bool controlled = distance_ != nullptr || config_.distance.foot_speed_mps > 0.0;
@@ -753,6 +769,21 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   // strike points and reach differ; the shift and region would be another leg's)
   const Side side = leg == KickLeg::kLeft ? Side::kLeft : leg == KickLeg::kRight ? Side::kRight : rule;
   calibrated = calibrated && side == rule;
+  // between two calibrated bearings measured with different legs (around 0° and 180°, where the
+  // default leg changes): the shift of the neighbour measured with this leg, no region
+  const auto& entries = out.strong ? table.strong : table.precise;
+  const int count = out.strong ? table.strong_count : table.precise_count;
+  int lo = 0, hi = 0;
+  if (calibrated && RegionNeighbours(entries, count, b, &lo, &hi) &&
+      std::abs(std::remainder(entries[static_cast<std::size_t>(hi)].bearing_rad - b, 2.0 * M_PI)) > 1e-9) {
+    const KickRegionEntry& e_lo = entries[static_cast<std::size_t>(lo)];
+    const KickRegionEntry& e_hi = entries[static_cast<std::size_t>(hi)];
+    if (DefaultLeg(e_lo.bearing_rad) != DefaultLeg(e_hi.bearing_rad)) {
+      size = DefaultLeg(e_lo.bearing_rad) == side ? e_lo : e_hi;
+      size.bearing_rad = b;
+      size.back_m = size.front_m = size.right_m = size.left_m = 0.0;
+    }
+  }
   out.leg = side;
   KickChoice choice;
   choice.kick_side = side;

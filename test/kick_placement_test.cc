@@ -43,10 +43,11 @@ const char* kTwo =
     "precise:\n"
     "  - {bearing_deg: 0, back_m: 0.02, front_m: 0.03, right_m: 0.01, left_m: 0.04}\n"
     "  - {bearing_deg: 30, back_m: 0.04, front_m: 0.01, right_m: 0.02, left_m: 0.02}\n";
-// the same large enough to be claimed (the 2 cm disk, 16 cm^2)
+// the same large enough to be claimed (the 2 cm disk, 16 cm^2), both at bearings the query kicks
+// with the left leg (so a kick between them is calibrated: KickPlacementQuery.TheTableHoldsForTheLeg...)
 const char* kTwoLarge =
     "precise:\n"
-    "  - {bearing_deg: 0, back_m: 0.03, front_m: 0.03, right_m: 0.02, left_m: 0.05}\n"
+    "  - {bearing_deg: 5, back_m: 0.03, front_m: 0.03, right_m: 0.02, left_m: 0.05}\n"
     "  - {bearing_deg: 30, back_m: 0.05, front_m: 0.02, right_m: 0.03, left_m: 0.03}\n";
 
 TEST(KickRegionTable, LoadsAndClaimsTheIntersectionOfTheNeighbours) {
@@ -133,34 +134,48 @@ TEST(KickPlacementQuery, TheCalibratedShiftMovesThePlacementInTheKickFrame) {
 }
 
 // The table was measured with the default leg (left for bearings in (0, pi), else right): the same
-// leg asked for by name gets the same answer, the other leg neither the shift nor a region.
+// leg asked for by name gets the same answer, the other leg neither the shift nor a region; and
+// between two entries measured with different legs (around 0 and 180 deg) a kick gets the shift of
+// the neighbour measured with its leg, and no region.
 TEST(KickPlacementQuery, TheTableHoldsForTheLegItWasMeasuredWithOnly) {
-  const KickEngine engine(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
-                          Write("regions_leg.yaml", kTwoLarge));
-  for (const double deg : {0.0, 10.0, 20.0, 30.0}) {
+  const std::string urdf = std::string(NAOKICK_MODEL_DIR) + "/nao.urdf";
+  const KickEngine engine(Controlled(), urdf, Write("regions_leg.yaml", kTwoLarge));
+  for (const double deg : {5.0, 10.0, 20.0, 30.0}) {
     const double b = deg * M_PI / 180.0;
     const KickPlacement a = engine.Placement(b);
-    const Side measured = deg > 0.0 ? Side::kLeft : Side::kRight;
     ASSERT_EQ(a.status, PlacementStatus::kOk) << deg;
-    EXPECT_EQ(a.leg, measured) << deg;
+    EXPECT_EQ(a.leg, Side::kLeft) << deg;
     EXPECT_EQ(a.region_size, 4) << deg << " deg: the table covers it";
-    const KickPlacement same = engine.Placement(b, KickMode::kPrecise, measured == Side::kLeft ? KickLeg::kLeft : KickLeg::kRight);
+    const KickPlacement same = engine.Placement(b, KickMode::kPrecise, KickLeg::kLeft);
     EXPECT_LT((same.placement - a.placement).norm(), 1e-12) << deg;
     EXPECT_EQ(same.region_size, 4) << deg;
-    const KickPlacement other = engine.Placement(b, KickMode::kPrecise, measured == Side::kLeft ? KickLeg::kRight : KickLeg::kLeft);
-    EXPECT_NE(other.leg, measured) << deg;
+    const KickPlacement other = engine.Placement(b, KickMode::kPrecise, KickLeg::kRight);
+    EXPECT_EQ(other.leg, Side::kRight) << deg;
     EXPECT_EQ(other.region_size, 0) << deg << " deg: a region measured with the other leg";
     if (other.status == PlacementStatus::kOk && (other.placement - other.geometric).norm() > 1e-12) {
       // moved off the geometric placement only by the ring search (to a ball the planner accepts)
-      KickEngine probe(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+      KickEngine probe(Controlled(), urdf);
       KickRequest r;
       r.action = KickAction::kKick;
       r.mode = KickMode::kPrecise;
-      r.leg = measured == Side::kLeft ? KickLeg::kRight : KickLeg::kLeft;
+      r.leg = KickLeg::kRight;
       r.ball_m = other.geometric;
       r.target_m = other.geometric + 2.0 * Eigen::Vector2d(std::cos(b), std::sin(b));
       EXPECT_FALSE(probe.Accepts(r)) << deg << " deg: the placement moved off an accepted geometric one";
     }
+  }
+  // entries at -15 (right leg) and 15 deg (left leg), each with its own shift along the kick
+  const KickEngine straddle(Controlled(), urdf, Write("regions_leg_straddle.yaml",
+      "precise:\n"
+      "  - {bearing_deg: -15, shift_u_m: 0.01, back_m: 0.03, front_m: 0.03, right_m: 0.03, left_m: 0.03}\n"
+      "  - {bearing_deg: 15, shift_u_m: 0.02, back_m: 0.03, front_m: 0.03, right_m: 0.03, left_m: 0.03}\n"));
+  for (const double deg : {-5.0, 5.0}) {
+    const KickPlacement p = straddle.Placement(deg * M_PI / 180.0);
+    ASSERT_EQ(p.status, PlacementStatus::kOk) << deg;
+    EXPECT_EQ(p.leg, deg > 0.0 ? Side::kLeft : Side::kRight) << deg;
+    EXPECT_EQ(p.region_size, 0) << deg << " deg: between two legs' regions";
+    const Eigen::Vector2d d(std::cos(deg * M_PI / 180.0), std::sin(deg * M_PI / 180.0));
+    EXPECT_LT((p.placement - p.geometric - (deg > 0.0 ? 0.02 : 0.01) * d).norm(), 1e-9) << deg << " deg: its own leg's shift";
   }
 }
 
@@ -207,7 +222,7 @@ TEST(KickRegionTable, ABandedRegionIsClaimedBetweenNeighboursOfTheSameBandOnly) 
   const KickEngine banded(Controlled(), urdf,
                           Write("regions_band_engine.yaml",
                                 "precise:\n"
-                                "  - {bearing_deg: 0, back_m: 0.03, front_m: 0.03, right_m: 0.02, left_m: 0.05, foot_speeds_mps: [0.9, 1.2]}\n"
+                                "  - {bearing_deg: 5, back_m: 0.03, front_m: 0.03, right_m: 0.02, left_m: 0.05, foot_speeds_mps: [0.9, 1.2]}\n"
                                 "  - {bearing_deg: 30, back_m: 0.05, front_m: 0.02, right_m: 0.03, left_m: 0.03, foot_speeds_mps: [0.9, 1.2]}\n"));
   const KickPlacement q = banded.Placement(10.0 * M_PI / 180.0);
   ASSERT_EQ(q.region_size, 4);

@@ -107,7 +107,10 @@ TEST(PlacementRoomTest, EveryClaimedRegionAtThe30DegreeBearingsHasRoomForItsDisk
         }
         if (!in) continue;
         ++inside;
-        if (!accepts(Eigen::Vector2d(x, y))) ++refused;
+        if (!accepts(Eigen::Vector2d(x, y))) {
+          ++refused;
+          std::printf("bearing %4d deg: ball (%.4f, %.4f) in the region is refused\n", k * 30, x, y);
+        }
       }
     }
     EXPECT_GT(inside, 80) << k * 30;  // 16 cm² at least: about 100 points

@@ -97,12 +97,9 @@ add_test(NAME experiment_central_ball_straight
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/central_ball.py $<TARGET_FILE:kick_sim> --jobs 2)
 set_tests_properties(experiment_central_ball_straight PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
 # 5. cross kick: the right foot's inside kicks the ball 65° to the left, from the ball kick_sim names
-#    for the request from 0.152516,-0.0177812 (kick_sim_bad_cross_kick_swing_back_pushes_ball: there
-#    the swing back pushed the ball 1.9 cm before the kick; that ball was the one named for the
-#    ball in front of the left foot, kick_sim_bad_cross_kick_feet_too_close, which now has none
-#    within 8 cm)
+#    for the request with the ball in front of the left foot (kick_sim_cli_cross_kick_feet_too_close)
 naokick_experiment(cross_kick CHECKS --status ok --leg right --max-error 10 --min-distance 0.5
-                   ARGS --ball 0.156052,-0.0142457 --target 0.986052,1.7357543)
+                   ARGS --ball 0.152516,-0.0177812 --target 0.982516,1.7322188)
 # 6. strong kick at full speed (no distance control): farther than the thesis' 1.6 m, and farther than the precise kick (2.8 m).
 naokick_experiment(strong_kick CHECKS --status ok --min-distance 3.2 --max-error 10
                    ARGS --kick strong --distance-model none)

@@ -116,17 +116,14 @@ case "$err" in "kick_sim: "*"; accepted: "*) ;; *) echo "CHECK FAILED: not 'kick
   kick_sim_bad_case(ball_feet_too_close "--ball: .*refused: the kicking foot would pass too close to the support foot.*the nearest ball for this kick .target moved with it. is 0.166[0-9]*,-0.043[0-9]*, 5 mm away"
                     --ball 0.17,-0.04 --target 2.17,-0.04)
   # the ball in front of the left foot, kicked 65° to the left: the right foot's inside (the only
-  # face the foot yaw turns there) would pass too close to the left foot; no ball within 8 cm
-  # gives the same kick (the one 70 mm away it named before pushed the ball while swinging back)
-  kick_sim_bad_case(cross_kick_feet_too_close "--ball: .*refused: the kicking foot would pass too close to the support foot.*no ball within 8 cm gives this kick"
+  # face the foot yaw turns there) would pass too close to the left foot; refused with the nearest
+  # ball for the same kick (experiment_cross_kick kicks from there)
+  kick_sim_bad_case(cross_kick_feet_too_close "--ball: .*refused: the kicking foot would pass too close to the support foot.*the nearest ball for this kick .target moved with it. is 0.152[0-9]*,-0.017[0-9]*, 70 mm away"
                     --ball 0.17,0.05 --target 1.0,1.8)
-  # from there the right foot's swing back pushed the ball 1.9 cm (kick_sim log); refused with the
-  # nearest ball for the same kick (experiment_cross_kick kicks from there)
-  kick_sim_bad_case(cross_kick_swing_back_pushes_ball "--ball: .*refused: the kicking foot would push the ball while swinging back.*the nearest ball for this kick .target moved with it. is 0.156[0-9]*,-0.014[0-9]*, 5 mm away"
-                    --ball 0.152516,-0.0177812 --target 0.982516,1.7322188)
   # the ball beside the left foot's outside, kicked 30° to the left with the toe: turning the foot
-  # on the swing back swept its toe into the ball, which went 98° off; refused
-  kick_sim_bad_case(ball_in_swing_path "--ball: .*refused: the kicking foot would push the ball while swinging back.*the nearest ball for this kick .target moved with it. is 0.049[0-9]*,0.163[0-9]*, 10 mm away"
+  # on the swing back swept its toe into the ball, which went 98° off; refused, with the nearest
+  # ball for the same kick (0.7° off from there)
+  kick_sim_bad_case(ball_in_swing_path "--ball: .*refused: the kicking foot would push the ball while swinging back.*the nearest ball for this kick .target moved with it. is 0.043[0-9]*,0.163[0-9]*, 5 mm away"
                     --ball 0.04,0.16 --target 1.7721,1.16)
 
   # ---- the fault flags ----

@@ -94,7 +94,7 @@ def reason_holds(f, reason, ball):
 
 
 REASONS = {"touches a foot": "ball_on_foot", "out of the kicking leg's reach": "out_of_reach",
-           "too close to the support foot": "feet_too_close"}
+           "too close to the support foot": "feet_too_close", "push the ball while swinging back": "ball_in_swing_path"}
 
 
 def run(kick_sim, ball):

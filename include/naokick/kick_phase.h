@@ -110,7 +110,8 @@ enum class KickRefusal : int {
   kOutOfReach,      ///< the kicking leg cannot reach the curve's points (IK and FK within 5 mm)
   kFeetTooClose,    ///< every kick curve would pass the kicking foot closer to the support foot
                     ///< than bezier.support_margin_m
-  kBallInSwingPath, ///< every swing back would push the ball with the kicking foot before the kick
+  kBallInSwingPath, ///< the swing back (the planned point, or the re-planned one where that one
+                    ///< is blocked) would push the ball with the kicking foot before the kick
 };
 
 /// A phrase for messages: "the ball touches a foot", ...

@@ -121,4 +121,10 @@ struct KickPlacement {
 bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count,
                    double bearing_rad, double max_gap_rad, KickRegionEntry* out) noexcept;
 
+/// The indices of the calibrated bearings around `bearing_rad`, cyclically: `hi` the first at or
+/// above it, `lo` the one before (RegionSizeFor's neighbours; at a calibrated bearing `hi` is its
+/// own). False if the table has fewer than two entries or the bearing is not finite.
+bool RegionNeighbours(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count,
+                      double bearing_rad, int* lo, int* hi) noexcept;
+
 }  // namespace naokick

@@ -42,9 +42,11 @@ struct KickPlan {
   /// of the support foot (KickPlanner::SwingBackShare); −1 where neither keeps it (Plan() refuses
   /// such a plan; a FootMove treats a share ≤ 0 as 1)
   double swing_back_position_share = 1.0;
-  /// Whether the swing back's path (at its share) keeps the kicking foot's outline off the ball
-  /// (KickPlanner::SwingBackClearsBall); false where neither the planned point nor a re-planned one
-  /// does: the foot would push the ball before the kick, and Plan() refuses (kBallInSwingPath)
+  /// Whether the swing back's path (at its share) keeps the kicking foot's outline off the ball's
+  /// ground disk at 101 poses (KickPlanner::SwingBackClearsBall); false where the point kept
+  /// (the planned one where no re-planned candidate passes their checks) does not: the foot would
+  /// push the ball before the kick, and Plan() refuses (kBallInSwingPath). Also false where no
+  /// swing back keeps the support-foot margin (share −1: Plan() refuses that as kFeetTooClose).
   bool swing_back_clears_ball = true;
   /// FootMove::rotation_share of the return from the curve's end to the lifted neutral pose: 1
   /// (turning in step), or KickPlanner::kReturnRotationShare where that would take the foot within
@@ -288,8 +290,10 @@ class KickPlanner {
   bool CurveEndReaches(const KickRequest& request, KickPlan* plan) const noexcept;
   void RankFaces(Side side, const Eigen::Vector2d& d, std::array<double, 4>* normals) const noexcept;
   double FootYawFor(double face_normal, const Eigen::Vector2d& d) const noexcept;
+  /// Whether the swing back to `strike` at position share `share` keeps the kicking foot's outline
+  /// `clearance_m` off the ball's ground disk at `samples` poses (MoveClearsBall).
   bool SwingBackClearsBall(const KickPlan& plan, const Eigen::Vector2d& ball, const Eigen::Vector3d& strike,
-                           double share, double clearance_m) const noexcept;
+                           double share, double clearance_m, int samples) const noexcept;
   /// 1 if `move` with its `share` field (position_share or rotation_share) at 1 keeps the gap
   /// (MoveKeepsGap), else `alternative` if it does with that share, else −1.
   double FirstShareKeepingGap(Side side, FootMove move, double FootMove::*share, double alternative) const noexcept;
