@@ -32,7 +32,9 @@ KickEngineConfig Controlled() {
 
 std::string Refusal(const std::string& text) {
   try {
-    (void)LoadKickRegionTable(Write("regions_bad.yaml", text));
+    // one file per test: ctest runs the tests of this binary in parallel processes
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    (void)LoadKickRegionTable(Write("regions_bad_" + test + ".yaml", text));
   } catch (const std::runtime_error& e) {
     return e.what();
   }
