@@ -319,21 +319,16 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
         break;
       }
     }
-    // the swing back kept (the planned one where no candidate passes) may still push the ball
-    const bool clear = share >= 0.0 && SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, share, kBallOverlapM,
-                                                           kSwingBackFinalSamples);
     plan->swing_back_valid = true;
     plan->swing_back_ball = request.ball_m;
     plan->swing_back_dir = d;
     plan->swing_back_f = p0_f;
     plan->swing_back_cached = plan->swing_back;
     plan->swing_back_share_cached = share;  // −1: none keeps the margin, Plan() refuses
-    plan->swing_back_clear_cached = clear;
   } else {
     plan->swing_back = plan->swing_back_cached;
   }
   plan->swing_back_position_share = plan->swing_back_share_cached;
-  plan->swing_back_clears_ball = plan->swing_back_clear_cached;
   if (!with_curve) return true;
   BezierCurve curve_f;
   // a strong, straight kick with the toe drives further through the ball (the foot lags its
@@ -353,11 +348,6 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
       plan->swing_back_f = neutral_f;
       plan->swing_back_cached = plan->swing_back;
       plan->swing_back_share_cached = plan->swing_back_position_share;
-      // (the foot turns there to the foot yaw, about the sole origin: its toe or heel may still sweep the ball)
-      plan->swing_back_clears_ball = plan->swing_back_clear_cached =
-          plan->swing_back_position_share >= 0.0 &&
-          SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, plan->swing_back_position_share, kBallOverlapM,
-                              kSwingBackFinalSamples);
     }
   }
   BezierCurve::ControlPoints points = curve_f.control_points();
@@ -404,7 +394,11 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
       if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kFeetTooClose;
       continue;
     }
-    if (!plan.swing_back_clears_ball) {  // every swing back would push the ball before the kick
+    // the swing back kept (the planned one where no candidate passes, or the turn in place at the
+    // lifted neutral point) may still push the ball: checked here, once per plan, not in the tick's
+    // swing-back updates (which follow the ball and keep flying)
+    if (!SwingBackClearsBall(plan, request.ball_m, plan.swing_back, plan.swing_back_position_share, kBallOverlapM,
+                             kSwingBackFinalSamples)) {
       if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kBallInSwingPath;
       continue;
     }
@@ -774,11 +768,12 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   const auto& entries = out.strong ? table.strong : table.precise;
   const int count = out.strong ? table.strong_count : table.precise_count;
   int lo = 0, hi = 0;
-  if (calibrated && RegionNeighbours(entries, count, b, &lo, &hi) &&
-      std::abs(std::remainder(entries[static_cast<std::size_t>(hi)].bearing_rad - b, 2.0 * M_PI)) > 1e-9) {
+  if (calibrated && RegionNeighbours(entries, count, b, &lo, &hi)) {
     const KickRegionEntry& e_lo = entries[static_cast<std::size_t>(lo)];
     const KickRegionEntry& e_hi = entries[static_cast<std::size_t>(hi)];
-    if (DefaultLeg(e_lo.bearing_rad) != DefaultLeg(e_hi.bearing_rad)) {
+    // (at a calibrated bearing, −180° being 180°, RegionSizeFor gave that entry's own)
+    const auto at = [b](const KickRegionEntry& e) { return std::abs(std::remainder(e.bearing_rad - b, 2.0 * M_PI)) < 1e-9; };
+    if (!at(e_lo) && !at(e_hi) && DefaultLeg(e_lo.bearing_rad) != DefaultLeg(e_hi.bearing_rad)) {
       size = DefaultLeg(e_lo.bearing_rad) == side ? e_lo : e_hi;
       size.bearing_rad = b;
       size.back_m = size.front_m = size.right_m = size.left_m = 0.0;

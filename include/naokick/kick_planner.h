@@ -42,12 +42,6 @@ struct KickPlan {
   /// of the support foot (KickPlanner::SwingBackShare); −1 where neither keeps it (Plan() refuses
   /// such a plan; a FootMove treats a share ≤ 0 as 1)
   double swing_back_position_share = 1.0;
-  /// Whether the swing back's path (at its share) keeps the kicking foot's outline off the ball's
-  /// ground disk at 101 poses (KickPlanner::SwingBackClearsBall); false where the point kept
-  /// (the planned one where no re-planned candidate passes their checks) does not: the foot would
-  /// push the ball before the kick, and Plan() refuses (kBallInSwingPath). Also false where no
-  /// swing back keeps the support-foot margin (share −1: Plan() refuses that as kFeetTooClose).
-  bool swing_back_clears_ball = true;
   /// FootMove::rotation_share of the return from the curve's end to the lifted neutral pose: 1
   /// (turning in step), or KickPlanner::kReturnRotationShare where that would take the foot within
   /// the margin of the support foot: it turns back first (KickPlanner::ReturnShare)
@@ -110,7 +104,6 @@ struct KickPlan {
   Eigen::Vector3d swing_back_f = Eigen::Vector3d::Zero();   ///< P0 in the frame turned by −foot yaw
   Eigen::Vector3d swing_back_cached = Eigen::Vector3d::Zero();  ///< P0 as planned for that ball
   double swing_back_share_cached = 1.0;                          ///< its position share
-  bool swing_back_clear_cached = true;                           ///< and whether it clears the ball
 
   bool accepted() const noexcept { return refusal == KickRefusal::kNone; }
 };
@@ -126,7 +119,8 @@ class KickPlanner {
   /// much) are tried best first and the first whose curve keeps the gap
   /// to the support foot, whose swing back and return keep it too (turning first or arriving first
   /// where in step would not, KickPlan::swing_back_position_share, return_rotation_share), whose
-  /// swing back keeps the foot off the ball (KickPlan::swing_back_clears_ball), and whose
+  /// swing back keeps the foot's outline off the ball's ground disk (at 101 poses; else
+  /// kBallInSwingPath), and whose
   /// swing-back point (WholeBodyIK::LegReaches: FK of the IK answer within 5 mm) and curve (at 101
   /// evenly spaced parameters, within 1 mm) the kicking leg reaches (the torso over the support foot,
   /// turned by half the foot yaw) is taken.
