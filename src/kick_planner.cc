@@ -357,16 +357,67 @@ bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan
   return plan->curve.Set(points, curve_f.num_control_points()) && ok;
 }
 
+bool KickPlanner::FaceTurnsAlong(double face, double bearing) const noexcept {
+  // only a face the foot yaw can turn along d (within the best face's bound): one turned
+  // further off hits the ball moving across its normal, and the ball goes off by about as much
+  return std::abs(std::remainder(bearing - face, 2.0 * M_PI)) - config_.max_foot_yaw_rad <= face_miss_bound_rad_;
+}
+
+KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool swing_back_ball,
+                                 KickPlan* plan) const noexcept {
+  const Side support = Other(plan->choice.kick_side);
+  plan->face_normal_rad = face;
+  plan->swing_back_valid = false;  // a new face: a new swing back
+  // the curve's end first: out of reach, the face fails the check below anyway, and this
+  // skips the swing-back search and the curve (most of a refused request's cost)
+  if (!CurveEndReaches(request, plan)) return KickRefusal::kOutOfReach;
+  // no curve keeps the margin to the support foot
+  if (!Geometry(request, true, plan)) return KickRefusal::kFeetTooClose;
+  // no swing back keeps the margin to the support foot
+  if (plan->swing_back_position_share < 0.0) return KickRefusal::kFeetTooClose;
+  // the swing back kept (the planned one where no candidate passes, or the turn in place at the
+  // lifted neutral point) may still push the ball: checked here, once per plan, not in the tick's
+  // swing-back updates (which follow the ball and keep flying)
+  if (swing_back_ball && !SwingBackClearsBall(*plan, request.ball_m, plan->swing_back, plan->swing_back_position_share,
+                                              kBallOverlapM, kSwingBackFinalSamples)) {
+    return KickRefusal::kBallInSwingPath;
+  }
+  const Eigen::Isometry3d t = TorsoOverSupport(support, plan->foot_yaw_rad);
+  // the swing back and the whole curve (kReachSamples + 1 points, its end first: where a
+  // refused curve most often leaves the leg's reach; every 5th point first, then the others, so
+  // a refused curve costs few IK solutions)
+  bool reaches = body_.LegReaches(plan->choice.kick_side, t, SoleAtStrike(*plan, plan->swing_back));
+  constexpr int kReachStride = 5;
+  for (int first = 0; first < kReachStride && reaches; ++first) {
+    for (int i = kReachSamples - first; i >= 0 && reaches; i -= kReachStride) {
+      reaches = body_.LegReaches(plan->choice.kick_side, t,
+                                 SoleAtStrike(*plan, plan->curve.Evaluate(static_cast<double>(i) / kReachSamples)), kCurveReachM);
+    }
+  }
+  if (!reaches) return KickRefusal::kOutOfReach;
+  // the return to the lifted neutral pose keeps the margin too (turning back first if need be)
+  const double return_share = ReturnShare(*plan);
+  if (return_share < 0.0) return KickRefusal::kFeetTooClose;
+  plan->return_rotation_share = return_share;
+  plan->refusal = KickRefusal::kNone;
+  plan->replans = 0;  // trying the faces is one planning step
+  return KickRefusal::kNone;
+}
+
+bool KickPlanner::BallOnFoot(const Eigen::Vector2d& ball) const noexcept {
+  for (Side s : {Side::kLeft, Side::kRight}) {
+    if (stance_.polygon(Stance::Only(s)).SignedDistance(ball) > -config_.bezier.ball_radius_m) return true;
+  }
+  return false;
+}
+
 KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice) const noexcept {
   KickPlan plan;
   plan.choice = choice;
-  const Side support = Other(choice.kick_side);
   // a ball touching a standing foot cannot be kicked (and is not where a ball can lie).
-  for (Side s : {Side::kLeft, Side::kRight}) {
-    if (stance_.polygon(Stance::Only(s)).SignedDistance(request.ball_m) > -config_.bezier.ball_radius_m) {
-      plan.refusal = KickRefusal::kBallOnFoot;
-      return plan;
-    }
+  if (BallOnFoot(request.ball_m)) {
+    plan.refusal = KickRefusal::kBallOnFoot;
+    return plan;
   }
   std::array<double, 4> faces{};
   const Eigen::Vector2d d = (request.target_m - request.ball_m).normalized();
@@ -375,61 +426,28 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
   // the refusal reports why the best-ranked face fails
   KickRefusal first_reason = KickRefusal::kNone;
   for (const double face : faces) {
-    // only a face the foot yaw can turn along d (within the best face's bound): one turned
-    // further off hits the ball moving across its normal, and the ball goes off by about as much
-    if (std::abs(std::remainder(bearing - face, 2.0 * M_PI)) - config_.max_foot_yaw_rad > face_miss_bound_rad_) continue;
-    plan.face_normal_rad = face;
-    plan.swing_back_valid = false;  // a new face: a new swing back
-    // the curve's end first: out of reach, the face fails the check below anyway, and this
-    // skips the swing-back search and the curve (most of a refused request's cost)
-    if (!CurveEndReaches(request, &plan)) {
-      if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kOutOfReach;
-      continue;
-    }
-    if (!Geometry(request, true, &plan)) {  // no curve keeps the margin to the support foot
-      if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kFeetTooClose;
-      continue;
-    }
-    if (plan.swing_back_position_share < 0.0) {  // no swing back keeps the margin to the support foot
-      if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kFeetTooClose;
-      continue;
-    }
-    // the swing back kept (the planned one where no candidate passes, or the turn in place at the
-    // lifted neutral point) may still push the ball: checked here, once per plan, not in the tick's
-    // swing-back updates (which follow the ball and keep flying)
-    if (!SwingBackClearsBall(plan, request.ball_m, plan.swing_back, plan.swing_back_position_share, kBallOverlapM,
-                             kSwingBackFinalSamples)) {
-      if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kBallInSwingPath;
-      continue;
-    }
-    const Eigen::Isometry3d t = TorsoOverSupport(support, plan.foot_yaw_rad);
-    // the swing back and the whole curve (kReachSamples + 1 points, its end first: where a
-    // refused curve most often leaves the leg's reach; every 5th point first, then the others, so
-    // a refused curve costs few IK solutions)
-    bool reaches = body_.LegReaches(choice.kick_side, t, SoleAtStrike(plan, plan.swing_back));
-    constexpr int kReachStride = 5;
-    for (int first = 0; first < kReachStride && reaches; ++first) {
-      for (int i = kReachSamples - first; i >= 0 && reaches; i -= kReachStride) {
-        reaches = body_.LegReaches(choice.kick_side, t,
-                                   SoleAtStrike(plan, plan.curve.Evaluate(static_cast<double>(i) / kReachSamples)), kCurveReachM);
-      }
-    }
-    // the return to the lifted neutral pose keeps the margin too (turning back first if need be)
-    const double return_share = reaches ? ReturnShare(plan) : -1.0;
-    if (reaches && return_share < 0.0) {
-      if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kFeetTooClose;
-      continue;
-    }
-    if (reaches) {
-      plan.return_rotation_share = return_share;
-      plan.refusal = KickRefusal::kNone;
-      plan.replans = 0;  // trying the faces is one planning step
-      return plan;
-    }
-    if (first_reason == KickRefusal::kNone) first_reason = KickRefusal::kOutOfReach;
+    if (!FaceTurnsAlong(face, bearing)) continue;
+    const KickRefusal why = TryFace(request, face, true, &plan);
+    if (why == KickRefusal::kNone) return plan;
+    if (first_reason == KickRefusal::kNone) first_reason = why;
   }
   plan.refusal = first_reason == KickRefusal::kNone ? KickRefusal::kOutOfReach : first_reason;
   return plan;
+}
+
+KickRefusal KickPlanner::Recheck(const KickRequest& request, const KickPlan& current, KickPlan* scratch) const noexcept {
+  *scratch = KickPlan{};
+  scratch->choice = current.choice;
+  if (!request.ball_m.allFinite() || !request.target_m.allFinite() || !((request.target_m - request.ball_m).norm() > 0.0)) {
+    return KickRefusal::kInvalidRequest;
+  }
+  if (BallOnFoot(request.ball_m)) return KickRefusal::kBallOnFoot;
+  const Eigen::Vector2d d = (request.target_m - request.ball_m).normalized();
+  // the foot yaw cannot turn the kept face along the new direction: no yaw of the leg reaches it
+  if (!FaceTurnsAlong(current.face_normal_rad, std::atan2(d.y(), d.x()))) return KickRefusal::kOutOfReach;
+  // the swing back's ball clearance is not a reason: the swing back is under way and follows the
+  // ball (UpdateSwingBack); with zero margin it refused a perceived ball a few mm off its true one
+  return TryFace(request, current.face_normal_rad, false, scratch);
 }
 
 bool KickPlanner::UpdateSwingBack(const KickRequest& request, KickPlan* plan) const noexcept {

@@ -126,6 +126,14 @@ class KickPlanner {
   /// turned by half the foot yaw) is taken.
   KickPlan Plan(const KickRequest& request, const KickChoice& choice) const noexcept;
 
+  /// Whether the kick `current` can still be done for `request` (its ball or target moved since
+  /// the plan): Plan()'s checks for the kept leg, strength and face alone, worked out in
+  /// `scratch` (`current` is not changed), except the swing back's ball clearance (the swing back
+  /// is under way and follows the ball). kNone: it can; else the reason Plan() would refuse that
+  /// face for (kOutOfReach also where the foot yaw cannot turn the face along the new direction,
+  /// kInvalidRequest for a non-finite ball or target, or a target on the ball).
+  KickRefusal Recheck(const KickRequest& request, const KickPlan& current, KickPlan* scratch) const noexcept;
+
   /// The swing-back point for the latest ball (reused while ball and direction stay within
   /// 0.1 mm; a moved one counts a re-plan, KickPlan::replans); the face is kept. False (plan
   /// unchanged) for a non-finite request.
@@ -282,6 +290,14 @@ class KickPlanner {
   /// plus the follow-through, where BuildKickCurve ends every curve): a necessary condition of
   /// Plan()'s reach check, without the swing-back search and the curve.
   bool CurveEndReaches(const KickRequest& request, KickPlan* plan) const noexcept;
+  /// The ball's disk [m] touches a standing foot's outline.
+  bool BallOnFoot(const Eigen::Vector2d& ball) const noexcept;
+  /// The foot yaw turns the face with outward normal `face` [rad, sole frame] along the kick
+  /// bearing [rad] to within the best face's bound (face_miss_bound_rad_).
+  bool FaceTurnsAlong(double face, double bearing) const noexcept;
+  /// Plan()'s checks for one face (leg and strength of plan->choice; the swing back's ball
+  /// clearance only with `swing_back_ball`): kNone and the plan filled in, or the first check it fails.
+  KickRefusal TryFace(const KickRequest& request, double face, bool swing_back_ball, KickPlan* plan) const noexcept;
   void RankFaces(Side side, const Eigen::Vector2d& d, std::array<double, 4>* normals) const noexcept;
   double FootYawFor(double face_normal, const Eigen::Vector2d& d) const noexcept;
   /// Whether the swing back to `strike` at position share `share` keeps the kicking foot's outline
