@@ -151,7 +151,7 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   using C = naokick_lcm::joint_command_t;
   if (in.phase < C::PHASE_STAND || in.phase > C::PHASE_HOLD) return false;
   if (in.status < C::STATUS_IDLE || in.status > C::STATUS_GAVE_UP) return false;
-  if (in.abort_reason < C::ABORT_NONE || in.abort_reason > C::ABORT_JOINT_NOT_FOLLOWING) return false;
+  if (in.abort_reason < C::ABORT_NONE || in.abort_reason > C::ABORT_BALL_MOVED) return false;
   if (in.fault_joint < -1 || in.fault_joint >= kNumJoints) return false;
   if (in.wait_reason < C::WAIT_NONE || in.wait_reason > C::WAIT_SWAYING_AND_ROLLING) return false;
   if (in.outcome < C::OUTCOME_NONE || in.outcome > C::OUTCOME_GAVE_UP) return false;

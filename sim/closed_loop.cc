@@ -29,7 +29,7 @@ std::string Fmt(double v) {
 }
 
 // the summary's reason for an engine abort.
-std::string AbortText(AbortReason reason, int fault_joint) {
+std::string AbortText(AbortReason reason, int fault_joint, KickRefusal refusal) {
   switch (reason) {
     case AbortReason::kJointNotFollowing:
       if (fault_joint >= 0 && fault_joint < kNumJoints) {
@@ -40,6 +40,9 @@ std::string AbortText(AbortReason reason, int fault_joint) {
       return "the engine aborted: a joint stopped following its commands";
     case AbortReason::kRequestInvalid:
       return "the engine aborted the kick: the ball or target became invalid";
+    case AbortReason::kBallMoved:
+      return "the engine aborted the kick: the ball moved where " + std::string(KickRefusalText(refusal)) + " (" +
+             std::string(AbortReasonName(reason)) + ")";
     case AbortReason::kNone: break;
   }
   return "the engine aborted the kick";
@@ -173,6 +176,7 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   tick_us.reserve(static_cast<std::size_t>(max_ticks) + 1);
   bool kick_started = false, kick_ended = false, aborted = false, fell = false, blew_up = false;
   AbortReason abort_reason = AbortReason::kNone;
+  KickRefusal abort_refusal = KickRefusal::kNone;  // why a moved ball aborted the kick
   int fault_joint = -1;
   bool have_choice = false, kick_left = false, strong = false, ball_at_rest = true;
   long end_tick = max_ticks;
@@ -245,6 +249,7 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
     if (cmd.status == KickStatus::kAborted && !aborted) {
       aborted = true;
       abort_reason = cmd.abort_reason;
+      abort_refusal = cmd.refusal;
       fault_joint = cmd.fault_joint;
     }
 
@@ -356,7 +361,7 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   } else if (aborted && (kick || abort_reason != AbortReason::kNone)) {
     // the engine gave up (a balance scenario counts only when the engine says why)
     summary.status = "aborted";
-    summary.reason = AbortText(abort_reason, fault_joint);
+    summary.reason = AbortText(abort_reason, fault_joint, abort_refusal);
     exit_code = 1;
   } else if (kick && gave_up) {
     summary.status = "gave_up";

@@ -101,6 +101,10 @@ struct KickEngine::Impl {
   // the current action
   Side kick_side = Side::kRight;
   KickPlan plan;
+  KickPlan recheck;  // scratch of the moved ball's check (KickPlanner::Recheck)
+  KickRequest checked;  // the ball and target the plan was last checked for
+  KickRefusal moved_refusal = KickRefusal::kNone;  // their check's verdict (kNone: kickable)
+  int moved_out_ticks = 0;  // ticks in a row with a verdict other than kNone
   std::int64_t tick = 0;  // the plan's clock
   Eigen::Isometry3d foot_from = Eigen::Isometry3d::Identity();  // kicking sole at phase entry
   Eigen::Isometry3d foot_target = Eigen::Isometry3d::Identity();
@@ -187,6 +191,30 @@ struct KickEngine::Impl {
     const Phase p = machine.phase();
     if (p == Phase::kSwingBack) return machine.progress() >= config.ball_filter.freeze_swing_back;
     return p == Phase::kKick;
+  }
+
+  // A kick under way whose ball or target moved (by more than 0.1 mm, the swing back's cache)
+  // while the plan still follows it: true where the kick can no longer be done, and has not been
+  // for kMovedOutTicks ticks in a row or on the last tick before the plan freezes (`refusal` then
+  // says why): one stray ball sample (without the ball filter, 1 cm noise) does not end a kick. Plan()'s checks for the kept face, run only on a
+  // tick whose ball moved (BallFilter: rarely).
+  bool BallMovedOutOfKick(const KickRequest& request) noexcept {
+    constexpr int kMovedOutTicks = 5;
+    if (request.action != KickAction::kKick || PlanFrozen() || !plan.accepted()) return false;
+    constexpr double kMovedM = 1e-4;
+    if ((request.ball_m - checked.ball_m).norm() > kMovedM || (request.target_m - checked.target_m).norm() > kMovedM) {
+      checked = request;
+      moved_refusal = planner.Recheck(request, plan, &recheck);
+    }
+    moved_out_ticks = moved_refusal == KickRefusal::kNone ? 0 : moved_out_ticks + 1;
+    // the last tick before the plan freezes: the curve will be built for this ball
+    const bool last_check =
+        machine.phase() == Phase::kSwingBack &&
+        static_cast<double>(machine.ticks_in_phase() + 2) / machine.PhaseTicks(Phase::kSwingBack) >=
+            config.ball_filter.freeze_swing_back;
+    if (moved_out_ticks == 0 || (moved_out_ticks < kMovedOutTicks && !last_check)) return false;
+    refusal = moved_refusal;
+    return true;
   }
 
   // the current phase's ready predicate on this tick's estimate
@@ -429,6 +457,9 @@ struct KickEngine::Impl {
     if (request.action == KickAction::kKick) {
       plan = planner.Plan(request, choice);
       refusal = plan.refusal;
+      checked = request;
+      moved_refusal = KickRefusal::kNone;
+      moved_out_ticks = 0;
       if (!plan.accepted()) {
         final_status = KickStatus::kUnreachable;
         outcome.Refused(request.id, state_tick, state_time_s);
@@ -497,17 +528,27 @@ struct KickEngine::Impl {
       machine.Abort();
       PlanReturnTo(stance.Center());
       final_status = KickStatus::kDone;
+    } else if (request_ok && !machine.aborted() && machine.record().abort_on_bad_request && BallMovedOutOfKick(request)) {
+      // before the kick the ball (or target) moved where this kick (its leg, strength and face)
+      // can no longer be done: abort into a safe stance instead of kicking the air or the ball
+      // off its direction; the refusal says why (the behaviour walks to the ball again)
+      status = AbortBeforeKick(AbortReason::kBallMoved);
     } else if (!request_ok && !machine.aborted() && machine.record().abort_on_bad_request) {
       // the ball vanished or went bad before the kick: abort into a safe stance. After the kick
       // (the ball rolling away, perhaps onto the target) the request no longer matters.
-      machine.Abort();
-      abort_reason = AbortReason::kRequestInvalid;
-      PlanReturnTo(stance.Center());
-      final_status = KickStatus::kAborted;
-      status = KickStatus::kAborted;
-      outcome.Aborted();
+      status = AbortBeforeKick(AbortReason::kRequestInvalid);
     }
     return status;
+  }
+
+  // Aborts the kick before its curve into a safe stance (the CoM back to the middle).
+  KickStatus AbortBeforeKick(AbortReason why) noexcept {
+    machine.Abort();
+    abort_reason = why;
+    PlanReturnTo(stance.Center());
+    final_status = KickStatus::kAborted;
+    outcome.Aborted();
+    return KickStatus::kAborted;
   }
 
   void FillDiagnostics(const EstimatedState& est, const BalanceOutput& out) noexcept {

@@ -18,10 +18,11 @@ namespace {
 
 struct TickCounts {
   long allocations = 0;
-  int kicks = 0, waiting = 0, gave_up = 0;
+  int kicks = 0, waiting = 0, gave_up = 0, ball_moved = 0;
 };
 
-// 10000 ticks of kicks in alternating directions, a lift, stands, NaN input, the start gate's
+// 10000 ticks of kicks in alternating directions, a lift, stands, NaN input, a ball that moves out
+// of the kick (aborted: AbortReason::kBallMoved), the start gate's
 // wait and give-up and a noisy ball, with the allocations counted.
 TickCounts CountTicks(KickEngine& engine) {
   TickCounts n;
@@ -37,10 +38,11 @@ TickCounts CountTicks(KickEngine& engine) {
   for (int k = 0; k < 10000; ++k) {
     state.tick = static_cast<std::uint64_t>(k);
     state.time_s = 0.01 * k;
-    // every 400 ticks a new request: kicks in alternating directions, a lift, a stand, NaN input.
+    // every 400 ticks a new request: kicks in alternating directions, a lift, a stand, NaN input,
+    // a kick whose ball moves out of reach in the lift (variant 5).
+    const int variant = (k / 400) % 6;
     if (k % 400 == 0) {
       request.id = static_cast<std::uint32_t>(k / 400 + 1);
-      const int variant = (k / 400) % 5;
       request.action = variant == 3 ? KickAction::kLift : KickAction::kKick;
       request.ball_m = variant == 1 ? Eigen::Vector2d(0.17, 0.05) : Eigen::Vector2d(0.17, -0.05);
       request.target_m = variant == 2 ? Eigen::Vector2d(0.5, -2.0) : Eigen::Vector2d(2.0, 0.0);
@@ -48,6 +50,7 @@ TickCounts CountTicks(KickEngine& engine) {
       ++n.kicks;
     }
     if (k % 400 == 350) request.action = KickAction::kStand;
+    if (variant == 5 && k % 400 == 40) request.ball_m = {0.30, -0.05};
     if (k % 997 == 0) state.joint_angles_rad[3] = std::numeric_limits<double>::quiet_NaN();
     // the start gate's paths: every 4000 ticks, a swaying robot holds a kick until it is given up
     // (2.5 s), then a rolling ball holds one until it stops
@@ -65,6 +68,7 @@ TickCounts CountTicks(KickEngine& engine) {
     state.joint_angles_rad = cmd.angles_rad;
     if (cmd.status == KickStatus::kWaiting) ++n.waiting;
     if (cmd.status == KickStatus::kGaveUp) ++n.gave_up;
+    if (cmd.status == KickStatus::kAborted && cmd.abort_reason == AbortReason::kBallMoved) ++n.ball_moved;
   }
   g_counting = false;
   n.allocations = static_cast<long>(g_allocations.load());
@@ -85,6 +89,7 @@ TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
   KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
   const TickCounts n = CountTicks(engine);
   EXPECT_EQ(n.allocations, 0) << "heap allocations during " << n.kicks << " actions";
+  EXPECT_GE(n.ball_moved, 1) << "a moved ball aborted a kick";
   // the nearest-placement query of a refused kick (not for the tick, but allocation-free too)
   KickRequest refused;
   refused.action = KickAction::kKick;

@@ -361,6 +361,69 @@ TEST_F(KickEngineTest, BallMovedDuringSwingBackIsReplanned) {
   EXPECT_LT(across, 1e-9);
 }
 
+// Before the plan freezes, a ball (or target) that moves where the kick cannot be done aborts
+// it into a safe stance, with the reason a fresh request there would be refused for; a ball
+// that moves where the kick still works is followed (BallMovedDuringSwingBackIsReplanned).
+TEST_F(KickEngineTest, BallMovedOutOfTheKickAbortsIt) {
+  struct Case {
+    const char* what;
+    Phase at;               // the move happens on entering this phase
+    Eigen::Vector2d ball;   // the ball from then on
+    Eigen::Vector2d target;
+    bool aborts;
+  };
+  const Eigen::Vector2d start(0.17, -0.05), target(2.0, 0.0);
+  const Case cases[] = {
+      {"13 cm forward in the lift", Phase::kLift, {0.30, -0.05}, target, true},
+      {"7 cm inwards in the swing back", Phase::kSwingBack, {0.17, 0.02}, target, true},
+      {"beside the foot in the swing back", Phase::kSwingBack, {0.12, -0.20}, target, true},
+      {"target behind the robot in the lift", Phase::kLift, start, {-2.0, -0.05}, true},
+      {"2 cm in the swing back", Phase::kSwingBack, {0.19, -0.06}, target, false},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    KickEngine engine(config_, kUrdf);
+    KickRequest r = Kick(start.x(), start.y(), target.x(), target.y());
+    JointArray q = engine.StandPose();
+    Run run;
+    bool moved = false, kicked = false;
+    int aborted_ticks = 0;
+    for (int k = 0; k < 600; ++k) {
+      const JointCommand cmd = engine.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), r);
+      run.commands.push_back(cmd);
+      q = cmd.angles_rad;
+      if (!moved && cmd.phase == c.at) {
+        moved = true;
+        r.ball_m = c.ball;
+        r.target_m = c.target;
+      }
+      kicked = kicked || cmd.phase == Phase::kKick;
+      if (cmd.status == KickStatus::kAborted) ++aborted_ticks;
+      if (cmd.phase == Phase::kStand && k > 10 && cmd.status != KickStatus::kRunning) break;
+    }
+    ASSERT_TRUE(moved);
+    ExpectSafe(run);
+    const JointCommand& last = run.commands.back();
+    EXPECT_EQ(last.phase, Phase::kStand);
+    if (c.aborts) {
+      EXPECT_FALSE(kicked) << "the kick curve is never flown";
+      EXPECT_GE(aborted_ticks, 1);
+      EXPECT_EQ(last.status, KickStatus::kAborted);
+      EXPECT_EQ(last.abort_reason, AbortReason::kBallMoved);
+      // the reason is the one a fresh request with the same leg and strength there gets
+      EXPECT_NE(last.refusal, KickRefusal::kNone);
+      KickRequest fresh = r;
+      fresh.leg = KickLeg::kRight;
+      EXPECT_FALSE(engine.Accepts(fresh));
+    } else {
+      EXPECT_TRUE(kicked);
+      EXPECT_EQ(aborted_ticks, 0);
+      EXPECT_EQ(last.status, KickStatus::kDone);
+      EXPECT_EQ(last.abort_reason, AbortReason::kNone);
+    }
+  }
+}
+
 TEST_F(KickEngineTest, LegAndStrengthFollowTheRequest) {
   // ball in front of the left foot, target ahead → the left foot, a precise kick.
   Run run = RunKick(Kick(0.17, 0.05, 2.0, 0.05));
@@ -641,12 +704,15 @@ TEST_F(KickEngineTest, StartGateWaitsForARollingBallAndKicksItWhereItStopped) {
 // than the noise explains), and from half the swing back on the plan is frozen: a ball that
 // jumps 3 cm then changes neither the swing back nor the kick curve.
 TEST_F(KickEngineTest, NoisyBallKeepsTheSwingBackSteadyAndTheLatePlanFrozen) {
-  const auto swing_back_changes = [this](bool filter, bool jump_late, Eigen::Vector3d* contact) {
+  // sigma [m]: the ball's noise. Unfiltered, every noisy ball is taken as where the ball is, and
+  // one 1 cm inwards of (0.17, -0.05) brings the feet too close (the kick aborts: ball_moved);
+  // 2 mm keeps it kickable
+  const auto swing_back_changes = [this](bool filter, double sigma, bool jump_late, Eigen::Vector3d* contact) {
     KickEngineConfig c;
     c.ball_filter.enabled = filter;
     KickEngine engine(c, kUrdf);
     std::mt19937 rng(3);
-    std::normal_distribution<double> noise(0.0, 0.01);
+    std::normal_distribution<double> noise(0.0, sigma);
     KickRequest r = Kick(0.17, -0.05, 2.0, 0.0);
     JointArray q = engine.StandPose();
     int changes = 0;
@@ -666,11 +732,11 @@ TEST_F(KickEngineTest, NoisyBallKeepsTheSwingBackSteadyAndTheLatePlanFrozen) {
     return changes;
   };
   Eigen::Vector3d contact_filtered, contact_raw, contact_jump;
-  const int filtered = swing_back_changes(true, false, &contact_filtered);
-  const int raw = swing_back_changes(false, false, &contact_raw);
-  const int jumped = swing_back_changes(true, true, &contact_jump);
-  std::printf("swing-back point changes over the swing back with 1 cm noise: %d filtered, %d unfiltered\n", filtered,
-              raw);
+  const int filtered = swing_back_changes(true, 0.01, false, &contact_filtered);
+  const int raw = swing_back_changes(false, 0.002, false, &contact_raw);
+  const int jumped = swing_back_changes(true, 0.01, true, &contact_jump);
+  std::printf("swing-back point changes over the swing back: %d filtered (1 cm noise), %d unfiltered (2 mm noise)\n",
+              filtered, raw);
   EXPECT_LE(filtered, 2);
   EXPECT_GE(raw, 10);
   EXPECT_EQ(jumped, filtered) << "frozen from half the swing back";

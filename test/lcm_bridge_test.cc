@@ -139,7 +139,7 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
     in.kick_left = trial % 2 == 1;
     in.strong = trial % 3 == 1;
     in.phase_progress = std::abs(Bits(rng)) / 3.0;
-    in.abort_reason = static_cast<AbortReason>(trial % 3);
+    in.abort_reason = static_cast<AbortReason>(trial % 4);
     in.fault_joint = trial % (kNumJoints + 1) - 1;
     in.wait_reason = static_cast<WaitReason>(trial % 4);
     in.kick_id = static_cast<std::uint32_t>(trial) * 42949672U;
@@ -219,7 +219,7 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
   EXPECT_TRUE(FromLcm(msg, &out));
   EXPECT_EQ(out.status, KickStatus::kGaveUp);
   msg.status = 0;
-  msg.abort_reason = 3;
+  msg.abort_reason = 4;  // one past ABORT_BALL_MOVED
   EXPECT_FALSE(FromLcm(msg, &out));
   msg.abort_reason = 0;
   msg.fault_joint = 26;

@@ -109,6 +109,16 @@ naokick_experiment(strong_kick CHECKS --status ok --min-distance 3.2 --max-error
 #    e.g. at 0.8 s in the kick phase, is not re-planned: README "What is not there yet".)
 naokick_experiment(ball_moved_during_swing_back CHECKS --status ok --max-error 10 --distance-within 0.2
                    ARGS --move-ball 0.55:0.19,-0.06 --duration 15)
+# 7b. the ball moved before the plan freezes to where the kick cannot be done: 13 cm forward
+#     (out of the leg's reach), or beside the kicking foot (kicked on, it went 157 deg off). The
+#     engine aborts before the curve (AbortReason::kBallMoved, with the refusal a fresh request
+#     there gets), the ball is not touched and the robot stands.
+naokick_experiment(ball_moved_out_of_reach CHECKS --status aborted --outcome aborted --untouched
+                   --reason "the ball moved where it is out of the kicking leg's reach \\(ball_moved\\)"
+                   ARGS --move-ball 0.6:0.30,-0.05)
+naokick_experiment(ball_moved_beside_the_foot CHECKS --status aborted --outcome aborted --untouched
+                   --reason "the ball moved where .*\\(ball_moved\\)"
+                   ARGS --move-ball 0.6:0.12,-0.20)
 # 8. the whole 7-phase kick lasts the sum of its phases, with the default phase durations and
 #    with longer and shorter ones (test/config/phases_*.yaml; the kick phase lasts at least its
 #    points, the engine stretches it for the joints' velocity limits); default kick accurate: within

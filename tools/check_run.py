@@ -16,6 +16,7 @@ not produce a summary.
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -91,6 +92,8 @@ def main():
     ap.add_argument("--max-wait", type=float)
     ap.add_argument("--wait-reason", choices=["robot_swaying", "ball_rolling"])
     ap.add_argument("--motion-stable-at-end", action="store_true")
+    ap.add_argument("--reason", metavar="REGEX", help="the summary's reason matches this (re.search)")
+    ap.add_argument("--untouched", action="store_true", help="the ball was not touched")
     ap.add_argument("--max-edge-share", type=float,
                     help="largest share of post-kick ticks with the true ZMP within 7 mm of a toe/heel edge")
     a = ap.parse_args(argv[:split])
@@ -163,6 +166,10 @@ def main():
     if a.motion_stable_at_end:
         check(s["motion_stable_at_end"], "motion_stable is false at the end")
         check(s["motion_stable_after_end_s"] is not None, "motion_stable never came after the end")
+    if a.reason:
+        check(re.search(a.reason, s.get("reason") or "") is not None, f"reason {s.get('reason')!r} does not match {a.reason!r}")
+    if a.untouched:
+        check(not b["touched"], "the ball was touched")
     if a.max_edge_share is not None:
         n, edge = s["post_kick_ticks"], s["post_kick_edge_ticks"]
         check(n is not None and n > 0 and edge / n <= a.max_edge_share,

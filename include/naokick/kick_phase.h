@@ -100,6 +100,8 @@ enum class AbortReason : int {
   kNone = 0,
   kRequestInvalid,     ///< the ball or target became non-finite or out of range before the kick
   kJointNotFollowing,  ///< a joint stopped following its commands (JointCommand::fault_joint)
+  kBallMoved,          ///< before the kick the ball (or target) moved where the kick cannot be done
+                       ///< (JointCommand::refusal says why)
 };
 
 /// Why a kick request was refused (KickPlan::refusal, JointCommand::refusal), kNone otherwise.
@@ -132,6 +134,7 @@ constexpr std::string_view AbortReasonName(AbortReason r) noexcept {
     case AbortReason::kNone: return "none";
     case AbortReason::kRequestInvalid: return "request_invalid";
     case AbortReason::kJointNotFollowing: return "joint_not_following";
+    case AbortReason::kBallMoved: return "ball_moved";
   }
   return "unknown";
 }
