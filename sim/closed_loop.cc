@@ -340,6 +340,9 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   summary.post_kick_ticks = metrics.post_kick_ticks();
   summary.post_kick_edge_ticks = metrics.post_kick_edge_ticks();
   summary.one_foot_com_max_deviation_m = metrics.one_foot_com_max_deviation_m();
+  summary.leg_contact_ticks = metrics.leg_contact_ticks();
+  summary.leg_contact_max_depth_m = metrics.leg_contact_max_depth_m();
+  summary.foot_contact_ticks = metrics.foot_contact_ticks();
   summary.engine_tick_us = ComputeTimingStats(tick_us);
   summary.mj_step_us = ComputeTimingStats(std::vector<double>(plant->step_times_us().begin(), plant->step_times_us().end()));
   summary.ticks = static_cast<std::uint64_t>(ticks);

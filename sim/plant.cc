@@ -547,6 +547,9 @@ PlantStatus NaoPlant::Step() noexcept {
   // an event scheduled at t fires in the first step that starts at or after t (half a step of slack
   // absorbs the rounding of the accumulated time).
   const double slack = 0.5 * dt;
+  legs_touched_ = false;
+  legs_penetration_m_ = 0.0;
+  feet_touched_ = false;
   for (int i = 0; i < steps_per_tick_; ++i) {
     const double t = d->time;
     double fx = 0.0, fy = 0.0;
@@ -604,6 +607,17 @@ PlantStatus NaoPlant::Step() noexcept {
         first_touch_s_ = t;
       }
     }
+    // leg-leg contacts: the only contacts between two robot geoms (the explicit pairs are
+    // foot-floor, ball-floor and ball-foot)
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      if (!IsRobotGeom(con.geom1) || !IsRobotGeom(con.geom2)) continue;
+      legs_touched_ = true;
+      legs_penetration_m_ = std::max(legs_penetration_m_, -static_cast<double>(con.dist));
+      const bool foot1 = con.geom1 == foot_geom_[0] || con.geom1 == foot_geom_[1];
+      const bool foot2 = con.geom2 == foot_geom_[0] || con.geom2 == foot_geom_[1];
+      if (foot1 && foot2) feet_touched_ = true;
+    }
     if (!ball_touched_ && !config_.ball_velocity_m_s.isZero()) {
       ball_start_ = Eigen::Vector2d(d->qpos[ball_qpos_ + 0], d->qpos[ball_qpos_ + 1]);
     }
@@ -645,6 +659,9 @@ PlantTruth NaoPlant::Truth() const noexcept {
   t.torso_tilt_rad = std::acos(std::clamp(d->xmat[9 * torso_body_ + 8], -1.0, 1.0));
   t.ball_m = Eigen::Vector3d(d->xpos + 3 * ball_body_);
   t.ball_vel_m_s = Eigen::Vector3d(d->qvel + ball_qvel_);
+  t.legs_touched = legs_touched_;
+  t.legs_penetration_m = legs_penetration_m_;
+  t.feet_touched = feet_touched_;
   for (int s = 0; s < 2; ++s) {
     const std::size_t i = static_cast<std::size_t>(s);
     t.sole_m[i] = Eigen::Vector3d(d->site_xpos + 3 * sole_site_[i]);

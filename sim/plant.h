@@ -154,6 +154,13 @@ struct PlantTruth {
   Eigen::Vector3d ball_vel_m_s = Eigen::Vector3d::Zero();  ///< linear velocity of the ball centre [m/s]
   double torso_z_m = 0.0;
   double torso_tilt_rad = 0.0;  ///< angle between the torso z axis and the world z axis
+  /// The legs touched each other (a contact between a left-leg and a right-leg collision geom,
+  /// the scene's leg-leg bits) in any physics step of the last tick, and the deepest such
+  /// penetration over those steps [m] (0 without one).
+  bool legs_touched = false;
+  double legs_penetration_m = 0.0;
+  /// The same for contacts between the two feet (l_foot, r_foot) only.
+  bool feet_touched = false;
 };
 
 class NaoPlant {
@@ -303,6 +310,9 @@ class NaoPlant {
   std::size_t ball_moves_done_ = 0;  // config_.ball_moves is sorted by time
   bool ball_touched_ = false;
   double first_touch_s_ = -1.0;
+  bool legs_touched_ = false;        // in a step of the last tick (PlantTruth::legs_touched)
+  double legs_penetration_m_ = 0.0;  // the deepest of those contacts [m]
+  bool feet_touched_ = false;        // a foot-foot contact among them
   double ball_peak_speed_ = 0.0;
   Eigen::Vector2d ball_start_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d applied_impulse_ = Eigen::Vector2d::Zero();

@@ -105,6 +105,12 @@ void RunMetrics::OnTick(double t_s, const JointCommand& command, const PlantTrut
     }
     if (edge) ++span.sole_edge_ticks;
   }
+  if (truth.legs_touched) {
+    ++span.leg_contact_ticks;
+    ++leg_contact_ticks_;
+    leg_contact_max_depth_m_ = std::max(leg_contact_max_depth_m_, truth.legs_penetration_m);
+  }
+  if (truth.feet_touched) ++foot_contact_ticks_;
   // on one foot: from the first lift tick until a center or stand tick
   if (one_foot_ == OneFoot::kBefore && command.phase == Phase::kLift && truth.com_m.allFinite()) {
     one_foot_ = OneFoot::kOn;
@@ -155,7 +161,8 @@ std::string SummaryToJson(const RunSummary& s) {
                           {"contact_ticks", p.contact_ticks},
                           {"cop_min_margin_m", Optional(p.cop_min_margin_m)},
                           {"capture_point_min_margin_m", Optional(p.capture_point_min_margin_m)},
-                          {"sole_edge_ticks", p.sole_edge_ticks}});
+                          {"sole_edge_ticks", p.sole_edge_ticks},
+                          {"leg_contact_ticks", p.leg_contact_ticks}});
   }
   j["phases"] = phases;
   j["kick_duration_s"] = Optional(s.kick_duration_s);
@@ -213,6 +220,9 @@ std::string SummaryToJson(const RunSummary& s) {
   j["post_kick_ticks"] = s.post_kick_ticks;
   j["post_kick_edge_ticks"] = s.post_kick_edge_ticks;
   j["one_foot_com_max_deviation_m"] = Optional(s.one_foot_com_max_deviation_m);
+  j["leg_contact_ticks"] = s.leg_contact_ticks;
+  j["leg_contact_max_depth_m"] = Finite(s.leg_contact_max_depth_m);
+  j["foot_contact_ticks"] = s.foot_contact_ticks;
   j["ablations"] = Json{{"preview_enabled", s.preview_enabled},
                         {"feedback_enabled", s.feedback_enabled},
                         {"arms_enabled", s.arms_enabled}};

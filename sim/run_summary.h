@@ -42,6 +42,8 @@ struct PhaseSpan {
   std::optional<double> capture_point_min_margin_m;
   /// Ticks with the CoP within kSoleEdgeM of a sole's toe or heel edge.
   int sole_edge_ticks = 0;
+  /// Ticks in which the legs touched each other (PlantTruth::legs_touched).
+  int leg_contact_ticks = 0;
 };
 
 /// Median, 99th percentile (nearest rank) and maximum of a sample [same unit as the samples].
@@ -154,6 +156,12 @@ struct RunSummary {
   /// or the run ends [m]: the sway over the support foot, without the planned lean shift that
   /// com_max_deviation_m of a kick includes; none without a lift.
   std::optional<double> one_foot_com_max_deviation_m;
+  /// Ticks in which the legs touched each other (PlantTruth::legs_touched), and the deepest
+  /// penetration of those contacts [m] (0 and 0 without one).
+  int leg_contact_ticks = 0;
+  double leg_contact_max_depth_m = 0.0;
+  /// Of those, the ticks with a contact between the two feet (PlantTruth::feet_touched).
+  int foot_contact_ticks = 0;
   // echo of the run's set-up
   bool preview_enabled = true;
   bool feedback_enabled = true;
@@ -213,6 +221,9 @@ class RunMetrics {
   int post_kick_ticks() const noexcept { return post_kick_ticks_; }
   int post_kick_edge_ticks() const noexcept { return post_kick_edge_ticks_; }
   std::optional<double> one_foot_com_max_deviation_m() const noexcept { return one_foot_deviation_m_; }
+  int leg_contact_ticks() const noexcept { return leg_contact_ticks_; }
+  double leg_contact_max_depth_m() const noexcept { return leg_contact_max_depth_m_; }
+  int foot_contact_ticks() const noexcept { return foot_contact_ticks_; }
 
  private:
   DeviationAnchor anchor_;
@@ -227,6 +238,9 @@ class RunMetrics {
   std::optional<double> cop_min_margin_m_;
   std::optional<double> capture_min_margin_m_;
   bool put_down_seen_ = false;
+  int leg_contact_ticks_ = 0;
+  double leg_contact_max_depth_m_ = 0.0;
+  int foot_contact_ticks_ = 0;
   int post_kick_ticks_ = 0;
   int post_kick_edge_ticks_ = 0;
   enum class OneFoot { kBefore, kOn, kAfter } one_foot_ = OneFoot::kBefore;

@@ -105,6 +105,7 @@ struct KickEngine::Impl {
   KickRequest checked;  // the ball and target the plan was last checked for
   KickRefusal moved_refusal = KickRefusal::kNone;  // their check's verdict (kNone: kickable)
   int moved_out_ticks = 0;  // ticks in a row with a verdict other than kNone
+  double put_down_share = 1.0;  // FootMove::rotation_share of an aborted kick's put-down
   std::int64_t tick = 0;  // the plan's clock
   Eigen::Isometry3d foot_from = Eigen::Isometry3d::Identity();  // kicking sole at phase entry
   Eigen::Isometry3d foot_target = Eigen::Isometry3d::Identity();
@@ -329,7 +330,9 @@ struct KickEngine::Impl {
     move.rise_m = 0.0;
     // kept for the whole move (a share changed on the way would make the pose jump)
     move.position_share = machine.record().foot == FootMotion::kToSwingBack ? plan.swing_back_position_share : 1.0;
-    move.rotation_share = machine.record().foot == FootMotion::kOverBall ? plan.return_rotation_share : 1.0;
+    move.rotation_share = machine.record().foot == FootMotion::kOverBall ? plan.return_rotation_share
+                          : machine.record().foot == FootMotion::kToGround && machine.aborted() ? put_down_share
+                                                                                                : 1.0;
     move.Nominal(machine.PhaseTicks(machine.phase()) * config.dt_s);
     switch (machine.record().foot) {
       case FootMotion::kToLifted: move.to = stance.LiftedNeutral(kick_side); break;
@@ -450,6 +453,7 @@ struct KickEngine::Impl {
   KickStatus Accept(const KickRequest& request) noexcept {
     last_request_id = request.id;
     request_done = true;
+    put_down_share = 1.0;
     KickChoice choice = Choose(request);
     // balance scenarios: the support foot is given, the other one is the "kicking" leg.
     if (request.action != KickAction::kKick) choice.kick_side = request.support_left ? Side::kRight : Side::kLeft;
@@ -505,7 +509,9 @@ struct KickEngine::Impl {
       }
     } else if (joint_fault) {
       // the CoM goes over the other, healthy leg (or the middle for an arm), so the failed leg
-      // carries as little weight as possible.
+      // carries as little weight as possible. (Its put-down keeps the move from the phase's entry:
+      // the failed joint is not where it is commanded, and started from the command, a knee gone
+      // limp in the swing back let the robot end 3 cm outwards of the healthy sole.)
       machine.Abort();
       const int j = follow.failed_joint();
       const bool left_leg = j >= LegJoint(Side::kLeft, 0) && j < LegJoint(Side::kLeft, kNumLegJoints);
@@ -541,9 +547,22 @@ struct KickEngine::Impl {
     return status;
   }
 
+  // Aborts the running action (healthy joints). A foot in the air goes down from where it is
+  // commanded now (the move started from the pose at the phase's entry: the foot first jumped back
+  // there, rate-limited along no checked path), turning back first where turning in step would
+  // pass within the margin of the support foot.
+  void AbortMotion() noexcept {
+    const bool in_air = machine.FootInAir();
+    machine.Abort();
+    if (!in_air || machine.record().foot != FootMotion::kToGround) return;
+    foot_from = body.CommandedSole(kick_side, limiter.last());
+    const double share = planner.PutDownShare(kick_side, foot_from);
+    put_down_share = share > 0.0 ? share : 1.0;  // none keeps the margin: in step
+  }
+
   // Aborts the kick before its curve into a safe stance (the CoM back to the middle).
   KickStatus AbortBeforeKick(AbortReason why) noexcept {
-    machine.Abort();
+    AbortMotion();
     abort_reason = why;
     PlanReturnTo(stance.Center());
     final_status = KickStatus::kAborted;

@@ -152,6 +152,14 @@ double KickPlanner::ReturnShare(const KickPlan& plan) const noexcept {
   return FirstShareKeepingGap(plan.choice.kick_side, ReturnMove(plan, 1.0), &FootMove::rotation_share, kReturnRotationShare);
 }
 
+double KickPlanner::PutDownShare(Side kick_side, const Eigen::Isometry3d& from) const noexcept {
+  if (!from.matrix().allFinite()) return -1.0;
+  FootMove down;
+  down.from = from;
+  down.to = stance_.ground_sole(kick_side);
+  return FirstShareKeepingGap(kick_side, down, &FootMove::rotation_share, kReturnRotationShare);
+}
+
 double KickPlanner::FirstShareKeepingGap(Side side, FootMove move, double FootMove::*share,
                                          double alternative) const noexcept {
   for (const double s : {1.0, alternative}) {

@@ -76,6 +76,15 @@ double QuadDistance(const Quad& a, const Quad& b) {
 
 class KickPlannerTest : public KickPlannerWorld {
  protected:
+  // the swing back as the engine moves it: from the lifted neutral sole to the swing-back sole at
+  // the plan's swing_back_position_share
+  FootMove SwingBackAsFlown(const KickPlan& plan) const {
+    FootMove m;
+    m.from = stance_.LiftedNeutral(plan.choice.kick_side);
+    m.to = KickPlanner::SoleAtStrike(plan, plan.swing_back);
+    m.position_share = plan.swing_back_position_share;
+    return m;
+  }
 
   // accepted plans for seeded random balls around the feet and random bearings
   template <typename Check>
@@ -115,10 +124,7 @@ TEST_F(KickPlannerTest, TheFeetKeepTheirGapAlongTheWholeSwingBackAndKick) {
   const int accepted = ForAcceptedPlans(11u, 1500, [&](const KickRequest&, const KickPlan& plan) {
     const Side side = plan.choice.kick_side;
     const Quad support = Outline(model_.foot_outline(Other(side)), stance_.ground_sole(Other(side)));
-    FootMove swing_back;
-    swing_back.from = stance_.LiftedNeutral(side);
-    swing_back.to = KickPlanner::SoleAtStrike(plan, plan.swing_back);
-    swing_back.position_share = plan.swing_back_position_share;
+    const FootMove swing_back = SwingBackAsFlown(plan);
     for (int k = 0; k <= 400; ++k) {
       const double t = k / 400.0;
       const double swing = QuadDistance(Outline(model_.foot_outline(side), swing_back.At(t)), support);
@@ -133,6 +139,47 @@ TEST_F(KickPlannerTest, TheFeetKeepTheirGapAlongTheWholeSwingBackAndKick) {
   std::printf("%d accepted plans; smallest gap between the feet: kick %.5f m, swing back %.5f m (margin %.3f m)\n",
               accepted, worst, worst_swing, config_.bezier.support_margin_m);
   EXPECT_GT(accepted, 50);
+}
+
+// A kick aborted with the foot in the air goes straight down from where it is, turning in step or
+// back first (KickPlanner::PutDownShare): the share it names keeps the margin to the support foot
+// by the independent rectangle distance (400 poses). Abort points: along the swing back and the
+// first half of the curve.
+TEST_F(KickPlannerTest, AnAbortedKicksPutDownKeepsTheGapWhereAShareDoes) {
+  int poses = 0, turned_first = 0, none = 0;
+  const int accepted = ForAcceptedPlans(13u, 600, [&](const KickRequest&, const KickPlan& plan) {
+    const Side side = plan.choice.kick_side;
+    const Quad support = Outline(model_.foot_outline(Other(side)), stance_.ground_sole(Other(side)));
+    const FootMove swing_back = SwingBackAsFlown(plan);
+    std::array<Eigen::Isometry3d, 6> from = {swing_back.At(0.25), swing_back.At(0.5), swing_back.At(0.75), swing_back.At(1.0),
+                                             KickPlanner::SoleAtStrike(plan, plan.curve.Evaluate(0.25)),
+                                             KickPlanner::SoleAtStrike(plan, plan.curve.Evaluate(0.5))};
+    for (const Eigen::Isometry3d& f : from) {
+      auto gap = [&](double share) {
+        FootMove down;
+        down.from = f;
+        down.to = stance_.ground_sole(side);
+        down.rotation_share = share;
+        double g = 1e9;
+        for (int k = 0; k <= 400; ++k) g = std::min(g, QuadDistance(Outline(model_.foot_outline(side), down.At(k / 400.0)), support));
+        return g;
+      };
+      const double need = config_.bezier.support_margin_m - 1e-6;
+      const bool some = gap(1.0) >= need || gap(KickPlanner::kReturnRotationShare) >= need;  // by this test's measure
+      const double share = planner_.PutDownShare(side, f);
+      ++poses;
+      if (share > 0.0 && share != 1.0) ++turned_first;
+      if (share < 0.0) {  // the planner's check (100 poses and a guard) is the stricter one
+        ++none;
+        continue;
+      }
+      EXPECT_TRUE(some);
+      ASSERT_GE(gap(share), need) << "share " << share;
+    }
+  });
+  std::printf("%d accepted plans, %d abort poses: %d put down turned back first, %d with no share the planner finds to keep the margin\n",
+              accepted, poses, turned_first, none);
+  EXPECT_GT(accepted, 20);
 }
 
 TEST_F(KickPlannerTest, TheStrikingFaceFacesTheKickAndTheCurveEndsOnTheBallLine) {

@@ -98,8 +98,19 @@ add_test(NAME experiment_central_ball_straight
 set_tests_properties(experiment_central_ball_straight PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
 # 5. cross kick: the right foot's inside kicks the ball 65° to the left, from the ball kick_sim names
 #    for the request with the ball in front of the left foot (kick_sim_cli_cross_kick_feet_too_close)
-naokick_experiment(cross_kick CHECKS --status ok --leg right --max-error 10 --min-distance 0.5
+naokick_experiment(cross_kick CHECKS --status ok --leg right --max-error 10 --min-distance 0.5 --max-leg-contact-ticks 0
                    ARGS --ball 0.152516,-0.0177812 --target 0.982516,1.7322188)
+# 5b. the plant shows a collision of the legs: the same cross kick with the kicking hip pitch
+#     broken at 0.8 s, in the kick (the foot hangs in front of the left foot; the engine aborts),
+#     and aborted by a ball moved in its swing back: the foot goes down from where it is
+#     commanded, without touching the other leg (it went down from the swing back's start pose
+#     and touched it in 4 ticks, 2.7 mm deep). (Its swing back pushes the ball before the move, as
+#     README's cross-kick row says, so the ball counts as touched.)
+naokick_experiment(legs_touch_broken_hip CHECKS --status aborted --min-leg-contact-ticks 1
+                   ARGS --ball 0.152516,-0.0177812 --target 0.982516,1.7322188 --broken-joint RHipPitch:0.8)
+naokick_experiment(cross_kick_aborted_in_swing_back CHECKS --status aborted --max-leg-contact-ticks 0
+                   --reason "\\(ball_moved\\)"
+                   ARGS --ball 0.152516,-0.0177812 --target 0.982516,1.7322188 --move-ball 0.55:0.40,0.3)
 # 6. strong kick at full speed (no distance control): farther than the thesis' 1.6 m, and farther than the precise kick (2.8 m).
 naokick_experiment(strong_kick CHECKS --status ok --min-distance 3.2 --max-error 10
                    ARGS --kick strong --distance-model none)

@@ -94,6 +94,8 @@ def main():
     ap.add_argument("--motion-stable-at-end", action="store_true")
     ap.add_argument("--reason", metavar="REGEX", help="the summary's reason matches this (re.search)")
     ap.add_argument("--untouched", action="store_true", help="the ball was not touched")
+    ap.add_argument("--max-leg-contact-ticks", type=int, help="at most this many ticks with the legs touching each other")
+    ap.add_argument("--min-leg-contact-ticks", type=int, help="at least this many (the plant shows a collision)")
     ap.add_argument("--max-edge-share", type=float,
                     help="largest share of post-kick ticks with the true ZMP within 7 mm of a toe/heel edge")
     a = ap.parse_args(argv[:split])
@@ -170,6 +172,12 @@ def main():
         check(re.search(a.reason, s.get("reason") or "") is not None, f"reason {s.get('reason')!r} does not match {a.reason!r}")
     if a.untouched:
         check(not b["touched"], "the ball was touched")
+    if a.max_leg_contact_ticks is not None:
+        check(s["leg_contact_ticks"] <= a.max_leg_contact_ticks,
+              f"the legs touched in {s['leg_contact_ticks']} ticks (deepest {s['leg_contact_max_depth_m']:.4f} m) > {a.max_leg_contact_ticks}")
+    if a.min_leg_contact_ticks is not None:
+        check(s["leg_contact_ticks"] >= a.min_leg_contact_ticks,
+              f"the legs touched in {s['leg_contact_ticks']} ticks < {a.min_leg_contact_ticks}")
     if a.max_edge_share is not None:
         n, edge = s["post_kick_ticks"], s["post_kick_edge_ticks"]
         check(n is not None and n > 0 and edge / n <= a.max_edge_share,

@@ -35,6 +35,12 @@ REASONS = {"touches a foot": "ball_on_foot", "out of the kicking leg's reach": "
            "ball or target is invalid": "invalid_request"}
 
 
+def leg_contact(rec, key="leg_contact_ticks"):
+    """Ticks in which the legs (key foot_contact_ticks: the feet) touched each other in the run (0
+    for runs recorded before kick_sim reported it)."""
+    return (rec.get("summary") or {}).get(key, 0)
+
+
 def refusal_reason(rec):
     """The reason kick_sim named for a refused run (its stderr), or "none named"."""
     err = rec.get("stderr") or ""
@@ -131,6 +137,12 @@ def kick_map(recs, out):
             k = refusal_reason(r)
             reasons[k] = reasons.get(k, 0) + 1
     print("  refusals by reason: " + ", ".join(f"{v} {k}" for k, v in sorted(reasons.items())))
+    touched = [r for r in recs if outcome(r) != "refused" and leg_contact(r)]
+    feet = [r for r in touched if leg_contact(r, "foot_contact_ticks")]
+    where = sorted({r["params"]["bearing_deg"] for r in touched})
+    print(f"  accepted kicks whose legs touched each other: {len(touched)}"
+          + (f" (deepest {1000.0 * max(r['summary']['leg_contact_max_depth_m'] for r in touched):.2f} mm, "
+             f"bearings {', '.join(f'{b:g}' for b in where)}), {len(feet)} of them feet" if touched else ""))
     print("  per bearing, balls not on a foot: accepted (ok, aborted or fell) / all; within 10° of the accepted; "
           "median error of the ok kicks; falls")
     for b in bs:
@@ -237,7 +249,7 @@ def main():
     ap.add_argument("jsonl", nargs="+")
     ap.add_argument("--out-dir", default=".")
     ap.add_argument("--check", action="store_true",
-                    help="kick lines: exit 1 if an accepted kick fell or a refusal named no reason")
+                    help="kick lines: exit 1 if an accepted kick fell or had its feet touch each other, or a refusal named no reason")
     ap.add_argument("--no-plot", action="store_true", help="figures on stdout only")
     a = ap.parse_args()
     recs = load(a.jsonl)
@@ -253,11 +265,15 @@ def main():
             kicks = by_mode["kick"]
             fell = [r for r in kicks if outcome(r) == "fell"]
             unnamed = [r for r in kicks if outcome(r) == "refused" and refusal_reason(r) == "none named"]
+            touched = [r for r in kicks if outcome(r) != "refused" and leg_contact(r, "foot_contact_ticks")]
             for r in fell + unnamed:
                 print(f"CHECK FAILED: {outcome(r)} {json.dumps(r['params'])} {str(r.get('stderr'))[:200]}")
-            if fell or unnamed:
+            for r in touched:
+                print(f"CHECK FAILED: the feet touched in {leg_contact(r, 'foot_contact_ticks')} ticks: {json.dumps(r['params'])}")
+            if fell or unnamed or touched:
                 sys.exit(1)
-            print(f"check: {len(kicks)} kicks, none of the accepted fell, every refusal named its reason")
+            print(f"check: {len(kicks)} kicks, none of the accepted fell or had its feet touch, "
+                  "every refusal named its reason")
     if "balance" in by_mode:
         balance_map(by_mode["balance"], os.path.join(a.out_dir, "balance_map.png"))
     if "bisect_result" in by_mode:

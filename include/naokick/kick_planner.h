@@ -227,6 +227,12 @@ class KickPlanner {
   double ReturnShare(const KickPlan& plan) const noexcept;
   static constexpr int kSwingBackGapSamples = 100;
 
+  /// The rotation share of an aborted kick's put-down from the sole pose `from` (in the air) straight
+  /// to its ground pose that keeps bezier.support_margin_m to the support sole (MoveKeepsGap): 1 if
+  /// turning in step does, else kReturnRotationShare (turned back first) if that does, else −1
+  /// (none; also for a non-finite `from`).
+  double PutDownShare(Side kick_side, const Eigen::Isometry3d& from) const noexcept;
+
   /// Ticks of a kick phase that lasts `kick_time_s`: ⌈kick_time_s / Δt⌉ in [1, max_kick_ticks].
   int TicksFor(double kick_time_s) const noexcept;
 
