@@ -119,6 +119,7 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   out->strong = in.strong ? 1 : 0;
   out->phase_progress = in.phase_progress;
   out->abort_reason = static_cast<std::int8_t>(in.abort_reason);
+  out->refusal = static_cast<std::int8_t>(in.refusal);
   out->fault_joint = static_cast<std::int8_t>(in.fault_joint);
   PutDoneSignal(in, out);
   out->expected_distance_m = in.expected_distance_m;
@@ -152,6 +153,7 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   if (in.phase < C::PHASE_STAND || in.phase > C::PHASE_HOLD) return false;
   if (in.status < C::STATUS_IDLE || in.status > C::STATUS_GAVE_UP) return false;
   if (in.abort_reason < C::ABORT_NONE || in.abort_reason > C::ABORT_BALL_MOVED) return false;
+  if (in.refusal < C::REFUSAL_NONE || in.refusal > C::REFUSAL_BALL_IN_SWING_PATH) return false;
   if (in.fault_joint < -1 || in.fault_joint >= kNumJoints) return false;
   if (in.wait_reason < C::WAIT_NONE || in.wait_reason > C::WAIT_SWAYING_AND_ROLLING) return false;
   if (in.outcome < C::OUTCOME_NONE || in.outcome > C::OUTCOME_GAVE_UP) return false;
@@ -169,6 +171,7 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   out->strong = in.strong != 0;
   out->phase_progress = in.phase_progress;
   out->abort_reason = static_cast<AbortReason>(in.abort_reason);
+  out->refusal = static_cast<KickRefusal>(in.refusal);
   out->fault_joint = in.fault_joint;
   out->wait_reason = static_cast<WaitReason>(in.wait_reason);
   out->kick_id = static_cast<std::uint32_t>(in.kick_id);

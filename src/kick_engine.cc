@@ -194,26 +194,39 @@ struct KickEngine::Impl {
     return p == Phase::kKick;
   }
 
+  // The plan freezes on the next tick (PlanFrozen() then): the last tick whose ball the kick
+  // curve is built for. The lift's last tick where the swing back freezes on its first.
+  bool PlanFreezesNextTick() const noexcept {
+    const double f = config.ball_filter.freeze_swing_back;
+    const int swing_back = machine.PhaseTicks(Phase::kSwingBack);
+    switch (machine.phase()) {
+      case Phase::kLift:
+        return machine.ticks_in_phase() + 1 >= machine.PhaseTicks(Phase::kLift) && 1.0 / swing_back >= f;
+      case Phase::kSwingBack:  // progress() of the next tick, (ticks + 2) / N
+        return static_cast<double>(machine.ticks_in_phase() + 2) / swing_back >= f;
+      default: return false;
+    }
+  }
+
   // A kick under way whose ball or target moved (by more than 0.1 mm, the swing back's cache)
-  // while the plan still follows it: true where the kick can no longer be done, and has not been
-  // for kMovedOutTicks ticks in a row or on the last tick before the plan freezes (`refusal` then
-  // says why): one stray ball sample (without the ball filter, 1 cm noise) does not end a kick. Plan()'s checks for the kept face, run only on a
-  // tick whose ball moved (BallFilter: rarely).
+  // while the plan still follows it: true where the kick, with its leg, strength and face, can no
+  // longer be done (KickPlanner::Recheck; `refusal` then says why) on kMovedOutTicks ticks in a
+  // row, or on the last tick before the plan freezes. A ball refused for fewer ticks and back
+  // (one stray sample without the ball filter) does not end the kick, unless that is the ball the
+  // curve would be built for. The check runs on the ticks whose ball or target moved.
   bool BallMovedOutOfKick(const KickRequest& request) noexcept {
     constexpr int kMovedOutTicks = 5;
-    if (request.action != KickAction::kKick || PlanFrozen() || !plan.accepted()) return false;
+    if (machine.action() != KickAction::kKick || request.action != KickAction::kKick || PlanFrozen() ||
+        !plan.accepted()) {
+      return false;
+    }
     constexpr double kMovedM = 1e-4;
     if ((request.ball_m - checked.ball_m).norm() > kMovedM || (request.target_m - checked.target_m).norm() > kMovedM) {
       checked = request;
       moved_refusal = planner.Recheck(request, plan, &recheck);
     }
     moved_out_ticks = moved_refusal == KickRefusal::kNone ? 0 : moved_out_ticks + 1;
-    // the last tick before the plan freezes: the curve will be built for this ball
-    const bool last_check =
-        machine.phase() == Phase::kSwingBack &&
-        static_cast<double>(machine.ticks_in_phase() + 2) / machine.PhaseTicks(Phase::kSwingBack) >=
-            config.ball_filter.freeze_swing_back;
-    if (moved_out_ticks == 0 || (moved_out_ticks < kMovedOutTicks && !last_check)) return false;
+    if (moved_out_ticks == 0 || (moved_out_ticks < kMovedOutTicks && !PlanFreezesNextTick())) return false;
     refusal = moved_refusal;
     return true;
   }
@@ -454,6 +467,9 @@ struct KickEngine::Impl {
     last_request_id = request.id;
     request_done = true;
     put_down_share = 1.0;
+    checked = request;
+    moved_refusal = KickRefusal::kNone;
+    moved_out_ticks = 0;
     KickChoice choice = Choose(request);
     // balance scenarios: the support foot is given, the other one is the "kicking" leg.
     if (request.action != KickAction::kKick) choice.kick_side = request.support_left ? Side::kRight : Side::kLeft;
@@ -461,9 +477,6 @@ struct KickEngine::Impl {
     if (request.action == KickAction::kKick) {
       plan = planner.Plan(request, choice);
       refusal = plan.refusal;
-      checked = request;
-      moved_refusal = KickRefusal::kNone;
-      moved_out_ticks = 0;
       if (!plan.accepted()) {
         final_status = KickStatus::kUnreachable;
         outcome.Refused(request.id, state_tick, state_time_s);

@@ -361,60 +361,87 @@ TEST_F(KickEngineTest, BallMovedDuringSwingBackIsReplanned) {
   EXPECT_LT(across, 1e-9);
 }
 
-// Before the plan freezes, a ball (or target) that moves where the kick cannot be done aborts
-// it into a safe stance, with the reason a fresh request there would be refused for; a ball
-// that moves where the kick still works is followed (BallMovedDuringSwingBackIsReplanned).
+// Before the plan freezes, a ball (or target) that moves where the kick under way (its leg,
+// strength and face) cannot be done aborts it into a safe stance, with the reason, once that
+// holds for 5 ticks or on the last tick before the freeze; a ball refused for fewer ticks and back
+// is followed, and so is one that moves where the kick still works
+// (BallMovedDuringSwingBackIsReplanned).
 TEST_F(KickEngineTest, BallMovedOutOfTheKickAbortsIt) {
+  const double f = config_.ball_filter.freeze_swing_back;
   struct Case {
     const char* what;
-    Phase at;               // the move happens on entering this phase
-    Eigen::Vector2d ball;   // the ball from then on
-    Eigen::Vector2d target;
-    bool aborts;
+    Phase at;              // the move starts on the tick after the first one in this phase ...
+    bool last_before_freeze;  // ... or on the last tick before the plan freezes
+    int for_ticks;         // the ball (and target) stay moved this many ticks (0: for good)
+    Eigen::Vector2d ball, target;
+    KickRefusal why;       // kNone: the kick goes on
+    bool raw = false;      // without the ball filter: the engine sees each request's ball at once
   };
   const Eigen::Vector2d start(0.17, -0.05), target(2.0, 0.0);
   const Case cases[] = {
-      {"13 cm forward in the lift", Phase::kLift, {0.30, -0.05}, target, true},
-      {"7 cm inwards in the swing back", Phase::kSwingBack, {0.17, 0.02}, target, true},
-      {"beside the foot in the swing back", Phase::kSwingBack, {0.12, -0.20}, target, true},
-      {"target behind the robot in the lift", Phase::kLift, start, {-2.0, -0.05}, true},
-      {"2 cm in the swing back", Phase::kSwingBack, {0.19, -0.06}, target, false},
+      {"13 cm forward in the lift", Phase::kLift, false, 0, {0.30, -0.05}, target, KickRefusal::kOutOfReach},
+      {"7 cm inwards in the swing back", Phase::kSwingBack, false, 0, {0.17, 0.02}, target, KickRefusal::kFeetTooClose},
+      {"beside the foot in the swing back", Phase::kSwingBack, false, 0, {0.12, -0.20}, target, KickRefusal::kOutOfReach},
+      {"target behind the robot in the lift", Phase::kLift, false, 0, start, {-2.0, -0.05}, KickRefusal::kOutOfReach},
+      {"2 cm in the swing back", Phase::kSwingBack, false, 0, {0.19, -0.06}, target, KickRefusal::kNone},
+      {"13 cm forward for 3 ticks of the lift, unfiltered", Phase::kLift, false, 3, {0.30, -0.05}, target,
+       KickRefusal::kNone, true},
+      {"13 cm forward on the last tick before the freeze, unfiltered", Phase::kSwingBack, true, 0, {0.30, -0.05}, target,
+       KickRefusal::kOutOfReach, true},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.what);
-    KickEngine engine(config_, kUrdf);
-    KickRequest r = Kick(start.x(), start.y(), target.x(), target.y());
+    KickEngineConfig config = config_;
+    config.ball_filter.enabled = !c.raw;
+    KickEngine engine(config, kUrdf);
+    const KickRequest original = Kick(start.x(), start.y(), target.x(), target.y());
+    KickRequest r = original;
     JointArray q = engine.StandPose();
     Run run;
-    bool moved = false, kicked = false;
-    int aborted_ticks = 0;
+    int moved_at = -1, in_phase = 0, aborted_ticks = 0;
+    bool kicked = false;
+    double progress_step = 0.0, last_progress = 0.0;
     for (int k = 0; k < 600; ++k) {
       const JointCommand cmd = engine.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), r);
       run.commands.push_back(cmd);
       q = cmd.angles_rad;
-      if (!moved && cmd.phase == c.at) {
-        moved = true;
-        r.ball_m = c.ball;
-        r.target_m = c.target;
-      }
       kicked = kicked || cmd.phase == Phase::kKick;
       if (cmd.status == KickStatus::kAborted) ++aborted_ticks;
       if (cmd.phase == Phase::kStand && k > 10 && cmd.status != KickStatus::kRunning) break;
+      // which request the next tick gets
+      in_phase = cmd.phase == c.at ? in_phase + 1 : 0;
+      if (cmd.phase == Phase::kSwingBack && in_phase >= 2) progress_step = cmd.phase_progress - last_progress;
+      last_progress = cmd.phase_progress;
+      bool start_now = false;
+      if (moved_at < 0 && !c.last_before_freeze) start_now = in_phase == 1;
+      if (moved_at < 0 && c.last_before_freeze && progress_step > 0.0) {
+        // the next tick's progress is below the freeze, the one after it not
+        start_now = cmd.phase_progress + progress_step < f - 1e-9 && cmd.phase_progress + 2.0 * progress_step >= f - 1e-9;
+      }
+      if (start_now) {
+        moved_at = k + 1;
+        r.ball_m = c.ball;
+        r.target_m = c.target;
+      }
+      if (moved_at >= 0 && c.for_ticks > 0 && k + 1 == moved_at + c.for_ticks) {
+        r.ball_m = original.ball_m;
+        r.target_m = original.target_m;
+      }
     }
-    ASSERT_TRUE(moved);
+    ASSERT_GE(moved_at, 0);
     ExpectSafe(run);
     const JointCommand& last = run.commands.back();
     EXPECT_EQ(last.phase, Phase::kStand);
-    if (c.aborts) {
+    if (c.why != KickRefusal::kNone) {
       EXPECT_FALSE(kicked) << "the kick curve is never flown";
       EXPECT_GE(aborted_ticks, 1);
       EXPECT_EQ(last.status, KickStatus::kAborted);
       EXPECT_EQ(last.abort_reason, AbortReason::kBallMoved);
-      // the reason is the one a fresh request with the same leg and strength there gets
-      EXPECT_NE(last.refusal, KickRefusal::kNone);
-      KickRequest fresh = r;
-      fresh.leg = KickLeg::kRight;
-      EXPECT_FALSE(engine.Accepts(fresh));
+      EXPECT_EQ(last.refusal, c.why) << KickRefusalText(last.refusal);
+      if (c.last_before_freeze) {  // aborted on the tick the ball moved, not 5 ticks later
+        ASSERT_GT(static_cast<int>(run.commands.size()), moved_at);
+        EXPECT_EQ(run.commands[static_cast<std::size_t>(moved_at)].status, KickStatus::kAborted);
+      }
     } else {
       EXPECT_TRUE(kicked);
       EXPECT_EQ(aborted_ticks, 0);
@@ -704,10 +731,13 @@ TEST_F(KickEngineTest, StartGateWaitsForARollingBallAndKicksItWhereItStopped) {
 // than the noise explains), and from half the swing back on the plan is frozen: a ball that
 // jumps 3 cm then changes neither the swing back nor the kick curve.
 TEST_F(KickEngineTest, NoisyBallKeepsTheSwingBackSteadyAndTheLatePlanFrozen) {
-  // sigma [m]: the ball's noise. Unfiltered, every noisy ball is taken as where the ball is, and
-  // one 1 cm inwards of (0.17, -0.05) brings the feet too close (the kick aborts: ball_moved);
-  // 2 mm keeps it kickable
-  const auto swing_back_changes = [this](bool filter, double sigma, bool jump_late, Eigen::Vector3d* contact) {
+  // sigma [m]: the ball's noise. Unfiltered, every noisy ball is taken as where the ball is; one
+  // 1 cm inwards of (0.17, -0.05) brings the feet too close, but none stays there for 5 ticks or
+  // comes on the tick before the freeze with this seed, so the kick goes on (ball_moved otherwise)
+  bool ball_moved_abort = false;  // of the last run
+  const auto swing_back_changes = [this, &ball_moved_abort](bool filter, double sigma, bool jump_late,
+                                                            Eigen::Vector3d* contact) {
+    ball_moved_abort = false;
     KickEngineConfig c;
     c.ball_filter.enabled = filter;
     KickEngine engine(c, kUrdf);
@@ -722,6 +752,7 @@ TEST_F(KickEngineTest, NoisyBallKeepsTheSwingBackSteadyAndTheLatePlanFrozen) {
       seen.ball_m += Eigen::Vector2d(noise(rng), noise(rng));
       const JointCommand cmd = engine.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), seen);
       q = cmd.angles_rad;
+      ball_moved_abort = ball_moved_abort || cmd.abort_reason == AbortReason::kBallMoved;
       if (cmd.phase == Phase::kSwingBack) {
         if (last.allFinite() && cmd.diag.swing_back_m != last) ++changes;
         last = cmd.diag.swing_back_m;
@@ -733,10 +764,12 @@ TEST_F(KickEngineTest, NoisyBallKeepsTheSwingBackSteadyAndTheLatePlanFrozen) {
   };
   Eigen::Vector3d contact_filtered, contact_raw, contact_jump;
   const int filtered = swing_back_changes(true, 0.01, false, &contact_filtered);
-  const int raw = swing_back_changes(false, 0.002, false, &contact_raw);
+  EXPECT_FALSE(ball_moved_abort);
+  const int raw = swing_back_changes(false, 0.01, false, &contact_raw);
+  EXPECT_FALSE(ball_moved_abort) << "unfiltered, no noisy ball stays out of the kick for 5 ticks or at the freeze";
   const int jumped = swing_back_changes(true, 0.01, true, &contact_jump);
-  std::printf("swing-back point changes over the swing back: %d filtered (1 cm noise), %d unfiltered (2 mm noise)\n",
-              filtered, raw);
+  std::printf("swing-back point changes over the swing back with 1 cm noise: %d filtered, %d unfiltered\n", filtered,
+              raw);
   EXPECT_LE(filtered, 2);
   EXPECT_GE(raw, 10);
   EXPECT_EQ(jumped, filtered) << "frozen from half the swing back";

@@ -175,11 +175,16 @@ TEST_F(KickPlannerTest, AnAbortedKicksPutDownKeepsTheGapWhereAShareDoes) {
       }
       EXPECT_TRUE(some);
       ASSERT_GE(gap(share), need) << "share " << share;
+      // turning in step where that clears the margin by more than the planner's sampling and guard
+      if (gap(1.0) >= need + 0.002) {
+        EXPECT_EQ(share, 1.0);
+      }
     }
   });
   std::printf("%d accepted plans, %d abort poses: %d put down turned back first, %d with no share the planner finds to keep the margin\n",
               accepted, poses, turned_first, none);
   EXPECT_GT(accepted, 20);
+  EXPECT_LT(none, poses / 10) << "31 of 1176 when this test was written";
 }
 
 TEST_F(KickPlannerTest, TheStrikingFaceFacesTheKickAndTheCurveEndsOnTheBallLine) {

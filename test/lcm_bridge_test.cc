@@ -140,6 +140,7 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
     in.strong = trial % 3 == 1;
     in.phase_progress = std::abs(Bits(rng)) / 3.0;
     in.abort_reason = static_cast<AbortReason>(trial % 4);
+    in.refusal = static_cast<KickRefusal>(trial % 6);
     in.fault_joint = trial % (kNumJoints + 1) - 1;
     in.wait_reason = static_cast<WaitReason>(trial % 4);
     in.kick_id = static_cast<std::uint32_t>(trial) * 42949672U;
@@ -179,6 +180,7 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
     EXPECT_EQ(out.kick_left, in.kick_left);
     EXPECT_EQ(out.strong, in.strong);
     EXPECT_EQ(out.abort_reason, in.abort_reason);
+    EXPECT_EQ(out.refusal, in.refusal);
     EXPECT_EQ(out.fault_joint, in.fault_joint);
     EXPECT_TRUE(SameBits(out.phase_progress, in.phase_progress));
     EXPECT_EQ(out.wait_reason, in.wait_reason);
@@ -222,6 +224,14 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
   msg.abort_reason = 4;  // one past ABORT_BALL_MOVED
   EXPECT_FALSE(FromLcm(msg, &out));
   msg.abort_reason = 0;
+  msg.refusal = 6;  // one past REFUSAL_BALL_IN_SWING_PATH
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.refusal = -1;
+  EXPECT_FALSE(FromLcm(msg, &out));
+  msg.refusal = naokick_lcm::joint_command_t::REFUSAL_BALL_IN_SWING_PATH;
+  EXPECT_TRUE(FromLcm(msg, &out));
+  EXPECT_EQ(out.refusal, KickRefusal::kBallInSwingPath);
+  msg.refusal = 0;
   msg.fault_joint = 26;
   EXPECT_FALSE(FromLcm(msg, &out));
   msg.fault_joint = -2;

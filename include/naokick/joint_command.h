@@ -50,7 +50,8 @@ struct JointCommand {
   bool strong = false;      ///< strength of the current/last kick (true: strong)
   double phase_progress = 0.0;  ///< 0..1 within the current phase
   AbortReason abort_reason = AbortReason::kNone;  ///< why the current/last kick was aborted
-  KickRefusal refusal = KickRefusal::kNone;       ///< why the last kick request was refused (status kUnreachable)
+  KickRefusal refusal = KickRefusal::kNone;       ///< why the last kick request was refused (status kUnreachable), or why a kick
+                                                  ///< aborted for abort_reason kBallMoved can no longer be done
   /// Distance control of the current/last kick: the rest distance the model expects for the
   /// planned foot speed [m] (0 without a model) and whether the requested distance was out of
   /// the kick's range (then the longest or shortest kick is made).
