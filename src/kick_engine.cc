@@ -103,6 +103,7 @@ struct KickEngine::Impl {
   KickPlan plan;
   KickPlan recheck;  // scratch of the moved ball's check (KickPlanner::Recheck)
   KickRequest checked;  // the ball and target the plan was last checked for
+  KickRequest accepted_for;  // the ball and target the kick was accepted for
   KickRefusal moved_refusal = KickRefusal::kNone;  // their check's verdict (kNone: kickable)
   int moved_out_ticks = 0;  // ticks in a row with a verdict other than kNone
   double put_down_share = 1.0;  // FootMove::rotation_share of an aborted kick's put-down
@@ -213,11 +214,25 @@ struct KickEngine::Impl {
   // longer be done (KickPlanner::Recheck; `refusal` then says why) on kMovedOutTicks ticks in a
   // row, or on the last tick before the plan freezes. A ball refused for fewer ticks and back
   // (one stray sample without the ball filter) does not end the kick, unless that is the ball the
-  // curve would be built for. The check runs on the ticks whose ball or target moved.
+  // curve would be built for. The check runs on the ticks whose ball or target moved, once the
+  // ball lies more than kFarM from where the kick was accepted or the kick direction turned more
+  // than kTurnRad: closer, the kick goes on as before, following the ball (a placement within
+  // millimetres of a refusal's edge, the strong -40 deg kick, aborted on a ball estimate 2 mm
+  // noisy that it kicked 1.5 deg off).
   bool BallMovedOutOfKick(const KickRequest& request) noexcept {
     constexpr int kMovedOutTicks = 5;
+    constexpr double kFarM = 0.02;  // the placement regions' half-size
+    constexpr double kTurnRad = 10.0 * M_PI / 180.0;  // the regions' direction claim
     if (machine.action() != KickAction::kKick || request.action != KickAction::kKick || PlanFrozen() ||
         !plan.accepted()) {
+      return false;
+    }
+    const Eigen::Vector2d d0 = accepted_for.target_m - accepted_for.ball_m, d1 = request.target_m - request.ball_m;
+    const double turn = std::abs(std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1)));
+    if ((request.ball_m - accepted_for.ball_m).norm() <= kFarM && !(turn > kTurnRad)) {
+      moved_refusal = KickRefusal::kNone;
+      moved_out_ticks = 0;
+      checked = request;
       return false;
     }
     constexpr double kMovedM = 1e-4;
@@ -468,6 +483,7 @@ struct KickEngine::Impl {
     request_done = true;
     put_down_share = 1.0;
     checked = request;
+    accepted_for = request;
     moved_refusal = KickRefusal::kNone;
     moved_out_ticks = 0;
     KickChoice choice = Choose(request);
