@@ -188,25 +188,25 @@ struct KickEngine::Impl {
   }
 
   // the ball and target the kick is planned for stay as they are from ball_filter.freeze_swing_back
-  // of the swing back until the kick has ended (the foot is about to meet the ball, or on its curve)
-  bool PlanFrozen() const noexcept {
-    const Phase p = machine.phase();
-    if (p == Phase::kSwingBack) return machine.progress() >= config.ball_filter.freeze_swing_back;
+  // of the swing back until the kick has ended (the foot is about to meet the ball, or on its curve):
+  // frozen `ticks` ticks into phase `p` (the swing back's progress (ticks + 1) / N, as
+  // KickStateMachine::progress())
+  bool FrozenAt(Phase p, int ticks) const noexcept {
+    if (p == Phase::kSwingBack) {
+      return static_cast<double>(ticks + 1) / machine.PhaseTicks(p) >= config.ball_filter.freeze_swing_back;
+    }
     return p == Phase::kKick;
   }
+  bool PlanFrozen() const noexcept { return FrozenAt(machine.phase(), machine.ticks_in_phase()); }
 
-  // The plan freezes on the next tick (PlanFrozen() then): the last tick whose ball the kick
-  // curve is built for. The lift's last tick where the swing back freezes on its first.
+  // The plan freezes on the next tick: this is the last tick whose ball the kick curve is built
+  // for (the lift's last tick where the swing back freezes on its first).
   bool PlanFreezesNextTick() const noexcept {
-    const double f = config.ball_filter.freeze_swing_back;
-    const int swing_back = machine.PhaseTicks(Phase::kSwingBack);
-    switch (machine.phase()) {
-      case Phase::kLift:
-        return machine.ticks_in_phase() + 1 >= machine.PhaseTicks(Phase::kLift) && 1.0 / swing_back >= f;
-      case Phase::kSwingBack:  // progress() of the next tick, (ticks + 2) / N
-        return static_cast<double>(machine.ticks_in_phase() + 2) / swing_back >= f;
-      default: return false;
-    }
+    const Phase p = machine.phase();
+    if (p != Phase::kLift && p != Phase::kSwingBack) return false;
+    const int next = machine.ticks_in_phase() + 1;
+    if (next < machine.PhaseTicks(p)) return FrozenAt(p, next);
+    return FrozenAt(p == Phase::kLift ? Phase::kSwingBack : Phase::kKick, 0);
   }
 
   // A kick under way whose ball or target moved (by more than 0.1 mm, the swing back's cache)

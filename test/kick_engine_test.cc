@@ -364,7 +364,8 @@ TEST_F(KickEngineTest, BallMovedDuringSwingBackIsReplanned) {
 // Before the plan freezes, a ball (or target) that moves where the kick under way (its leg,
 // strength and face) cannot be done aborts it into a safe stance, with the reason, once that
 // holds for 5 ticks or on the last tick before the freeze; a ball refused for fewer ticks and back
-// is followed, and so is one that moves where the kick still works
+// is followed, and so are one within 2 cm of where the kick was accepted and one that moves where
+// the kick still works
 // (BallMovedDuringSwingBackIsReplanned).
 TEST_F(KickEngineTest, BallMovedOutOfTheKickAbortsIt) {
   const double f = config_.ball_filter.freeze_swing_back;
@@ -384,6 +385,10 @@ TEST_F(KickEngineTest, BallMovedOutOfTheKickAbortsIt) {
       {"beside the foot in the swing back", Phase::kSwingBack, false, 0, {0.12, -0.20}, target, KickRefusal::kOutOfReach},
       {"target behind the robot in the lift", Phase::kLift, false, 0, start, {-2.0, -0.05}, KickRefusal::kOutOfReach},
       {"2 cm in the swing back", Phase::kSwingBack, false, 0, {0.19, -0.06}, target, KickRefusal::kNone},
+      // refused by the check (a fresh request 1 cm inwards is: the feet too close), but within 2 cm
+      // of where the kick was accepted: followed, as a ball estimate wandering near a placement
+      {"1.5 cm inwards in the swing back, within the 2 cm gate", Phase::kSwingBack, false, 0, {0.17, -0.035}, target,
+       KickRefusal::kNone},
       {"13 cm forward for 3 ticks of the lift, unfiltered", Phase::kLift, false, 3, {0.30, -0.05}, target,
        KickRefusal::kNone, true},
       {"13 cm forward on the last tick before the freeze, unfiltered", Phase::kSwingBack, true, 0, {0.30, -0.05}, target,
