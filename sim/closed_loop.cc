@@ -260,6 +260,7 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
         summary.ball.face = StrikeFaceName(StrikeFaceFor(cmd.diag.face_normal_rad, cmd.kick_left));
         summary.ball.expected_distance_m = cmd.expected_distance_m;
         summary.ball.ball_along_kick_m = cmd.diag.ball_along_kick_m;
+        summary.ball.aim_offset_deg = cmd.diag.aim_offset_rad * 180.0 / M_PI;
         summary.ball.distance_limit = DistanceLimitName(cmd.distance_limit);
       }
       if (!kick_started && cmd.status == KickStatus::kUnreachable) {

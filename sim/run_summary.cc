@@ -177,6 +177,7 @@ std::string SummaryToJson(const RunSummary& s) {
                    {"requested_distance_m", Finite(s.ball.requested_distance_m)},
                    {"expected_distance_m", Finite(s.ball.expected_distance_m)},
                    {"ball_along_kick_m", Finite(s.ball.ball_along_kick_m)},
+                   {"aim_offset_deg", Finite(s.ball.aim_offset_deg)},
                    {"distance_limit", s.ball.distance_limit},
                    {"direction_deg", Optional(s.ball.direction_deg)},
                    {"target_direction_deg", Finite(s.ball.target_direction_deg)},

@@ -84,6 +84,7 @@ struct BallSummary {
   std::string face = "none";                 ///< striking face (toe, inside, outside, heel)
   double requested_distance_m = 0.0;         ///< |target − ball start|
   double expected_distance_m = 0.0;          ///< the engine's distance model for the planned kick (0: none)
+  double aim_offset_deg = 0.0;               ///< the face's turn from the target direction (KickPlan::aim_offset_rad) [deg]
   double ball_along_kick_m = 0.0;            ///< the plan's ball offset along the kick from the geometric placement
   std::string distance_limit = "uncontrolled";  ///< none | longest | shortest | uncontrolled
   bool at_rest = true;                       ///< the ball rolled slower than 5 mm/s when the run ended

@@ -143,6 +143,7 @@ struct KickEngine::Impl {
         gate(config.gate),
         stability(config.stable),
         ball_filter(config.ball_filter) {
+    planner.SetRegionTable(&regions);  // its aim offsets (empty until one is loaded or set)
     ResetState();
   }
 
@@ -616,6 +617,7 @@ struct KickEngine::Impl {
     diag.kick_ticks = plan.choice.num_points;
     diag.face_normal_rad = plan.face_normal_rad;
     diag.ball_along_kick_m = plan.ball_along_kick_m;
+    diag.aim_offset_rad = plan.aim_offset_rad;
   }
 
   JointCommand Tick(const RobotState& state, const KickRequest& request) noexcept {

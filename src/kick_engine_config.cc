@@ -48,6 +48,8 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "stiffness_rise_per_s", &c->stiffness_rise_per_s);
   AddDouble(&t, "distance.foot_speed_mps", &c->distance.foot_speed_mps);
   AddDouble(&t, "distance.foot_lag_s", &c->distance.foot_lag_s);
+  AddBool(&t, "aim.fixed", &c->aim.fixed);
+  AddDouble(&t, "aim.fixed_offset_rad", &c->aim.fixed_offset_rad);
   AddDouble(&t, "distance.cruise_before_contact_m", &c->distance.cruise_before_contact_m);
   AddDouble(&t, "distance.lift_slope", &c->distance.lift_slope);
   AddDouble(&t, "distance.strong_lift_slope", &c->distance.strong_lift_slope);
@@ -279,6 +281,10 @@ void EstimatorConfig::Validate() const {
           "[0.05, 1.5] rad");
 }
 
+void AimConfig::Validate() const {
+  Require(In(fixed_offset_rad, -0.5, 0.5), "aim.fixed_offset_rad", fixed_offset_rad, "[-0.5, 0.5] rad");
+}
+
 void KickEngineConfig::Validate() const {
   Require(In(dt_s, 1e-3, 0.1), "dt_s", dt_s, "[0.001, 0.1] s");
   Require(In(max_foot_yaw_rad, 0.0, 1.2), "max_foot_yaw_rad", max_foot_yaw_rad, "[0, 1.2] rad");
@@ -292,6 +298,7 @@ void KickEngineConfig::Validate() const {
     throw std::invalid_argument("max_kick_ticks = " + std::to_string(max_kick_ticks) + " is out of range [1, 1000]");
   }
   stance.Validate();
+  aim.Validate();
   balance.Validate();
   estimator.Validate();
   ValidateAtTick(preview, dt_s);

@@ -69,6 +69,7 @@ void ReadEntries(const YAML::Node& list, const std::string& path, const char* ke
       r.min_foot_speed_mps = lo;
       r.max_foot_speed_mps = hi;
     }
+    r.aim_offset_rad = e["aim_offset_deg"] ? number("aim_offset_deg", -30.0, 30.0) * M_PI / 180.0 : 0.0;
     (*out)[static_cast<std::size_t>((*count)++)] = r;
   }
 }
@@ -119,6 +120,7 @@ bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntrie
   out->bearing_rad = b;
   out->shift_u_m = (1.0 - w) * lo.shift_u_m + w * hi.shift_u_m;
   out->shift_v_m = (1.0 - w) * lo.shift_v_m + w * hi.shift_v_m;
+  out->aim_offset_rad = (1.0 - w) * lo.aim_offset_rad + w * hi.aim_offset_rad;
   const auto none = [](const KickRegionEntry& e) {
     return !(e.back_m > 0.0 && e.front_m > 0.0 && e.right_m > 0.0 && e.left_m > 0.0);
   };
@@ -131,7 +133,8 @@ bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntrie
                          std::abs(lo.max_foot_speed_mps - hi.max_foot_speed_mps) < 1e-9;
   out->min_foot_speed_mps = lo.min_foot_speed_mps;
   out->max_foot_speed_mps = lo.max_foot_speed_mps;
-  if (none(lo) || none(hi) || !same_band || !(u1 > u0) || !(v1 > v0)) {
+  const bool same_aim = std::abs(lo.aim_offset_rad - hi.aim_offset_rad) < 1e-9;
+  if (none(lo) || none(hi) || !same_band || !same_aim || !(u1 > u0) || !(v1 > v0)) {
     out->back_m = out->front_m = out->right_m = out->left_m = 0.0;
     return true;
   }

@@ -33,6 +33,13 @@ constexpr int kReachSamples = 100;
 // (with 5 mm, 3 of 303 sampled plans left the leg's reach by up to 3.93 mm, most at the curve's end)
 constexpr double kCurveReachM = 0.001;
 
+// the request with its target turned by `offset` [rad] about the ball (the aimed request)
+KickRequest Aimed(const KickRequest& request, double offset) noexcept {
+  KickRequest aimed = request;
+  if (offset != 0.0) aimed.target_m = request.ball_m + Eigen::Rotation2Dd(offset).toRotationMatrix() * (request.target_m - request.ball_m);
+  return aimed;
+}
+
 // The placement query's default leg for a kick along `bearing` [rad] (the region table's): left
 // for bearings in (0, π), else right.
 Side DefaultLeg(double bearing) noexcept {
@@ -254,7 +261,8 @@ double KickPlanner::FollowThrough(const KickPlan& plan) const noexcept {
              : config_.bezier.follow_through_m;
 }
 
-bool KickPlanner::CurveEndReaches(const KickRequest& request, KickPlan* plan) const noexcept {
+bool KickPlanner::CurveEndReaches(const KickRequest& request_in, KickPlan* plan) const noexcept {
+  const KickRequest request = Aimed(request_in, plan->aim_offset_rad);
   const Eigen::Vector2d d = (request.target_m - request.ball_m).normalized();
   if (!d.allFinite() || !request.ball_m.allFinite()) return true;  // Geometry() decides
   const FaceFrame f = SetFace(request, d, plan);
@@ -268,18 +276,20 @@ bool KickPlanner::CurveEndReaches(const KickRequest& request, KickPlan* plan) co
 // The planner works in the frame F = the world turned by −θ about z (θ the foot yaw), where the
 // kicking foot is not yawed, so its strike point, swing-back crop and support-foot clearance
 // apply unchanged; the results are turned back by +θ.
-bool KickPlanner::Geometry(const KickRequest& request, bool with_curve, KickPlan* plan) const noexcept {
+bool KickPlanner::Geometry(const KickRequest& asked, bool with_curve, KickPlan* plan) const noexcept {
   const Side side = plan->choice.kick_side;
   const Side support = Other(side);
+  // everything below is planned along the aimed direction (KickPlan::aim_offset_rad)
+  const KickRequest request = Aimed(asked, plan->aim_offset_rad);
   const Eigen::Vector2d d = (request.target_m - request.ball_m).normalized();
   if (!d.allFinite() || !request.ball_m.allFinite()) return false;  // keep the last plan
-  if (plan->have_request && ((plan->planned_ball - request.ball_m).norm() > 1e-4 ||
-                             (plan->planned_target - request.target_m).norm() > 1e-4)) {
+  if (plan->have_request && ((plan->planned_ball - asked.ball_m).norm() > 1e-4 ||
+                             (plan->planned_target - asked.target_m).norm() > 1e-4)) {
     ++plan->replans;
   }
   plan->have_request = true;
-  plan->planned_ball = request.ball_m;
-  plan->planned_target = request.target_m;
+  plan->planned_ball = asked.ball_m;
+  plan->planned_target = asked.target_m;
   const FaceFrame frame = SetFace(request, d, plan);
   const Eigen::Isometry3d& to_f = frame.to_f;
   const Eigen::Matrix2d& back = frame.back;
@@ -373,6 +383,27 @@ bool KickPlanner::FaceTurnsAlong(double face, double bearing) const noexcept {
 
 KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool swing_back_ball,
                                  KickPlan* plan) const noexcept {
+  const Eigen::Vector2d d = request.target_m - request.ball_m;
+  plan->aim_offset_rad = AimOffsetFor(std::atan2(d.y(), d.x()), plan->choice);
+  return CheckFace(request, face, swing_back_ball, plan);
+}
+
+Eigen::Vector2d KickPlanner::AimedDirection(const KickRequest& request, const KickChoice& choice) const noexcept {
+  const Eigen::Vector2d d = (request.target_m - request.ball_m).normalized();
+  return Eigen::Rotation2Dd(AimOffsetFor(std::atan2(d.y(), d.x()), choice)).toRotationMatrix() * d;
+}
+
+double KickPlanner::AimOffsetFor(double bearing, const KickChoice& choice) const noexcept {
+  if (config_.aim.fixed) return config_.aim.fixed_offset_rad;
+  if (regions_ == nullptr || !std::isfinite(bearing) || choice.kick_side != DefaultLeg(bearing)) return 0.0;
+  KickRegionEntry e;
+  const bool found = choice.strong ? RegionSizeFor(regions_->strong, regions_->strong_count, bearing, kRegionGapRad, &e)
+                                   : RegionSizeFor(regions_->precise, regions_->precise_count, bearing, kRegionGapRad, &e);
+  return found ? e.aim_offset_rad : 0.0;
+}
+
+KickRefusal KickPlanner::CheckFace(const KickRequest& request, double face, bool swing_back_ball,
+                                   KickPlan* plan) const noexcept {
   const Side support = Other(plan->choice.kick_side);
   plan->face_normal_rad = face;
   plan->swing_back_valid = false;  // a new face: a new swing back
@@ -428,7 +459,8 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
     return plan;
   }
   std::array<double, 4> faces{};
-  const Eigen::Vector2d d = (request.target_m - request.ball_m).normalized();
+  // the faces are ranked for the direction they are planned along (KickPlan::aim_offset_rad)
+  const Eigen::Vector2d d = AimedDirection(request, choice);
   RankFaces(choice.kick_side, d, &faces);
   const double bearing = std::atan2(d.y(), d.x());
   // the refusal reports why the best-ranked face fails
@@ -450,7 +482,7 @@ KickRefusal KickPlanner::Recheck(const KickRequest& request, const KickPlan& cur
     return KickRefusal::kInvalidRequest;
   }
   if (BallOnFoot(request.ball_m)) return KickRefusal::kBallOnFoot;
-  const Eigen::Vector2d d = (request.target_m - request.ball_m).normalized();
+  const Eigen::Vector2d d = AimedDirection(request, current.choice);
   // the foot yaw cannot turn the kept face along the new direction: no yaw of the leg reaches it
   if (!FaceTurnsAlong(current.face_normal_rad, std::atan2(d.y(), d.x()))) return KickRefusal::kOutOfReach;
   // the swing back's ball clearance is not a reason: the swing back is under way and follows the
@@ -488,7 +520,7 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
   // under distance control the toe rises past the contact plane (KickDistanceConfig::lift_slope)
   plan->lift_slope = 0.0;
   plan->lift_max_m = 0.0;
-  const Eigen::Vector2d offset = plan->planned_target - plan->planned_ball;
+  const Eigen::Vector2d offset = plan->AimedOffset();
   if (v_c > 0.0 && offset.norm() > 0.0) {
     // from the last timing sample at or before the contact: the steps before it keep their
     // joint timing, so the foot arrives as fast as on the level curve
@@ -538,7 +570,7 @@ void KickPlanner::Time(const Eigen::Isometry3d& torso, double hip_yaw_pitch_rad,
     const double t_c = plan->contact_parameter;
     const double s_c = curve.ArcLengthAt(t_c);
     // v_c is the speed along the kick direction: along the path, v_c / cos(tangent, d)
-    const Eigen::Vector2d d2 = (plan->planned_target - plan->planned_ball).normalized();
+    const Eigen::Vector2d d2 = plan->AimedOffset().normalized();
     const Eigen::Vector3d tangent = curve.Derivative(t_c).normalized();
     const double along = std::max(0.3, tangent.x() * d2.x() + tangent.y() * d2.y());
     const double v_path = v_c / (std::isfinite(along) ? along : 1.0);
@@ -664,7 +696,7 @@ double KickPlanner::PhaseFraction(const KickPlan& plan, double t) noexcept {
 }
 
 double KickPlanner::ContactParameter(const KickPlan& plan) const noexcept {
-  const Eigen::Vector2d d2 = plan.planned_target - plan.planned_ball;
+  const Eigen::Vector2d d2 = plan.AimedOffset();
   if (!(d2.norm() > 0.0) || plan.curve.num_control_points() < 2) return 1.0;
   const Eigen::Vector3d d(d2.x() / d2.norm(), d2.y() / d2.norm(), 0.0);
   const Eigen::Vector3d c(plan.planned_ball.x() - config_.bezier.ball_radius_m * d.x(),
@@ -703,14 +735,14 @@ Eigen::Vector2d KickPlanner::GeometricPlacement(Side side, double foot_yaw_rad, 
 }
 
 double KickPlanner::BallAlongKick(const KickPlan& plan) const noexcept {
-  const Eigen::Vector2d offset = plan.planned_target - plan.planned_ball;
+  const Eigen::Vector2d offset = plan.AimedOffset();
   if (!(offset.norm() > 0.0) || !plan.planned_ball.allFinite()) return 0.0;
   const Eigen::Vector2d d = offset / offset.norm();
   return (plan.planned_ball - GeometricPlacement(plan.choice.kick_side, plan.foot_yaw_rad, d)).dot(d);
 }
 
 void KickPlanner::SetContactSpeed(KickPlan* plan) const noexcept {
-  const Eigen::Vector2d d2 = plan->planned_target - plan->planned_ball;
+  const Eigen::Vector2d d2 = plan->AimedOffset();
   if (!(d2.norm() > 0.0) || plan->curve.num_control_points() < 2) {
     plan->contact_speed_mps = 0.0;
     return;

@@ -89,6 +89,8 @@ const Key kKeys[] = {
     {"faces.inner_penalty_rad", 'd'},
     {"faces.heel_penalty_rad", 'd'},
     {"faces.over_yaw_weight", 'd'},
+    {"aim.fixed", 'b'},
+    {"aim.fixed_offset_rad", 'd'},
     {"falling.arm_pitch_rad", 'd'},
     {"falling.arm_roll_rad", 'd'},
     {"falling.stiffness", 'd'},

@@ -105,6 +105,7 @@ TEST(KickEngineConfigTest, EveryFieldOfEveryConfigStructHasAKey) {
       {"joint_follow.", CountFields<JointFollowConfig>(), 1},
       {"body.", CountFields<WholeBodyConfig>(), 0},
       {"faces.", CountFields<FaceChoiceConfig>(), 0},
+      {"aim.", CountFields<AimConfig>(), 0},
       {"falling.", CountFields<FallingConfig>(), 0},
       {"request.", CountFields<RequestLimitsConfig>(), 0},
       {"gate.", CountFields<StartGateConfig>(), 1},

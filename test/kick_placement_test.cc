@@ -240,6 +240,34 @@ TEST(KickRegionTable, ABandedRegionIsClaimedBetweenNeighboursOfTheSameBandOnly) 
   }
 }
 
+// An entry's aim offset (aim_offset_deg, the face's turn the bearing was calibrated with) is read
+// in degrees and interpolated between two entries like the shift; a region is claimed between
+// neighbours of the same offset only (a kick there would have to lie in both).
+TEST(KickRegionTable, AnAimedRegionIsClaimedBetweenNeighboursOfTheSameAimOnly) {
+  const auto table = [&](const char* aim0, const char* aim1) {
+    return LoadKickRegionTable(Write("regions_aim.yaml", std::string("precise:\n") +
+                                                             "  - {bearing_deg: 0, back_m: 0.03, front_m: 0.03, right_m: 0.03, left_m: 0.03" + aim0 + "}\n" +
+                                                             "  - {bearing_deg: 15, back_m: 0.03, front_m: 0.03, right_m: 0.03, left_m: 0.03" + aim1 + "}\n"));
+  };
+  KickRegionEntry e;
+  const KickRegionTable same = table(", aim_offset_deg: 6", ", aim_offset_deg: 6");
+  EXPECT_NEAR(same.precise[0].aim_offset_rad, 6.0 * M_PI / 180.0, 1e-15);
+  ASSERT_TRUE(RegionSizeFor(same.precise, same.precise_count, 7.5 * M_PI / 180.0, 0.27, &e));
+  EXPECT_NEAR(e.back_m + e.front_m, 0.06, 1e-12);
+  EXPECT_NEAR(e.aim_offset_rad, 6.0 * M_PI / 180.0, 1e-12);
+  const KickRegionTable differ = table(", aim_offset_deg: 6", "");
+  ASSERT_TRUE(RegionSizeFor(differ.precise, differ.precise_count, 5.0 * M_PI / 180.0, 0.27, &e));
+  EXPECT_DOUBLE_EQ(e.back_m + e.front_m + e.right_m + e.left_m, 0.0);
+  EXPECT_NEAR(e.aim_offset_rad, 4.0 * M_PI / 180.0, 1e-12);  // 2/3 of 6° at 5° of 0–15°
+  ASSERT_TRUE(RegionSizeFor(differ.precise, differ.precise_count, 0.0, 0.27, &e));  // its own entry
+  EXPECT_DOUBLE_EQ(e.back_m, 0.03);
+  for (const char* bad : {"31", "-30.5", "a", "[1]", ".nan"}) {
+    EXPECT_NE(Refusal(std::string("precise: [{bearing_deg: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0, "
+                                  "aim_offset_deg: ") + bad + "}]\n").find("precise[0].aim_offset_deg"),
+              std::string::npos) << bad;
+  }
+}
+
 TEST(KickRegionTable, RefusesBadFilesNamingTheEntry) {
   EXPECT_NE(Refusal("precise: [{bearing_deg: 0, back_m: -0.01, front_m: 0, right_m: 0, left_m: 0}]\n")
                 .find("precise[0].back_m"), std::string::npos);

@@ -214,6 +214,73 @@ TEST_F(KickPlannerTest, TheStrikingFaceFacesTheKickAndTheCurveEndsOnTheBallLine)
   });
 }
 
+// A plan aimed off the target (KickPlan::aim_offset_rad, AimConfig) is the plan for the target
+// turned about the ball by the offset: its face, foot yaw, strike point and curve are those of
+// the unaimed plan for the turned target, to the last bit (seeded random requests), while the
+// plan keeps the target it was asked for (a re-plan for the same request counts none). The
+// offset comes from aim.fixed or from the region table's entry for the kick's bearing, for the
+// table's (default) leg only.
+TEST_F(KickPlannerTest, AnAimedPlanIsThePlanForTheTargetTurnedAboutTheBall) {
+  constexpr double kOffset = 0.12;
+  KickEngineConfig aimed_config = config_;
+  aimed_config.aim.fixed = true;
+  aimed_config.aim.fixed_offset_rad = kOffset;
+  const KickPlanner aimed(aimed_config, stance_, body_, Limits());
+  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(kOffset).toRotationMatrix();
+  int compared = 0;
+  ForAcceptedPlans(31u, 600, [&](const KickRequest& r, const KickPlan&) {
+    KickRequest turned = r;
+    turned.target_m = r.ball_m + turn * (r.target_m - r.ball_m);
+    const KickChoice choice = machine_.Choose(r);
+    const KickPlan a = aimed.Plan(r, choice), b = planner_.Plan(turned, choice);
+    ASSERT_EQ(a.accepted(), b.accepted());
+    if (!a.accepted()) return;
+    ++compared;
+    EXPECT_DOUBLE_EQ(a.aim_offset_rad, kOffset);
+    EXPECT_DOUBLE_EQ(b.aim_offset_rad, 0.0);
+    EXPECT_EQ(a.face_normal_rad, b.face_normal_rad);
+    EXPECT_NEAR(a.foot_yaw_rad, b.foot_yaw_rad, 1e-12);
+    EXPECT_LT((a.strike_offset - b.strike_offset).norm(), 1e-12);
+    ASSERT_EQ(a.curve.num_control_points(), b.curve.num_control_points());
+    for (int i = 0; i < a.curve.num_control_points(); ++i) {
+      EXPECT_LT((a.curve.control_point(i) - b.curve.control_point(i)).norm(), 1e-9) << "control point " << i;
+    }
+    EXPECT_LT((a.planned_target - r.target_m).norm(), 1e-15);  // the target asked for
+    EXPECT_LT((a.AimedOffset() - (turned.target_m - r.ball_m)).norm(), 1e-12);
+    KickPlan again = a;
+    EXPECT_TRUE(aimed.UpdateSwingBack(r, &again));
+    EXPECT_EQ(again.replans, 0);
+    EXPECT_LT((again.swing_back - a.swing_back).norm(), 1e-12);
+  });
+  EXPECT_GT(compared, 100);
+  // from the region table: its entry's offset at a calibrated bearing, interpolated between two,
+  // for the default leg (left at 60°) only
+  KickRegionTable table;
+  table.precise_count = 3;
+  table.precise[0].bearing_rad = 0.0;
+  table.precise[1].bearing_rad = M_PI / 3.0;
+  table.precise[1].aim_offset_rad = 0.1;
+  table.precise[2].bearing_rad = M_PI / 2.0;
+  KickPlanner from_table(config_, stance_, body_, Limits());
+  from_table.SetRegionTable(&table);
+  const KickPlacement p = planner_.Placement(M_PI / 3.0, KickMode::kPrecise, KickLeg::kAuto, KickRegionTable{});
+  ASSERT_EQ(p.status, PlacementStatus::kOk);
+  for (const double bearing : {M_PI / 3.0, M_PI / 3.0 + M_PI / 12.0}) {
+    KickRequest r;
+    r.action = KickAction::kKick;
+    r.ball_m = p.placement;
+    r.target_m = r.ball_m + 2.0 * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    KickChoice choice = machine_.Choose(r);
+    ASSERT_EQ(choice.kick_side, Side::kLeft);
+    const double expected = bearing == M_PI / 3.0 ? 0.1 : 0.05;  // half-way to the 90° entry's 0
+    const KickPlan left = from_table.Plan(r, choice);
+    ASSERT_TRUE(left.accepted());
+    EXPECT_NEAR(left.aim_offset_rad, expected, 1e-12);
+    choice.kick_side = Side::kRight;  // not the leg the table was measured with
+    EXPECT_DOUBLE_EQ(from_table.Plan(r, choice).aim_offset_rad, 0.0);
+  }
+}
+
 TEST_F(KickPlannerTest, TheLegReachesEveryPointOfTheCurve) {
   int worst_count = 0;
   double worst = 0.0;

@@ -35,6 +35,7 @@ struct KickDiagnostics {
   int kick_ticks = 0;              ///< planned length of the kick phase [ticks]
   double face_normal_rad = 0.0;    ///< striking face's outward normal in the sole frame (0 toe, π heel)
   double ball_along_kick_m = 0.0;  ///< the ball's offset along the kick from the geometric placement (KickPlan) [m]
+  double aim_offset_rad = 0.0;     ///< the face's turn from the target direction (KickPlan::aim_offset_rad) [rad]
   double joint_error_rad = 0.0;  ///< largest joint tracking error this tick (JointFollowMonitor)
 };
 

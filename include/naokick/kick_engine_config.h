@@ -116,6 +116,18 @@ struct FaceChoiceConfig {
   void Validate() const;
 };
 
+/// The face's turn from the target direction (KickPlan::aim_offset_rad). A foot that meets the
+/// ball moving across the face's normal drags it sideways, and where the support foot blocks the
+/// run-up along the kick line (the side kicks to about ±60°) the ball goes several degrees short
+/// of the target, on one side. The region table (tools/calibrate_regions.py) measures that bias
+/// per bearing and stores the turn that cancels it (KickRegionEntry::aim_offset_rad); with
+/// `fixed` every kick is turned by fixed_offset_rad instead (the calibration's probe).
+struct AimConfig {
+  bool fixed = false;             ///< every kick turned by fixed_offset_rad, not the table's
+  double fixed_offset_rad = 0.0;  ///< counter-clockwise [rad], [-0.5, 0.5]
+  void Validate() const;
+};
+
 /// The protective pose once a fall is detected: the stand pose with both shoulders pitched to
 /// arm_pitch_rad (forward-down, to catch) and rolled outward by arm_roll_rad, every joint at
 /// `stiffness` (the engine stays there until the fall is released or Reset()).
@@ -174,6 +186,7 @@ struct KickEngineConfig {
   JointFollowConfig joint_follow;
   WholeBodyConfig body;
   FaceChoiceConfig faces;
+  AimConfig aim;
   FallingConfig falling;
   RequestLimitsConfig request;
   /// When a kick request may start (StartGate): robot calm, ball still, bounded wait.

@@ -38,6 +38,11 @@ struct KickRegionEntry {
   double left_m = 0.0;
   double min_foot_speed_mps = 0.0;
   double max_foot_speed_mps = 0.0;
+  /// The face's turn from the target direction the bearing was calibrated with [rad],
+  /// counter-clockwise (KickPlan::aim_offset_rad; AimConfig): where the kicks went short of the
+  /// target on one side, the calibration turns the face by the negative of their median error and
+  /// measures the region again; 0: the face along the target.
+  double aim_offset_rad = 0.0;
 };
 
 /// The calibration of the regions, one entry per calibrated bearing (sorted by bearing in
@@ -57,7 +62,7 @@ inline constexpr double kMinRegionAreaM2 = 16e-4;
 
 /// Reads a region table (YAML: `precise:`/`strong:` lists of {bearing_deg, shift_u_m, shift_v_m,
 /// back_m, front_m, right_m, left_m, foot_speeds_mps}, the shifts optional (0), foot_speeds_mps an
-/// optional [lo, hi] band [m/s]; `provenance:` free text). Throws std::runtime_error naming the file
+/// optional [lo, hi] band [m/s], aim_offset_deg optional (0) in [−30, 30]; `provenance:` free text). Throws std::runtime_error naming the file
 /// and the bad entry (non-finite or negative sizes, sizes above 0.2 m, shifts outside [−0.1, 0.1] m,
 /// bearings outside [−180, 180], unsorted or repeated bearings, a band not 0 < lo ≤ hi ≤ 5 m/s,
 /// more than kMaxEntries).
@@ -115,8 +120,8 @@ struct KickPlacement {
 /// shift, in the kick frame), so the claim lies inside both; the shift is clamped into it, 2 cm
 /// from its sides where it is 4 cm wide or more (else to its middle), and the sizes are measured
 /// from there. No region (zero sizes) where either neighbour has none, the rectangles do not
-/// overlap, or the two were checked at different speed bands (KickRegionEntry: a kick between them
-/// would need to lie in both). False if the table has fewer than two entries or the bearing lies
+/// overlap, or the two were checked at different speed bands or aim offsets (KickRegionEntry: a kick
+/// between them would need to lie in both). The aim offset is interpolated like the shift. False if the table has fewer than two entries or the bearing lies
 /// further than `max_gap_rad` from a calibrated one.
 bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count,
                    double bearing_rad, double max_gap_rad, KickRegionEntry* out) noexcept;

@@ -96,6 +96,16 @@ struct KickPlan {
   bool have_request = false;                                 ///< ball/target below are set
   Eigen::Vector2d planned_ball = Eigen::Vector2d::Zero();    ///< ball of the last planning step
   Eigen::Vector2d planned_target = Eigen::Vector2d::Zero();  ///< target of the last planning step
+  /// The face's turn from the target direction d [rad], counter-clockwise (AimConfig): the face,
+  /// the contact point c = ball − r·d_a, the foot yaw and the curve are planned along
+  /// d_a = R(aim_offset_rad)·d, so that the ball, dragged towards the foot's motion by
+  /// predicted_drag_rad, leaves along d. Set by Plan() (0 with aim.enabled false) and kept for
+  /// the kick's later planning steps.
+  double aim_offset_rad = 0.0;
+  /// planned_target − planned_ball turned by aim_offset_rad: the offset the face is planned along [m].
+  Eigen::Vector2d AimedOffset() const noexcept {
+    return Eigen::Rotation2Dd(aim_offset_rad).toRotationMatrix() * (planned_target - planned_ball);
+  }
 
   // the swing-back point's inputs, so an unchanged ball and direction reuse it
   bool swing_back_valid = false;
@@ -123,7 +133,8 @@ class KickPlanner {
   /// kBallInSwingPath), and whose
   /// swing-back point (WholeBodyIK::LegReaches: FK of the IK answer within 5 mm) and curve (at 101
   /// evenly spaced parameters, within 1 mm) the kicking leg reaches (the torso over the support foot,
-  /// turned by half the foot yaw) is taken.
+  /// turned by half the foot yaw) is taken. Faces, yaw, contact and curve are planned along the
+  /// kick direction turned by AimOffsetFor() (KickPlan::aim_offset_rad; 0 without an aimed table).
   KickPlan Plan(const KickRequest& request, const KickChoice& choice) const noexcept;
 
   /// Whether the kick `current` can still be done for `request` (its ball or target moved since
@@ -146,6 +157,9 @@ class KickPlanner {
 
   /// The distance model Time() controls the kick's speed with (nullptr: none; not owned).
   void SetDistanceModel(const KickDistanceModel* model) noexcept { distance_ = model; }
+  /// The region table whose aim offsets Plan() turns the face by (KickRegionEntry::aim_offset_rad);
+  /// nullptr (the default): none. Not owned; it must outlive the planner or be reset.
+  void SetRegionTable(const KickRegionTable* table) noexcept { regions_ = table; }
 
   /// The curve's time law for the kicking leg from `torso` with the shared hip yaw-pitch at
   /// `hip_yaw_pitch_rad`: Δτ_i = max_j |q_j(t_{i+1}) − q_j(t_i)| / (η v_j) over the curve
@@ -304,6 +318,14 @@ class KickPlanner {
   /// Plan()'s checks for one face (leg and strength of plan->choice; the swing back's ball
   /// clearance only with `swing_back_ball`): kNone and the plan filled in, or the first check it fails.
   KickRefusal TryFace(const KickRequest& request, double face, bool swing_back_ball, KickPlan* plan) const noexcept;
+  /// TryFace()'s checks at the plan's aim_offset_rad as it is.
+  KickRefusal CheckFace(const KickRequest& request, double face, bool swing_back_ball, KickPlan* plan) const noexcept;
+  /// The face's turn for a kick along `bearing` [rad] with `choice`'s leg and strength: aim.fixed's,
+  /// else the region table's (RegionSizeFor's interpolation; the table's default leg only, 0
+  /// without a table or for the other leg).
+  double AimOffsetFor(double bearing, const KickChoice& choice) const noexcept;
+  /// The unit kick direction turned by AimOffsetFor (NaN for a target on the ball).
+  Eigen::Vector2d AimedDirection(const KickRequest& request, const KickChoice& choice) const noexcept;
   void RankFaces(Side side, const Eigen::Vector2d& d, std::array<double, 4>* normals) const noexcept;
   double FootYawFor(double face_normal, const Eigen::Vector2d& d) const noexcept;
   /// Whether the swing back to `strike` at position share `share` keeps the kicking foot's outline
@@ -337,6 +359,7 @@ class KickPlanner {
   /// the miss of the best-ranked face at most, max(0, (π/4 + Δp − max_foot_yaw_rad)/(1 + w)).
   double face_miss_bound_rad_ = 0.0;
   const KickDistanceModel* distance_ = nullptr;
+  const KickRegionTable* regions_ = nullptr;
   const KickEngineConfig& config_;
   const Stance& stance_;
   const WholeBodyIK& body_;

@@ -25,6 +25,7 @@ joint_follow: {enabled: true, leg_error_limit_rad: 0.1, error_limit_rad: 0.3, re
 max_kick_ticks: 100
 body: {max_torso_yaw_rad: 0.6, max_torso_step_m: 0.05}
 faces: {outer_penalty_rad: 0.05, inner_penalty_rad: 0.1, heel_penalty_rad: 0.05, over_yaw_weight: 10.0}
+aim: {fixed: false, fixed_offset_rad: 0.0}
 falling: {arm_pitch_rad: 0.3, arm_roll_rad: 0.1, stiffness: 0.2}
 request: {max_abs_m: 20.0, min_target_distance_m: 0.05}
 stiffness_rise_per_s: 2.0
