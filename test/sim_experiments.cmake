@@ -209,3 +209,15 @@ foreach(_speed 0_35 0_5 0_7)
   naokick_experiment(slow_toe_kick_${_speed} CHECKS --status ok --max-error 5 --min-distance 0.5
                      ARGS --config ${PROJECT_SOURCE_DIR}/test/config/foot_speed_${_speed}.yaml --target 2.17,-0.05)
 endforeach()
+
+# tools/kick_grid.py (one bearing's calibration grid) on a 2 x 3 grid in front of the right foot:
+# the straight kicks from there pass; bad speeds are refused with the accepted range.
+add_test(NAME tool_kick_grid_small
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/kick_grid.py ${PROJECT_BINARY_DIR} --bearing 0
+                 --speeds 0.45 --u-min 0 --u-max 0.01 --v-max 0.01 --jobs 2)
+set_tests_properties(tool_kick_grid_small PROPERTIES LABELS "sim;tools" TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "pass at every speed \\(within 8 deg\\): [4-6] of 6")
+add_test(NAME tool_kick_grid_bad_speeds
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/kick_grid.py ${PROJECT_BINARY_DIR} --bearing 0 --speeds 0)
+set_tests_properties(tool_kick_grid_bad_speeds PROPERTIES LABELS "tools"
+                     PASS_REGULAR_EXPRESSION "kick_grid.py: a speed.*out of range; accepted: speeds in")

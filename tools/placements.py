@@ -5,12 +5,12 @@ import math
 import subprocess
 
 
-def region_query(region_bin, bearing_deg, mode="precise", regions=None, distance_model=None):
+def region_query(region_bin, bearing_deg, mode="precise", regions=None, distance_model=None, extra=()):
     """naokick_region's answer (placement, leg, region, ...) for the bearing and strength, or None
     where it names no placement; regions: its --regions (None: the default calibration);
     distance_model: its --distance-model (None: the default; "none": a kick at full speed, for
-    which the region table does not apply: the geometric placement)."""
-    cmd = [region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--json", "-"]
+    which the region table does not apply: the geometric placement); extra: more arguments."""
+    cmd = [region_bin, "--bearing", str(bearing_deg), "--mode", mode, "--json", "-"] + list(extra)
     if regions:
         cmd += ["--regions", regions]
     if distance_model:
