@@ -221,3 +221,14 @@ add_test(NAME tool_kick_grid_bad_speeds
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/kick_grid.py ${PROJECT_BINARY_DIR} --bearing 0 --speeds 0)
 set_tests_properties(tool_kick_grid_bad_speeds PROPERTIES LABELS "tools"
                      PASS_REGULAR_EXPRESSION "kick_grid.py: a speed.*out of range; accepted: speeds in")
+
+# calibrate_regions.py's aim pass on a small grid (3 x 3 samples, 2 cm along the kick from 2 cm past
+# the geometric placement, one speed) at -60, 60 and 180 deg: the ±60° outside kicks go short on
+# one side, and turned against their median error they pass (a 4 cm^2 region at this grid's size);
+# 180° needs no turn.
+add_test(NAME tool_calibrate_regions_aim_pass
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/calibrate_regions.py ${PROJECT_BINARY_DIR} --modes precise
+                 --step 120 --u-min 0.02 --u-max 0.04 --v-max 0.01 --min-half 0.01 --min-area 1 --max-error 8
+                 --foot-speeds precise:0.45 --aim-modes precise --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/regions_aim_pass.yaml)
+set_tests_properties(tool_calibrate_regions_aim_pass PROPERTIES LABELS "sim;tools" TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "precise -60 deg: aim pass at -[0-9.]+ deg: a region\nprecise 60 deg: aim pass at [0-9.]+ deg: a region\n")

@@ -26,6 +26,13 @@ tools/calibrate_distance.py --regions keeps the distance tables a claimed kick t
 it). Such a region is not claimed within 30 deg of a region of the --foot-speeds band: kicks at both
 would share distance tables, which cannot lie in both bands.
 
+With --aim-modes MODE[,MODE] a bearing of that strength that still claims no region, and whose
+kicks went short of the target on one side (the median signed error of its samples that ran, at
+least --aim-min-deg), is calibrated once more at --foot-speeds with the face turned by the
+negative of that median (kick_sim's aim: {fixed: true, fixed_offset_rad}; at most --aim-max-deg,
+in steps of 0.5 deg). A region found there is claimed with that turn, written as the entry's
+aim_offset_deg: the library turns the face by it for kicks at that bearing (KickPlan::aim_offset_rad).
+
 The claim is the largest rectangle of grid samples that all pass (sides through the outermost
 passing samples, so no part of it lies beyond a measured pass), among those that hold the 2 cm disk
 around their middle (half-sizes >= --min-half) and cover --min-area; ties go to the smaller mean
@@ -58,9 +65,33 @@ CONFLICT_DEG = 30.0
 
 
 def kick(kick_sim, mode, leg, ball, bearing_deg, distance, extra):
-    """One kick_sim run with the placement's leg: (status, direction error [deg] or None)."""
+    """One kick_sim run with the placement's leg: (status, signed direction error [deg],
+    counter-clockwise positive, or None)."""
     code, s, _ = run_kick(kick_sim, ball, bearing_deg, distance, mode, leg, extra)
-    return outcome(code, s), (s["ball"]["direction_error_deg"] if s else None)
+    b = s["ball"] if s else None
+    if b is None or b.get("direction_deg") is None:
+        return outcome(code, s), None
+    return outcome(code, s), math.remainder(b["direction_deg"] - b["target_direction_deg"], 360.0)
+
+
+def aim_config(directory, speed_mps, aim_deg):
+    """A kick_sim --config file in `directory` that fixes the speed command [m/s] and turns every
+    kick's face by aim_deg [deg] (AimConfig)."""
+    path = os.path.join(directory, f"aim_{aim_deg:g}_speed_{speed_mps:g}.yaml")
+    if not os.path.exists(path):
+        with open(path, "w") as f:
+            f.write(f"distance: {{foot_speed_mps: {speed_mps:g}}}\n"
+                    f"aim: {{fixed: true, fixed_offset_rad: {math.radians(aim_deg):.9g}}}\n")
+    return path
+
+
+def bias(results):
+    """The median signed error [deg] of the samples that ran (status ok), and how many did."""
+    e = sorted(r[1] for r in results.values() if r[0] == "ok" and r[1] is not None)
+    if not e:
+        return 0.0, 0
+    m = len(e) // 2
+    return (e[m] if len(e) % 2 else 0.5 * (e[m - 1] + e[m])), len(e)
 
 
 def best_rectangle(passed, error, nu, nv, step, min_half, min_area):
@@ -97,9 +128,10 @@ def best_rectangle(passed, error, nu, nv, step, min_half, min_area):
 class Case:
     """One strength and bearing: its grid around the geometric placement and the claim."""
 
-    def __init__(self, a, mode, bearing_deg, geometric, leg, band=None):
+    def __init__(self, a, mode, bearing_deg, geometric, leg, band=None, aim_deg=0.0):
         self.a, self.mode, self.bearing, self.geometric, self.leg = a, mode, bearing_deg, geometric, leg
         self.band = band  # the fallback pass's speed commands [m/s], or None: the main pass
+        self.aim_deg = aim_deg  # the aim pass's turn of the face [deg] (0: along the target)
         b = math.radians(bearing_deg)
         self.d = (math.cos(b), math.sin(b))
         self.n = (-self.d[1], self.d[0])
@@ -114,12 +146,12 @@ class Case:
         return [(i, j) for i in range(len(self.us)) for j in range(len(self.vs))]
 
     def passed(self, r):
-        return r[0] == "ok" and r[1] is not None and r[1] <= self.a.max_error
+        return r[0] == "ok" and r[1] is not None and abs(r[1]) <= self.a.max_error
 
     def claim(self):
         nu, nv = len(self.us), len(self.vs)
         passed = [[self.passed(self.results[(i, j)]) for j in range(nv)] for i in range(nu)]
-        error = [[self.results[(i, j)][1] or 0.0 for j in range(nv)] for i in range(nu)]
+        error = [[abs(self.results[(i, j)][1] or 0.0) for j in range(nv)] for i in range(nu)]
         r = best_rectangle(passed, error, nu, nv, self.a.grid, self.a.min_half, self.a.min_area * 1e-4)
         fails = sum(1 for i in range(nu) for j in range(nv) if not passed[i][j])
         if r is None:
@@ -164,9 +196,13 @@ def main():
     ap.add_argument("--fallback-speeds", help="MODE:V1/V2/...[,MODE:...]: a bearing of the strength without a region at "
                     "--foot-speeds is calibrated again at these speed commands only, and a region found is claimed for "
                     "them (the entry's foot_speeds_mps)")
+    ap.add_argument("--aim-modes", default="", help="MODE[,MODE]: a bearing of the strength without a region whose kicks "
+                    "went short on one side is calibrated again with the face turned against that bias (aim_offset_deg)")
+    ap.add_argument("--aim-min-deg", type=float, default=2.0, help="smallest |median signed error| the aim pass turns against [deg]")
+    ap.add_argument("--aim-max-deg", type=float, default=15.0, help="largest turn of the face [deg]")
     ap.add_argument("--runs", help="append every sample's result as a JSON line to this file (mode, bearing, u, v, ball, "
                     "status, error, pass); results already in it for the same strength, bearing, sample and pass are "
-                    "reused, not run again (the file must come from the same build and arguments)")
+                    "reused, not run again (the file must come from the same build, arguments and version of this tool: since the aim pass it holds signed errors)")
     ap.add_argument("--kick-sim-arg", action="append", help="one more kick_sim argument (repeatable), e.g. --kick-sim-arg=--distance-model=F")
     a = ap.parse_args()
     kick_sim = os.path.join(a.build_dir, "sim", "kick_sim")
@@ -215,15 +251,28 @@ def main():
                     r = json.loads(line)
                     known[key(r["mode"], r["bearing_deg"], r["u"], r["v"], r.get("pass", "main"))] = (r["status"], r["error_deg"])
 
+    aim_modes = [m for m in a.aim_modes.split(",") if m]
+    for mode in aim_modes:
+        if mode not in variants or not speeds.get(mode):
+            sys.exit(f"calibrate_regions.py: --aim-modes: '{mode}' is not in --modes with --foot-speeds; accepted: one of "
+                     f"{','.join(m for m in variants if speeds.get(m))}")
+
+    def case_variants(c):
+        if c.band:
+            return fallback_variants[c.mode]
+        if c.aim_deg:
+            return [(distance[c.mode], extra + ["--config", aim_config(tmp.name, v, c.aim_deg)]) for v in speeds[c.mode]]
+        return variants[c.mode]
+
     def run(job):
         c, (i, j) = job
         ball = c.ball(c.us[i], c.vs[j])
         worst = None
-        for dist, args in (fallback_variants[c.mode] if c.band else variants[c.mode]):
+        for dist, args in case_variants(c):
             r = kick(kick_sim, c.mode, c.leg, ball, c.bearing, dist, args)
             if not c.passed(r):  # the sample's result: the first failure, else the largest error
                 return r
-            worst = r if worst is None or r[1] > worst[1] else worst
+            worst = r if worst is None or abs(r[1]) > abs(worst[1]) else worst
         return worst
 
     def calibrate(batch, pass_name):
@@ -263,6 +312,23 @@ def main():
                   f"{abs(math.remainder(near[0].bearing - r.bearing, 360.0)):g} deg away, claims one at --foot-speeds",
                   file=sys.stderr)
     ran, total = ran + ran_fb, total + total_fb
+    # the aim pass: a bearing still without a region whose kicks went short on one side, again with
+    # the face turned against the median signed error of its samples that ran
+    aimed = []
+    for c in cases:
+        if c.mode not in aim_modes or c.band or c.claim()[1] is not None:
+            continue
+        median, count = bias(c.results)
+        if count >= 5 and abs(median) >= a.aim_min_deg:
+            turn = max(-a.aim_max_deg, min(a.aim_max_deg, -median))
+            aimed.append(Case(a, c.mode, c.bearing, c.geometric, c.leg, aim_deg=round(2.0 * turn) / 2.0))
+    ran_aim, total_aim = calibrate(aimed, "aim")
+    for r in aimed:
+        if r.claim()[1] is not None:
+            cases[next(k for k, c in enumerate(cases) if c.mode == r.mode and c.bearing == r.bearing)] = r
+        print(f"{r.mode} {r.bearing:g} deg: aim pass at {r.aim_deg:g} deg: "
+              f"{'a region' if r.claim()[1] is not None else 'no region'}", file=sys.stderr)
+    ran, total = ran + ran_aim, total + total_aim
     wall = time.time() - start
 
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
@@ -277,7 +343,8 @@ def main():
     args = (f"--modes {a.modes} --step {a.step:g} --distance {a.distance} --grid {a.grid:g} --u-min {a.u_min:g} "
             f"--u-max {a.u_max:g} --v-max {a.v_max:g} --max-error {a.max_error:g} --min-half {a.min_half:g} "
             f"--min-area {a.min_area:g} --jobs {a.jobs}" + (f" --foot-speeds {a.foot_speeds}" if speeds else "")
-            + (f" --fallback-speeds {a.fallback_speeds}" if fallback else "") + (f" --distances {a.distances}" if controlled else "") + "".join(f" --kick-sim-arg={x}" for x in extra))
+            + (f" --fallback-speeds {a.fallback_speeds}" if fallback else "")
+            + (f" --aim-modes {a.aim_modes} --aim-min-deg {a.aim_min_deg:g} --aim-max-deg {a.aim_max_deg:g}" if aim_modes else "") + (f" --distances {a.distances}" if controlled else "") + "".join(f" --kick-sim-arg={x}" for x in extra))
     lines = [
         "# naokick placement regions, per strength and bearing (kick frame: u along the kick direction, v to",
         "# its left [m]): the placement lies at (shift_u, shift_v) from the geometric placement, and the region",
@@ -307,6 +374,8 @@ def main():
                 note = f"{area * 1e4:.0f} cm^2, samples inside {mean:.1f} deg mean"
                 if c.band:
                     note += f", at {'/'.join(f'{v:g}' for v in c.band)} m/s only (--fallback-speeds)"
+                if c.aim_deg:
+                    note += f", the face turned {c.aim_deg:g} deg (--aim-modes)"
             else:
                 sizes = {s: 0.0 for s in ("back", "front", "right", "left")}
                 note = "no region: no passing rectangle holds the 2 cm disk and 16 cm^2"
@@ -314,6 +383,7 @@ def main():
                          f"back_m: {sizes['back']:.4g}, front_m: {sizes['front']:.4g}, right_m: {sizes['right']:.4g}, "
                          f"left_m: {sizes['left']:.4g}"
                          + (f", foot_speeds_mps: [{min(c.band):g}, {max(c.band):g}]" if c.band else "")
+                         + (f", aim_offset_deg: {c.aim_deg:g}" if c.aim_deg else "")
                          + f"}}  # {note}; {fails} of {len(c.results)} samples failed")
             summary.append(f"{mode:7} {c.bearing:7g} deg: {note}; {fails} of {len(c.results)} failed")
     with open(a.out, "w") as f:
