@@ -44,11 +44,14 @@ int Run(int argc, char** argv) {
   std::string config_path, stats_path;
   std::string urdf_path = std::string(NAOKICK_MODEL_DIR) + "/nao.urdf";
   std::string distance_path = std::string(NAOKICK_MODEL_DIR) + "/kick_distance.yaml";
+  std::string regions_path = std::string(NAOKICK_MODEL_DIR) + "/kick_regions.yaml";
   double state_timeout_s = 0.1, exit_after_s = 0.0;
   app.add_option("--lcm", url, "LCM URL (default udpm://239.255.76.67:7667?ttl=0: this host only)");
   app.add_option("--config", config_path, "engine parameters (YAML, KickEngineConfig fields)");
   app.add_option("--urdf", urdf_path, "robot model (default models/nao.urdf)");
   app.add_option("--distance-model", distance_path, "distance control from this calibration (default models/kick_distance.yaml; 'none': off)");
+  app.add_option("--regions", regions_path, "the face's aim offsets per bearing from this region calibration "
+                                           "(default models/kick_regions.yaml; 'none': the face along the target)");
   app.add_option("--state-timeout", state_timeout_s, "no state for this long → hold command [s] (default 0.1)");
   app.add_option("--exit-after", exit_after_s, "exit after this long without any message [s] (default 0: never)");
   app.add_option("--stats", stats_path, "write counters and latency JSON to PATH at exit");
@@ -82,6 +85,7 @@ int Run(int argc, char** argv) {
     throw UsageError("--urdf", OneLine(e.what()), "a NAO URDF like models/nao.urdf");
   }
   if (distance_path != "none") engine->SetDistanceModel(naokick::cli::LoadDistanceOption(distance_path));
+  if (regions_path != "none") engine->SetRegionTable(naokick::cli::LoadRegionOption(regions_path));
 
   naokick::bridge::LcmBridgeConfig bc;
   bc.state_timeout_s = state_timeout_s;

@@ -11,6 +11,7 @@
 #include "cli_util.h"
 #include "naokick/kick_engine.h"
 #include "naokick/kick_engine_config.h"
+#include "naokick/kick_placement.h"
 
 namespace naokick::cli {
 
@@ -30,6 +31,16 @@ inline KickDistanceModel LoadDistanceOption(const std::string& path) {
     return KickDistanceModel::Load(path);
   } catch (const std::exception& e) {
     throw UsageError("--distance-model", OneLine(e.what()), "a distance calibration written by tools/calibrate_distance.py, or 'none'");
+  }
+}
+
+/// LoadKickRegionTable(path), or UsageError("--regions", why, ...): the placement regions and the
+/// faces' aim offsets the engine kicks with (KickRegionEntry::aim_offset_rad).
+inline KickRegionTable LoadRegionOption(const std::string& path) {
+  try {
+    return LoadKickRegionTable(path);
+  } catch (const std::exception& e) {
+    throw UsageError("--regions", OneLine(e.what()), "a region table written by tools/calibrate_regions.py, or 'none'");
   }
 }
 

@@ -55,6 +55,7 @@ struct Options {
   std::string config_path = std::string(NAOKICK_CONFIG_DIR) + "/lola.yaml";
   std::string urdf_path = std::string(NAOKICK_MODEL_DIR) + "/nao.urdf";
   std::string distance_path = std::string(NAOKICK_MODEL_DIR) + "/kick_distance.yaml";  // --distance-model
+  std::string regions_path = std::string(NAOKICK_MODEL_DIR) + "/kick_regions.yaml";    // --regions
   std::string lcm_url;
   double request_timeout_s = 0.5;
   bool kick = false;
@@ -95,6 +96,8 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
                                             "of the source tree)");
   app.add_option("--urdf", o.urdf_path, "robot model (default models/nao.urdf of the source tree)");
   app.add_option("--distance-model", o.distance_path, "distance control from this calibration (default models/kick_distance.yaml; 'none': off)");
+  app.add_option("--regions", o.regions_path, "the face's aim offsets per bearing from this region calibration "
+                                              "(default models/kick_regions.yaml; 'none': the face along the target)");
 #ifdef NAOKICK_HAVE_LCM
   app.add_option("--lcm", o.lcm_url, "requests over NAOKICK_REQUEST, command/status out, on this LCM URL");
   app.add_option("--request-timeout", o.request_timeout_s, "with --lcm: no request for this long -> stand [s] (0.5)");
@@ -200,6 +203,7 @@ int Run(const Options& o) {
   std::optional<naokick::KickEngine> engine;
   naokick::cli::MakeEngine(config, o.urdf_path, &engine);
   if (o.distance_path != "none") engine->SetDistanceModel(naokick::cli::LoadDistanceOption(o.distance_path));
+  if (o.regions_path != "none") engine->SetRegionTable(naokick::cli::LoadRegionOption(o.regions_path));
   nl::LolaSessionConfig sc = o.session;
   sc.dt_s = kLolaCycleS;
   nl::LolaSession session(&*engine, sc);

@@ -235,6 +235,8 @@ struct Options {
   std::string urdf_path = ModelPath("nao.urdf");
   std::string distance_path = ModelPath("kick_distance.yaml");  // --distance-model ("none": no distance control)
   bool distance_path_given = false;  // --distance-model on the command line (remote engines take their own)
+  std::string regions_path = ModelPath("kick_regions.yaml");  // --regions ("none": the face along the target)
+  bool regions_path_given = false;
   int delay_ticks = 1;
   std::uint32_t noise_seed = 0;
   double joint_noise_rad = 0.0;
@@ -314,6 +316,9 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   app.add_option("--distance-model", o.distance_path,
                  "distance control from this calibration (tools/calibrate_distance.py; default "
                  "models/kick_distance.yaml; 'none': no distance control, the kick's full speed)");
+  app.add_option("--regions", o.regions_path,
+                 "the face's aim offsets per bearing from this region calibration (tools/calibrate_regions.py; "
+                 "default models/kick_regions.yaml; 'none': the face along the target)");
   app.add_option("--delay-ticks", delay, "command of tick k acts during tick k+N, 0..10 (default 1)");
   app.add_option("--noise-seed", seed, "seed of the sensor noise (default 0)");
   app.add_option("--joint-noise", joint_noise, "encoder noise sigma [rad] (default 0)");
@@ -344,6 +349,7 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
     throw UsageError("command line", OneLine(e.what()), "the flags listed by kick_sim --help");
   }
   o.distance_path_given = app.count("--distance-model") > 0;
+  o.regions_path_given = app.count("--regions") > 0;
 
   const std::string field = "X,Y finite with |X|, |Y| <= 10 m";
   o.ball_m = FieldPoint("--ball", ball, field);
@@ -433,6 +439,11 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
       throw UsageError("--distance-model", std::string("configures the engine, which runs in ") + remote,
                        std::string("no --distance-model here; give it to the engine: ") +
                            (o.lcm_url.empty() ? "naokick_lola --distance-model F" : "naokick_bridge --distance-model F"));
+    }
+    if (o.regions_path_given) {
+      throw UsageError("--regions", std::string("configures the engine, which runs in ") + remote,
+                       std::string("no --regions here; give it to the engine: ") +
+                           (o.lcm_url.empty() ? "naokick_lola --regions F" : "naokick_bridge --regions F"));
     }
   }
   if (!o.config_path.empty()) RequireFile("--config", o.config_path, "a readable YAML engine-parameters file");
@@ -571,6 +582,7 @@ int Run(const Options& o) {
     const SilencedStderr quiet;
     engine.emplace(config, o.urdf_path);
     if (o.distance_path != "none") engine->SetDistanceModel(naokick::cli::LoadDistanceOption(o.distance_path));
+    if (o.regions_path != "none") engine->SetRegionTable(naokick::cli::LoadRegionOption(o.regions_path));
   } catch (const UsageError&) {
     throw;
   } catch (const std::invalid_argument& e) {

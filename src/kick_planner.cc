@@ -395,7 +395,9 @@ Eigen::Vector2d KickPlanner::AimedDirection(const KickRequest& request, const Ki
 
 double KickPlanner::AimOffsetFor(double bearing, const KickChoice& choice) const noexcept {
   if (config_.aim.fixed) return config_.aim.fixed_offset_rad;
-  if (regions_ == nullptr || !std::isfinite(bearing) || choice.kick_side != DefaultLeg(bearing)) return 0.0;
+  // the table was measured for speed-controlled kicks (as Placement() uses it): not at full speed
+  const bool controlled = distance_ != nullptr || config_.distance.foot_speed_mps > 0.0;
+  if (!controlled || regions_ == nullptr || !std::isfinite(bearing) || choice.kick_side != DefaultLeg(bearing)) return 0.0;
   KickRegionEntry e;
   const bool found = choice.strong ? RegionSizeFor(regions_->strong, regions_->strong_count, bearing, kRegionGapRad, &e)
                                    : RegionSizeFor(regions_->precise, regions_->precise_count, bearing, kRegionGapRad, &e);

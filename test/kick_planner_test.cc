@@ -219,7 +219,7 @@ TEST_F(KickPlannerTest, TheStrikingFaceFacesTheKickAndTheCurveEndsOnTheBallLine)
 // the unaimed plan for the turned target, to the last bit (seeded random requests), while the
 // plan keeps the target it was asked for (a re-plan for the same request counts none). The
 // offset comes from aim.fixed or from the region table's entry for the kick's bearing, for the
-// table's (default) leg only.
+// table's (default) leg and speed-controlled kicks only.
 TEST_F(KickPlannerTest, AnAimedPlanIsThePlanForTheTargetTurnedAboutTheBall) {
   constexpr double kOffset = 0.12;
   KickEngineConfig aimed_config = config_;
@@ -261,8 +261,12 @@ TEST_F(KickPlannerTest, AnAimedPlanIsThePlanForTheTargetTurnedAboutTheBall) {
   table.precise[1].bearing_rad = M_PI / 3.0;
   table.precise[1].aim_offset_rad = 0.1;
   table.precise[2].bearing_rad = M_PI / 2.0;
-  KickPlanner from_table(config_, stance_, body_, Limits());
+  KickEngineConfig controlled = config_;  // a speed-controlled kick, as the table was measured
+  controlled.distance.foot_speed_mps = 0.6;
+  KickPlanner from_table(controlled, stance_, body_, Limits());
   from_table.SetRegionTable(&table);
+  KickPlanner full_speed(config_, stance_, body_, Limits());  // no distance model: the table's turn does not apply
+  full_speed.SetRegionTable(&table);
   const KickPlacement p = planner_.Placement(M_PI / 3.0, KickMode::kPrecise, KickLeg::kAuto, KickRegionTable{});
   ASSERT_EQ(p.status, PlacementStatus::kOk);
   for (const double bearing : {M_PI / 3.0, M_PI / 3.0 + M_PI / 12.0}) {
@@ -276,6 +280,7 @@ TEST_F(KickPlannerTest, AnAimedPlanIsThePlanForTheTargetTurnedAboutTheBall) {
     const KickPlan left = from_table.Plan(r, choice);
     ASSERT_TRUE(left.accepted());
     EXPECT_NEAR(left.aim_offset_rad, expected, 1e-12);
+    EXPECT_DOUBLE_EQ(full_speed.Plan(r, choice).aim_offset_rad, 0.0);
     choice.kick_side = Side::kRight;  // not the leg the table was measured with
     EXPECT_DOUBLE_EQ(from_table.Plan(r, choice).aim_offset_rad, 0.0);
   }

@@ -9,4 +9,6 @@ endif()
 if(TARGET naokick_bridge)
   naokick_cli_bad_case(naokick_bridge_bad_distance_model "naokick_bridge: --distance-model: distance model '/nonexistent/d.yaml'"
                        $<TARGET_FILE:naokick_bridge> --distance-model /nonexistent/d.yaml)
+  naokick_cli_bad_case(naokick_bridge_bad_regions "naokick_bridge: --regions: region table '/nonexistent/r.yaml'"
+                       $<TARGET_FILE:naokick_bridge> --regions /nonexistent/r.yaml)
 endif()

@@ -97,4 +97,6 @@ endif()
 if(TARGET naokick_lola)
   naokick_cli_bad_case(naokick_lola_bad_distance_model "naokick_lola: --distance-model: distance model '/nonexistent/d.yaml'"
                        $<TARGET_FILE:naokick_lola> --distance-model /nonexistent/d.yaml)
+  naokick_cli_bad_case(naokick_lola_bad_regions "naokick_lola: --regions: region table '/nonexistent/r.yaml'"
+                       $<TARGET_FILE:naokick_lola> --regions /nonexistent/r.yaml)
 endif()

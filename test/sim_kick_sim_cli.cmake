@@ -61,6 +61,12 @@ case "$err" in "kick_sim: "*"; accepted: "*) ;; *) echo "CHECK FAILED: not 'kick
                     --distance-model /nonexistent/d.yaml)
   kick_sim_bad_case(distance_model_not_a_model "--distance-model: .*dt_s is not a known key"
                     --distance-model ${PROJECT_SOURCE_DIR}/config/default.yaml)
+  kick_sim_bad_case(regions_with_lcm "--regions: configures the engine.*naokick_bridge --regions"
+                    --regions ${PROJECT_SOURCE_DIR}/models/kick_regions.yaml --lcm memq://)
+  kick_sim_bad_case(regions_missing "--regions: region table '/nonexistent/r.yaml'.*accepted: a region table"
+                    --regions /nonexistent/r.yaml)
+  kick_sim_bad_case(regions_not_a_table "--regions: .*precise.0..back_m"
+                    --regions ${PROJECT_SOURCE_DIR}/test/config/regions_bad_entry.yaml)
 
   # ---- positions, choices, pushes, numbers ----
   # issue 13: a rolling start, a later request, the perceived ball

@@ -99,7 +99,9 @@ def main():
     def run(job):
         i, j, s = job
         ball = (g[0] + us[i] * d[0] + vs[j] * n[0], g[1] + us[i] * d[1] + vs[j] * n[1])
-        return job, cell(*run_kick(kick_sim, ball, a.bearing, distance, a.mode, leg, ["--config", configs[s]]))
+        # without the region table: the face along the target, unless --config-yaml turns it
+        return job, cell(*run_kick(kick_sim, ball, a.bearing, distance, a.mode, leg,
+                                   ["--regions", "none", "--config", configs[s]]))
 
     jobs = [(i, j, s) for s in speeds for i in range(len(us)) for j in range(len(vs))]
     with ThreadPoolExecutor(a.jobs) as ex:

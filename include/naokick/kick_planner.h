@@ -321,8 +321,8 @@ class KickPlanner {
   /// TryFace()'s checks at the plan's aim_offset_rad as it is.
   KickRefusal CheckFace(const KickRequest& request, double face, bool swing_back_ball, KickPlan* plan) const noexcept;
   /// The face's turn for a kick along `bearing` [rad] with `choice`'s leg and strength: aim.fixed's,
-  /// else the region table's (RegionSizeFor's interpolation; the table's default leg only, 0
-  /// without a table or for the other leg).
+  /// else the region table's (RegionSizeFor's interpolation; the table's default leg only, and
+  /// for speed-controlled kicks only, as Placement() uses the table; else 0).
   double AimOffsetFor(double bearing, const KickChoice& choice) const noexcept;
   /// The unit kick direction turned by AimOffsetFor (NaN for a target on the ball).
   Eigen::Vector2d AimedDirection(const KickRequest& request, const KickChoice& choice) const noexcept;
