@@ -7,31 +7,31 @@
 # gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).
 provenance:
   tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --regions models/kick_regions.yaml --keep strong:models/kick_distance.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 4 --seed 1 --duration 15
-  date: 2026-12-23
-  commit: 1990d03
+  date: 2026-12-24
+  commit: b5cc32c
   scene_sha256_16: f6e384ce678a3ed5
-  runs: 1000
+  runs: 1008
   kept: strong tables copied unmeasured from models/kick_distance.yaml (commit 4c50b3f, 2026-12-22)
 ball:
   rolling_deceleration_m_s2: 0.13  # models/nao_facts.yaml spl_ball; the scene's carpet (sim_ball_roll_test)
 precise:
   toe:
-    - bearing_deg: -45  # 56 runs
-      foot_speed_mps: [0.4, 0.45, 0.5, 0.55, 0.65, 0.7, 0.8, 0.9]
-      launch_speed_mps: [0.4125, 0.4483, 0.4904, 0.5551, 0.5861, 0.6404, 0.6934, 0.7802]
-      roll_fraction: 1.0182
-      direction_spread_deg: 3.6
-      distance_spread: 0.064
+    - bearing_deg: -45  # 70 runs
+      foot_speed_mps: [0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9]
+      launch_speed_mps: [0.3128, 0.3734, 0.4566, 0.4771, 0.5607, 0.5849, 0.6024, 0.6704, 0.7372, 0.8328]
+      roll_fraction: 1.0165
+      direction_spread_deg: 3.06
+      distance_spread: 0.11
       launch_gain_per_m: 0
-      reference_u_m: -0.0019
-    - bearing_deg: -30  # 80 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
-      launch_speed_mps: [0.3514, 0.4074, 0.4393, 0.4852, 0.5278, 0.5568, 0.6677, 0.7291, 0.7742, 0.8163]
-      roll_fraction: 1.0097
-      direction_spread_deg: 1.59
-      distance_spread: 0.088
+      reference_u_m: 0.0005
+    - bearing_deg: -30  # 96 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.65, 0.7, 0.8, 0.9]
+      launch_speed_mps: [0.3526, 0.4177, 0.4552, 0.4873, 0.5296, 0.5942, 0.7181, 0.7822, 0.8345, 0.8699]
+      roll_fraction: 1.0152
+      direction_spread_deg: 2.01
+      distance_spread: 0.109
       launch_gain_per_m: 0
-      reference_u_m: -0.0012
+      reference_u_m: -0.0016
     - bearing_deg: -15  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
       launch_speed_mps: [0.331, 0.3569, 0.4148, 0.4353, 0.4833, 0.5053, 0.5252, 0.5645, 0.5765, 0.5972, 0.6104]
@@ -56,34 +56,34 @@ precise:
       distance_spread: 0.075
       launch_gain_per_m: 0
       reference_u_m: 0.0166
-    - bearing_deg: 30  # 80 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
-      launch_speed_mps: [0.3514, 0.4074, 0.4393, 0.4852, 0.5278, 0.5568, 0.6677, 0.7291, 0.7742, 0.8163]
-      roll_fraction: 1.0097
-      direction_spread_deg: 1.59
-      distance_spread: 0.088
+    - bearing_deg: 30  # 96 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.65, 0.7, 0.8, 0.9]
+      launch_speed_mps: [0.3526, 0.4177, 0.4552, 0.4873, 0.5296, 0.5942, 0.7181, 0.7822, 0.8345, 0.8699]
+      roll_fraction: 1.0152
+      direction_spread_deg: 2.01
+      distance_spread: 0.109
       launch_gain_per_m: 0
-      reference_u_m: -0.0012
-    - bearing_deg: 45  # 56 runs
-      foot_speed_mps: [0.4, 0.45, 0.5, 0.55, 0.65, 0.7, 0.8, 0.9]
-      launch_speed_mps: [0.4125, 0.4483, 0.4904, 0.5551, 0.5861, 0.6404, 0.6934, 0.7802]
-      roll_fraction: 1.0182
-      direction_spread_deg: 3.6
-      distance_spread: 0.064
+      reference_u_m: -0.0016
+    - bearing_deg: 45  # 70 runs
+      foot_speed_mps: [0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9]
+      launch_speed_mps: [0.3128, 0.3734, 0.4566, 0.4771, 0.5607, 0.5849, 0.6024, 0.6704, 0.7372, 0.8328]
+      roll_fraction: 1.0165
+      direction_spread_deg: 3.06
+      distance_spread: 0.11
       launch_gain_per_m: 0
-      reference_u_m: -0.0019
+      reference_u_m: 0.0005
   outside:
     - bearing_deg: -135  # 41 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.8]
-      launch_speed_mps: [0.4196, 0.474, 0.528, 0.6052, 0.6243, 0.6725, 0.6961]
-      roll_fraction: 1.0241
-      direction_spread_deg: 2.63
-      distance_spread: 0.083
+      launch_speed_mps: [0.4302, 0.4611, 0.519, 0.6049, 0.6339, 0.6722, 0.7065]
+      roll_fraction: 1.0242
+      direction_spread_deg: 3.03
+      distance_spread: 0.064
       launch_gain_per_m: 0
       reference_u_m: 0.0067
     - bearing_deg: -120  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6]
-      launch_speed_mps: [0.3351, 0.4183, 0.4831, 0.5385, 0.6126, 0.6762, 0.7378]
+      launch_speed_mps: [0.3351, 0.4182, 0.4831, 0.5385, 0.6126, 0.6762, 0.7378]
       roll_fraction: 1.0168
       direction_spread_deg: 1.51
       distance_spread: 0.171
@@ -91,12 +91,12 @@ precise:
       reference_u_m: 0.0094
     - bearing_deg: -105  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.7, 0.8]
-      launch_speed_mps: [0.3707, 0.4384, 0.4994, 0.6029, 0.6657, 0.738, 0.7896, 0.8152]
-      roll_fraction: 1.0179
-      direction_spread_deg: 1.75
-      distance_spread: 0.163
+      launch_speed_mps: [0.3534, 0.4341, 0.4801, 0.5965, 0.6657, 0.7367, 0.7536, 0.8257]
+      roll_fraction: 1.0177
+      direction_spread_deg: 1.94
+      distance_spread: 0.166
       launch_gain_per_m: 0
-      reference_u_m: 0.0005
+      reference_u_m: 0.0001
     - bearing_deg: -90  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.55, 0.6, 0.7, 0.9]
       launch_speed_mps: [0.287, 0.3448, 0.4085, 0.4687, 0.5803, 0.6033, 0.6398, 0.6826, 0.7551]
@@ -113,22 +113,22 @@ precise:
       distance_spread: 0.306
       launch_gain_per_m: 0
       reference_u_m: 0.0108
-    - bearing_deg: -60  # 23 runs
-      foot_speed_mps: [0.3, 0.35, 0.4, 0.45]
-      launch_speed_mps: [0.4777, 0.5843, 0.6484, 0.6731]
-      roll_fraction: 1.0234
-      direction_spread_deg: 5.13
-      distance_spread: 0.135
+    - bearing_deg: -60  # 77 runs
+      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.65]
+      launch_speed_mps: [0.3955, 0.4362, 0.5663, 0.644, 0.667, 0.6928]
+      roll_fraction: 1.0224
+      direction_spread_deg: 4.53
+      distance_spread: 0.195
       launch_gain_per_m: 0
-      reference_u_m: 0.0167
-    - bearing_deg: 60  # 23 runs
-      foot_speed_mps: [0.3, 0.35, 0.4, 0.45]
-      launch_speed_mps: [0.4777, 0.5843, 0.6484, 0.6731]
-      roll_fraction: 1.0234
-      direction_spread_deg: 5.13
-      distance_spread: 0.135
+      reference_u_m: 0.023
+    - bearing_deg: 60  # 77 runs
+      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.65]
+      launch_speed_mps: [0.3955, 0.4362, 0.5663, 0.644, 0.667, 0.6928]
+      roll_fraction: 1.0224
+      direction_spread_deg: 4.53
+      distance_spread: 0.195
       launch_gain_per_m: 0
-      reference_u_m: 0.0167
+      reference_u_m: 0.023
     - bearing_deg: 75  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55]
       launch_speed_mps: [0.3491, 0.435, 0.4682, 0.5543, 0.6262, 0.6485, 0.7281]
@@ -147,15 +147,15 @@ precise:
       reference_u_m: 0.0096
     - bearing_deg: 105  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.7, 0.8]
-      launch_speed_mps: [0.3707, 0.4384, 0.4994, 0.6029, 0.6657, 0.738, 0.7896, 0.8152]
-      roll_fraction: 1.0179
-      direction_spread_deg: 1.75
-      distance_spread: 0.163
+      launch_speed_mps: [0.3534, 0.4341, 0.4801, 0.5965, 0.6657, 0.7367, 0.7536, 0.8257]
+      roll_fraction: 1.0177
+      direction_spread_deg: 1.94
+      distance_spread: 0.166
       launch_gain_per_m: 0
-      reference_u_m: 0.0005
+      reference_u_m: 0.0001
     - bearing_deg: 120  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6]
-      launch_speed_mps: [0.3351, 0.4183, 0.4831, 0.5385, 0.6126, 0.6762, 0.7378]
+      launch_speed_mps: [0.3351, 0.4182, 0.4831, 0.5385, 0.6126, 0.6762, 0.7378]
       roll_fraction: 1.0168
       direction_spread_deg: 1.51
       distance_spread: 0.171
@@ -163,59 +163,59 @@ precise:
       reference_u_m: 0.0094
     - bearing_deg: 135  # 41 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.8]
-      launch_speed_mps: [0.4196, 0.474, 0.528, 0.6052, 0.6243, 0.6725, 0.6961]
-      roll_fraction: 1.0241
-      direction_spread_deg: 2.63
-      distance_spread: 0.083
+      launch_speed_mps: [0.4302, 0.4611, 0.519, 0.6049, 0.6339, 0.6722, 0.7065]
+      roll_fraction: 1.0242
+      direction_spread_deg: 3.03
+      distance_spread: 0.064
       launch_gain_per_m: 0
       reference_u_m: 0.0067
   heel:
     - bearing_deg: -165  # 18 runs
-      foot_speed_mps: [0.9, 1, 1.2]
-      launch_speed_mps: [0.7087, 0.736, 0.7618]
-      roll_fraction: 1.0167
-      direction_spread_deg: 0.96
-      distance_spread: 0.134
+      foot_speed_mps: [0.9, 1, 1.1, 1.2]
+      launch_speed_mps: [0.6102, 0.7417, 0.7591, 0.7748]
+      roll_fraction: 1.0154
+      direction_spread_deg: 0.93
+      distance_spread: 0.041
       launch_gain_per_m: 0
       reference_u_m: 0.0042
-    - bearing_deg: -150  # 97 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.4, 0.45, 0.55, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.2, 1.3]
-      launch_speed_mps: [0.2733, 0.3241, 0.3738, 0.4553, 0.4872, 0.5133, 0.5749, 0.6495, 0.6677, 0.7528, 0.8102, 0.8866, 1.0571, 1.0952]
-      roll_fraction: 1.0183
-      direction_spread_deg: 1.22
-      distance_spread: 0.147
+    - bearing_deg: -150  # 87 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.2, 1.3]
+      launch_speed_mps: [0.2613, 0.316, 0.3732, 0.4043, 0.4949, 0.5264, 0.5728, 0.6394, 0.7407, 0.8136, 0.9496, 1.1168, 1.1513]
+      roll_fraction: 1.0172
+      direction_spread_deg: 1.08
+      distance_spread: 0.17
       launch_gain_per_m: 0
       reference_u_m: 0.0137
     - bearing_deg: -135  # 4 runs
-      foot_speed_mps: [0.3, 0.35, 0.65, 0.9]
-      launch_speed_mps: [0.6171, 0.7322, 0.7684, 0.9724]
-      roll_fraction: 1.019
-      direction_spread_deg: 1.99
-      distance_spread: 0.001
+      foot_speed_mps: [0.3, 0.35, 0.65]
+      launch_speed_mps: [0.5946, 0.7207, 0.7496]
+      roll_fraction: 1.0234
+      direction_spread_deg: 2.14
+      distance_spread: 0.065
       launch_gain_per_m: 0
-      reference_u_m: 0.0042
+      reference_u_m: 0.0044
     - bearing_deg: 135  # 4 runs
-      foot_speed_mps: [0.3, 0.35, 0.65, 0.9]
-      launch_speed_mps: [0.6171, 0.7322, 0.7684, 0.9724]
-      roll_fraction: 1.019
-      direction_spread_deg: 1.99
-      distance_spread: 0.001
+      foot_speed_mps: [0.3, 0.35, 0.65]
+      launch_speed_mps: [0.5946, 0.7207, 0.7496]
+      roll_fraction: 1.0234
+      direction_spread_deg: 2.14
+      distance_spread: 0.065
       launch_gain_per_m: 0
-      reference_u_m: 0.0042
-    - bearing_deg: 150  # 97 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.4, 0.45, 0.55, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.2, 1.3]
-      launch_speed_mps: [0.2733, 0.3241, 0.3738, 0.4553, 0.4872, 0.5133, 0.5749, 0.6495, 0.6677, 0.7528, 0.8102, 0.8866, 1.0571, 1.0952]
-      roll_fraction: 1.0183
-      direction_spread_deg: 1.22
-      distance_spread: 0.147
+      reference_u_m: 0.0044
+    - bearing_deg: 150  # 87 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.2, 1.3]
+      launch_speed_mps: [0.2613, 0.316, 0.3732, 0.4043, 0.4949, 0.5264, 0.5728, 0.6394, 0.7407, 0.8136, 0.9496, 1.1168, 1.1513]
+      roll_fraction: 1.0172
+      direction_spread_deg: 1.08
+      distance_spread: 0.17
       launch_gain_per_m: 0
       reference_u_m: 0.0137
     - bearing_deg: 165  # 18 runs
-      foot_speed_mps: [0.9, 1, 1.2]
-      launch_speed_mps: [0.7087, 0.736, 0.7618]
-      roll_fraction: 1.0167
-      direction_spread_deg: 0.96
-      distance_spread: 0.134
+      foot_speed_mps: [0.9, 1, 1.1, 1.2]
+      launch_speed_mps: [0.6102, 0.7417, 0.7591, 0.7748]
+      roll_fraction: 1.0154
+      direction_spread_deg: 0.93
+      distance_spread: 0.041
       launch_gain_per_m: 0
       reference_u_m: 0.0042
     - bearing_deg: 180  # 16 runs

@@ -7,68 +7,68 @@
 # tools/calibrate_regions.py; do not edit by hand: re-run it after a change to the kick, the plant,
 # the scene or the placement query.
 provenance:
-  tool: tools/calibrate_regions.py BUILD --modes precise,strong --step 7.5 --distance precise:2,strong:6 --grid 0.01 --u-min -0.02 --u-max 0.08 --v-max 0.06 --max-error 8 --min-half 0.02 --min-area 16 --jobs 2 --foot-speeds precise:0.25/0.45/0.65/0.9,strong:0.7/0.9 --fallback-speeds precise:0.9/1.05/1.2
-  date: 2026-12-23
-  commit: 1990d03 (with local changes)
+  tool: tools/calibrate_regions.py BUILD --modes precise,strong --step 7.5 --distance precise:2,strong:6 --grid 0.01 --u-min -0.02 --u-max 0.08 --v-max 0.06 --max-error 8 --min-half 0.02 --min-area 16 --jobs 2 --foot-speeds precise:0.25/0.45/0.65/0.9,strong:0.7/0.9 --fallback-speeds precise:0.9/1.05/1.2 --aim-modes precise --aim-min-deg 2 --aim-max-deg 15 --aim-steps 3
+  date: 2026-12-24
+  commit: b5cc32c (with local changes)
   scene_sha256_16: f6e384ce678a3ed5
-  runs: 17589 samples (17589 of them reused from an earlier run, region_runs.jsonl)
-  wall_time_s: 1 (for the samples run here)
+  runs: 27599 samples (27599 of them reused from an earlier run, region_runs.jsonl)
+  wall_time_s: 2 (for the samples run here)
 precise:
   - {bearing_deg: -172.5, shift_u_m: 0.01, shift_v_m: 0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, foot_speeds_mps: [0.9, 1.2]}  # 16 cm^2, samples inside 3.1 deg mean, at 0.9/1.05/1.2 m/s only (--fallback-speeds); 106 of 143 samples failed
   - {bearing_deg: -165, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 121 of 143 samples failed
-  - {bearing_deg: -157.5, shift_u_m: 0, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 124 of 143 samples failed
-  - {bearing_deg: -150, shift_u_m: 0.01, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 119 of 143 samples failed
-  - {bearing_deg: -142.5, shift_u_m: 0.01, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 123 of 143 samples failed
-  - {bearing_deg: -135, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 104 of 143 samples failed
-  - {bearing_deg: -127.5, shift_u_m: 0, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 106 of 143 samples failed
+  - {bearing_deg: -157.5, shift_u_m: 0, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 126 of 143 samples failed
+  - {bearing_deg: -150, shift_u_m: 0.01, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 122 of 143 samples failed
+  - {bearing_deg: -142.5, shift_u_m: 0.01, shift_v_m: 0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 128 of 143 samples failed
+  - {bearing_deg: -135, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 106 of 143 samples failed
+  - {bearing_deg: -127.5, shift_u_m: 0.01, shift_v_m: 0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, aim_offset_deg: 4}  # 16 cm^2, samples inside 4.6 deg mean, the face turned 4 deg (--aim-modes); 98 of 143 samples failed
   - {bearing_deg: -120, shift_u_m: 0.01, shift_v_m: 0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.2 deg mean; 102 of 143 samples failed
-  - {bearing_deg: -112.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 93 of 143 samples failed
-  - {bearing_deg: -105, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 85 of 143 samples failed
-  - {bearing_deg: -97.5, shift_u_m: 0.01, shift_v_m: 0.01, back_m: 0.02, front_m: 0.02, right_m: 0.05, left_m: 0.05}  # 40 cm^2, samples inside 4.2 deg mean; 64 of 143 samples failed
+  - {bearing_deg: -112.5, shift_u_m: 0.01, shift_v_m: 0.01, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, aim_offset_deg: 4.5}  # 16 cm^2, samples inside 5.0 deg mean, the face turned 4.5 deg (--aim-modes); 94 of 143 samples failed
+  - {bearing_deg: -105, shift_u_m: 0, shift_v_m: 0.03, back_m: 0.02, front_m: 0.02, right_m: 0.03, left_m: 0.03, aim_offset_deg: -1}  # 24 cm^2, samples inside 3.8 deg mean, the face turned -1 deg (--aim-modes); 79 of 143 samples failed
+  - {bearing_deg: -97.5, shift_u_m: 0.01, shift_v_m: 0.01, back_m: 0.02, front_m: 0.02, right_m: 0.05, left_m: 0.05}  # 40 cm^2, samples inside 4.2 deg mean; 65 of 143 samples failed
   - {bearing_deg: -90, shift_u_m: 0.01, shift_v_m: 3.469e-18, back_m: 0.02, front_m: 0.02, right_m: 0.05, left_m: 0.05}  # 40 cm^2, samples inside 4.0 deg mean; 70 of 143 samples failed
   - {bearing_deg: -82.5, shift_u_m: 0.01, shift_v_m: -0.01, back_m: 0.02, front_m: 0.02, right_m: 0.03, left_m: 0.03}  # 24 cm^2, samples inside 4.7 deg mean; 79 of 143 samples failed
-  - {bearing_deg: -75, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.8 deg mean; 94 of 143 samples failed
-  - {bearing_deg: -67.5, shift_u_m: 0, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 107 of 143 samples failed
-  - {bearing_deg: -60, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 127 of 143 samples failed
-  - {bearing_deg: -52.5, shift_u_m: 0.02, shift_v_m: -0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 136 of 143 samples failed
-  - {bearing_deg: -45, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 104 of 143 samples failed
-  - {bearing_deg: -37.5, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.7 deg mean; 96 of 143 samples failed
-  - {bearing_deg: -30, shift_u_m: 0, shift_v_m: -0.04, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 3.5 deg mean; 92 of 143 samples failed
-  - {bearing_deg: -22.5, shift_u_m: 0.02, shift_v_m: -0.015, back_m: 0.02, front_m: 0.02, right_m: 0.025, left_m: 0.025}  # 20 cm^2, samples inside 3.5 deg mean; 91 of 143 samples failed
-  - {bearing_deg: -15, shift_u_m: 0.02, shift_v_m: -0.025, back_m: 0.02, front_m: 0.02, right_m: 0.025, left_m: 0.025}  # 20 cm^2, samples inside 2.8 deg mean; 82 of 143 samples failed
-  - {bearing_deg: -7.5, shift_u_m: 0.02, shift_v_m: -0.025, back_m: 0.03, front_m: 0.03, right_m: 0.025, left_m: 0.025}  # 30 cm^2, samples inside 2.9 deg mean; 80 of 143 samples failed
+  - {bearing_deg: -75, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.8 deg mean; 97 of 143 samples failed
+  - {bearing_deg: -67.5, shift_u_m: 0, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 111 of 143 samples failed
+  - {bearing_deg: -60, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 130 of 143 samples failed
+  - {bearing_deg: -52.5, shift_u_m: 0.02, shift_v_m: -0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 141 of 143 samples failed
+  - {bearing_deg: -45, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 101 of 143 samples failed
+  - {bearing_deg: -37.5, shift_u_m: 0, shift_v_m: -0.03, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.6 deg mean; 96 of 143 samples failed
+  - {bearing_deg: -30, shift_u_m: 0, shift_v_m: -0.04, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 3.7 deg mean; 93 of 143 samples failed
+  - {bearing_deg: -22.5, shift_u_m: 0.02, shift_v_m: -0.015, back_m: 0.02, front_m: 0.02, right_m: 0.025, left_m: 0.025}  # 20 cm^2, samples inside 3.3 deg mean; 93 of 143 samples failed
+  - {bearing_deg: -15, shift_u_m: 0.02, shift_v_m: -0.025, back_m: 0.02, front_m: 0.02, right_m: 0.025, left_m: 0.025}  # 20 cm^2, samples inside 2.8 deg mean; 85 of 143 samples failed
+  - {bearing_deg: -7.5, shift_u_m: 0.02, shift_v_m: -0.025, back_m: 0.03, front_m: 0.03, right_m: 0.025, left_m: 0.025}  # 30 cm^2, samples inside 2.9 deg mean; 81 of 143 samples failed
   - {bearing_deg: 0, shift_u_m: 0.02, shift_v_m: -0.025, back_m: 0.03, front_m: 0.03, right_m: 0.035, left_m: 0.035}  # 42 cm^2, samples inside 3.4 deg mean; 75 of 143 samples failed
-  - {bearing_deg: 7.5, shift_u_m: 0.015, shift_v_m: 0.025, back_m: 0.025, front_m: 0.025, right_m: 0.035, left_m: 0.035}  # 35 cm^2, samples inside 3.1 deg mean; 80 of 143 samples failed
-  - {bearing_deg: 15, shift_u_m: 0.015, shift_v_m: 0.025, back_m: 0.025, front_m: 0.025, right_m: 0.025, left_m: 0.025}  # 25 cm^2, samples inside 2.9 deg mean; 80 of 143 samples failed
-  - {bearing_deg: 22.5, shift_u_m: 0.02, shift_v_m: 0.015, back_m: 0.02, front_m: 0.02, right_m: 0.025, left_m: 0.025}  # 20 cm^2, samples inside 3.4 deg mean; 91 of 143 samples failed
-  - {bearing_deg: 30, shift_u_m: 0, shift_v_m: 0.04, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 3.6 deg mean; 92 of 143 samples failed
-  - {bearing_deg: 37.5, shift_u_m: 0, shift_v_m: 0.03, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.4 deg mean; 95 of 143 samples failed
-  - {bearing_deg: 45, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 104 of 143 samples failed
-  - {bearing_deg: 52.5, shift_u_m: 0.02, shift_v_m: 0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 136 of 143 samples failed
-  - {bearing_deg: 60, shift_u_m: 0.01, shift_v_m: 0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 128 of 143 samples failed
-  - {bearing_deg: 67.5, shift_u_m: 0.01, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 111 of 143 samples failed
-  - {bearing_deg: 75, shift_u_m: 0.01, shift_v_m: 0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.8 deg mean; 93 of 143 samples failed
+  - {bearing_deg: 7.5, shift_u_m: 0.015, shift_v_m: 0.025, back_m: 0.025, front_m: 0.025, right_m: 0.035, left_m: 0.035}  # 35 cm^2, samples inside 3.1 deg mean; 81 of 143 samples failed
+  - {bearing_deg: 15, shift_u_m: 0.015, shift_v_m: 0.025, back_m: 0.025, front_m: 0.025, right_m: 0.025, left_m: 0.025}  # 25 cm^2, samples inside 2.9 deg mean; 83 of 143 samples failed
+  - {bearing_deg: 22.5, shift_u_m: 0.02, shift_v_m: 0.015, back_m: 0.02, front_m: 0.02, right_m: 0.025, left_m: 0.025}  # 20 cm^2, samples inside 3.3 deg mean; 93 of 143 samples failed
+  - {bearing_deg: 30, shift_u_m: 0, shift_v_m: 0.04, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 3.7 deg mean; 93 of 143 samples failed
+  - {bearing_deg: 37.5, shift_u_m: 0, shift_v_m: 0.03, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.6 deg mean; 96 of 143 samples failed
+  - {bearing_deg: 45, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 101 of 143 samples failed
+  - {bearing_deg: 52.5, shift_u_m: 0.02, shift_v_m: 0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 140 of 143 samples failed
+  - {bearing_deg: 60, shift_u_m: 0.03, shift_v_m: 0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, aim_offset_deg: 9}  # 16 cm^2, samples inside 5.1 deg mean, the face turned 9 deg (--aim-modes); 88 of 143 samples failed
+  - {bearing_deg: 67.5, shift_u_m: 0.03, shift_v_m: 3.469e-18, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, aim_offset_deg: 5}  # 16 cm^2, samples inside 4.0 deg mean, the face turned 5 deg (--aim-modes); 84 of 143 samples failed
+  - {bearing_deg: 75, shift_u_m: 0.01, shift_v_m: 0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.8 deg mean; 96 of 143 samples failed
   - {bearing_deg: 82.5, shift_u_m: 0.01, shift_v_m: 0.015, back_m: 0.02, front_m: 0.02, right_m: 0.035, left_m: 0.035}  # 28 cm^2, samples inside 4.9 deg mean; 78 of 143 samples failed
   - {bearing_deg: 90, shift_u_m: 0.01, shift_v_m: 3.469e-18, back_m: 0.02, front_m: 0.02, right_m: 0.05, left_m: 0.05}  # 40 cm^2, samples inside 4.0 deg mean; 72 of 143 samples failed
-  - {bearing_deg: 97.5, shift_u_m: 0.01, shift_v_m: -0.015, back_m: 0.02, front_m: 0.02, right_m: 0.045, left_m: 0.045}  # 36 cm^2, samples inside 4.3 deg mean; 65 of 143 samples failed
+  - {bearing_deg: 97.5, shift_u_m: 0.01, shift_v_m: -0.015, back_m: 0.02, front_m: 0.02, right_m: 0.045, left_m: 0.045}  # 36 cm^2, samples inside 4.3 deg mean; 66 of 143 samples failed
   - {bearing_deg: 105, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 87 of 143 samples failed
-  - {bearing_deg: 112.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 96 of 143 samples failed
+  - {bearing_deg: 112.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 97 of 143 samples failed
   - {bearing_deg: 120, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.4 deg mean; 102 of 143 samples failed
-  - {bearing_deg: 127.5, shift_u_m: 0, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 108 of 143 samples failed
-  - {bearing_deg: 135, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 105 of 143 samples failed
-  - {bearing_deg: 142.5, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 123 of 143 samples failed
-  - {bearing_deg: 150, shift_u_m: 0.01, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 119 of 143 samples failed
-  - {bearing_deg: 157.5, shift_u_m: 0, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 125 of 143 samples failed
-  - {bearing_deg: 165, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 123 of 143 samples failed
+  - {bearing_deg: 127.5, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, aim_offset_deg: -4}  # 16 cm^2, samples inside 4.6 deg mean, the face turned -4 deg (--aim-modes); 101 of 143 samples failed
+  - {bearing_deg: 135, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 106 of 143 samples failed
+  - {bearing_deg: 142.5, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 128 of 143 samples failed
+  - {bearing_deg: 150, shift_u_m: 0.01, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 123 of 143 samples failed
+  - {bearing_deg: 157.5, shift_u_m: 0, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 126 of 143 samples failed
+  - {bearing_deg: 165, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 121 of 143 samples failed
   - {bearing_deg: 172.5, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, foot_speeds_mps: [0.9, 1.2]}  # 16 cm^2, samples inside 3.1 deg mean, at 0.9/1.05/1.2 m/s only (--fallback-speeds); 106 of 143 samples failed
   - {bearing_deg: 180, shift_u_m: 0.02, shift_v_m: 0.01, back_m: 0.03, front_m: 0.03, right_m: 0.02, left_m: 0.02, foot_speeds_mps: [0.9, 1.2]}  # 24 cm^2, samples inside 2.8 deg mean, at 0.9/1.05/1.2 m/s only (--fallback-speeds); 96 of 143 samples failed
 strong:
   - {bearing_deg: -172.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 121 of 143 samples failed
-  - {bearing_deg: -165, shift_u_m: 0, shift_v_m: 0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 133 of 143 samples failed
-  - {bearing_deg: -157.5, shift_u_m: 0, shift_v_m: 0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 137 of 143 samples failed
+  - {bearing_deg: -165, shift_u_m: 0.01, shift_v_m: 0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 134 of 143 samples failed
+  - {bearing_deg: -157.5, shift_u_m: 0, shift_v_m: 0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 135 of 143 samples failed
   - {bearing_deg: -150, shift_u_m: 0, shift_v_m: 0.05, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 137 of 143 samples failed
-  - {bearing_deg: -142.5, shift_u_m: -0.02, shift_v_m: 0.06, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 142 of 143 samples failed
-  - {bearing_deg: -135, shift_u_m: 0, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 122 of 143 samples failed
+  - {bearing_deg: -142.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 143 of 143 samples failed
+  - {bearing_deg: -135, shift_u_m: 0, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 125 of 143 samples failed
   - {bearing_deg: -127.5, shift_u_m: -0.01, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 127 of 143 samples failed
   - {bearing_deg: -120, shift_u_m: -0.01, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 127 of 143 samples failed
   - {bearing_deg: -112.5, shift_u_m: -0.01, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 124 of 143 samples failed
@@ -77,25 +77,25 @@ strong:
   - {bearing_deg: -90, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 126 of 143 samples failed
   - {bearing_deg: -82.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 128 of 143 samples failed
   - {bearing_deg: -75, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 132 of 143 samples failed
-  - {bearing_deg: -67.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 127 of 143 samples failed
-  - {bearing_deg: -60, shift_u_m: 0.01, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 131 of 143 samples failed
-  - {bearing_deg: -52.5, shift_u_m: 0.02, shift_v_m: -0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 131 of 143 samples failed
-  - {bearing_deg: -45, shift_u_m: -0.01, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 137 of 143 samples failed
-  - {bearing_deg: -37.5, shift_u_m: 0.03, shift_v_m: -0.04, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 139 of 143 samples failed
-  - {bearing_deg: -30, shift_u_m: 0.01, shift_v_m: -0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 137 of 143 samples failed
-  - {bearing_deg: -22.5, shift_u_m: 0, shift_v_m: -0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 131 of 143 samples failed
-  - {bearing_deg: -15, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 117 of 143 samples failed
-  - {bearing_deg: -7.5, shift_u_m: 0, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 140 of 143 samples failed
+  - {bearing_deg: -67.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 131 of 143 samples failed
+  - {bearing_deg: -60, shift_u_m: 0.01, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 134 of 143 samples failed
+  - {bearing_deg: -52.5, shift_u_m: 0.01, shift_v_m: -0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 136 of 143 samples failed
+  - {bearing_deg: -45, shift_u_m: -0.01, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 138 of 143 samples failed
+  - {bearing_deg: -37.5, shift_u_m: 0.03, shift_v_m: -0.04, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 141 of 143 samples failed
+  - {bearing_deg: -30, shift_u_m: 0, shift_v_m: -0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 137 of 143 samples failed
+  - {bearing_deg: -22.5, shift_u_m: 0, shift_v_m: -0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 132 of 143 samples failed
+  - {bearing_deg: -15, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 123 of 143 samples failed
+  - {bearing_deg: -7.5, shift_u_m: 0, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 141 of 143 samples failed
   - {bearing_deg: 0, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 143 of 143 samples failed
-  - {bearing_deg: 7.5, shift_u_m: 0, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 140 of 143 samples failed
-  - {bearing_deg: 15, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 116 of 143 samples failed
+  - {bearing_deg: 7.5, shift_u_m: 0, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 141 of 143 samples failed
+  - {bearing_deg: 15, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 123 of 143 samples failed
   - {bearing_deg: 22.5, shift_u_m: 0, shift_v_m: 0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 131 of 143 samples failed
-  - {bearing_deg: 30, shift_u_m: 0.01, shift_v_m: 0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 138 of 143 samples failed
-  - {bearing_deg: 37.5, shift_u_m: 0.03, shift_v_m: 0.04, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 139 of 143 samples failed
-  - {bearing_deg: 45, shift_u_m: -0.01, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 137 of 143 samples failed
-  - {bearing_deg: 52.5, shift_u_m: 0.02, shift_v_m: 0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 131 of 143 samples failed
-  - {bearing_deg: 60, shift_u_m: 0.01, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 132 of 143 samples failed
-  - {bearing_deg: 67.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 128 of 143 samples failed
+  - {bearing_deg: 30, shift_u_m: 0, shift_v_m: 0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 136 of 143 samples failed
+  - {bearing_deg: 37.5, shift_u_m: 0.03, shift_v_m: 0.04, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 141 of 143 samples failed
+  - {bearing_deg: 45, shift_u_m: -0.01, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 139 of 143 samples failed
+  - {bearing_deg: 52.5, shift_u_m: 0.01, shift_v_m: 0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 136 of 143 samples failed
+  - {bearing_deg: 60, shift_u_m: 0.01, shift_v_m: 0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 135 of 143 samples failed
+  - {bearing_deg: 67.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 132 of 143 samples failed
   - {bearing_deg: 75, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 133 of 143 samples failed
   - {bearing_deg: 82.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 130 of 143 samples failed
   - {bearing_deg: 90, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 126 of 143 samples failed
@@ -105,9 +105,9 @@ strong:
   - {bearing_deg: 120, shift_u_m: -0.01, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 127 of 143 samples failed
   - {bearing_deg: 127.5, shift_u_m: -0.01, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 127 of 143 samples failed
   - {bearing_deg: 135, shift_u_m: 0, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 124 of 143 samples failed
-  - {bearing_deg: 142.5, shift_u_m: -0.02, shift_v_m: -0.06, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 142 of 143 samples failed
+  - {bearing_deg: 142.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 143 of 143 samples failed
   - {bearing_deg: 150, shift_u_m: 0, shift_v_m: -0.05, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 137 of 143 samples failed
-  - {bearing_deg: 157.5, shift_u_m: 0, shift_v_m: -0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 138 of 143 samples failed
-  - {bearing_deg: 165, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 133 of 143 samples failed
+  - {bearing_deg: 157.5, shift_u_m: 0, shift_v_m: -0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 136 of 143 samples failed
+  - {bearing_deg: 165, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 134 of 143 samples failed
   - {bearing_deg: 172.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 123 of 143 samples failed
   - {bearing_deg: 180, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 104 of 143 samples failed

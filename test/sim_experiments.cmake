@@ -72,12 +72,12 @@ if(TARGET naokick_region)
   add_test(NAME experiment_placement_regions
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 1 --balls 24
-                   --random-bearings 6 --modes precise --min-claimed 8)
+                   --random-bearings 6 --modes precise --min-claimed 9)
   set_tests_properties(experiment_placement_regions PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
   add_test(NAME experiment_placement_regions_distances
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 2 --balls 6
-                   --random-bearings 6 --modes precise --min-claimed 8 --distance precise:1..3.5)
+                   --random-bearings 6 --modes precise --min-claimed 9 --distance precise:1..3.5)
   set_tests_properties(experiment_placement_regions_distances PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
   add_test(NAME experiment_placement_regions_strong
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
@@ -231,4 +231,4 @@ add_test(NAME tool_calibrate_regions_aim_pass
                  --step 120 --u-min 0.02 --u-max 0.04 --v-max 0.01 --min-half 0.01 --min-area 1 --max-error 8
                  --foot-speeds precise:0.45 --aim-modes precise --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/regions_aim_pass.yaml)
 set_tests_properties(tool_calibrate_regions_aim_pass PROPERTIES LABELS "sim;tools" TIMEOUT 120
-                     PASS_REGULAR_EXPRESSION "precise -60 deg: aim pass at -[0-9.]+ deg: a region\nprecise 60 deg: aim pass at [0-9.]+ deg: a region\n")
+                     PASS_REGULAR_EXPRESSION "precise -60 deg: aim pass: 0 deg -> median \\+[0-9.]+ deg, -[0-9.]+ deg -> median [-+][0-9.]+ deg \\(a region\\)[^\n]*\nprecise 60 deg: aim pass: 0 deg -> median -[0-9.]+ deg, [0-9.]+ deg -> median [-+][0-9.]+ deg \\(a region\\)")

@@ -28,10 +28,14 @@ would share distance tables, which cannot lie in both bands.
 
 With --aim-modes MODE[,MODE] a bearing of that strength that still claims no region, and whose
 kicks went short of the target on one side (the median signed error of its samples that ran, at
-least --aim-min-deg), is calibrated once more at --foot-speeds with the face turned by the
-negative of that median (kick_sim's aim: {fixed: true, fixed_offset_rad}; at most --aim-max-deg,
-in steps of 0.5 deg). A region found there is claimed with that turn, written as the entry's
-aim_offset_deg: the library turns the face by it for kicks at that bearing (KickPlan::aim_offset_rad).
+least --aim-min-deg), is calibrated again at --foot-speeds with the face turned (kick_sim's aim:
+{fixed: true, fixed_offset_rad}; at most --aim-max-deg, in steps of 0.5 deg) by a secant search
+for the turn at which that median is zero: first by the negative of the unturned median, then
+--aim-steps - 1 times by the secant through the last two turns (the ball turns by more than the
+face: turned by the first step's 9 deg, the 60 deg kicks went 5 deg past the target). It stops
+where the median lies within 1 deg or the turn repeats. Of the turns that claim a region, the one
+whose median lies closest to zero is claimed, written as the entry's aim_offset_deg: the library
+turns the face by it for kicks at that bearing (KickPlan::aim_offset_rad).
 
 The claim is the largest rectangle of grid samples that all pass (sides through the outermost
 passing samples, so no part of it lies beyond a measured pass), among those that hold the 2 cm disk
@@ -200,6 +204,7 @@ def main():
                     "went short on one side is calibrated again with the face turned against that bias (aim_offset_deg)")
     ap.add_argument("--aim-min-deg", type=float, default=2.0, help="smallest |median signed error| the aim pass turns against [deg]")
     ap.add_argument("--aim-max-deg", type=float, default=15.0, help="largest turn of the face [deg]")
+    ap.add_argument("--aim-steps", type=int, default=3, help="turns the aim pass tries per bearing, at most (secant search)")
     ap.add_argument("--runs", help="append every sample's result as a JSON line to this file (mode, bearing, u, v, ball, "
                     "status, error, pass); results already in it for the same strength, bearing, sample and pass are "
                     "reused, not run again (the file must come from the same build, arguments and version of this tool: since the aim pass it holds signed errors)")
@@ -207,7 +212,9 @@ def main():
     a = ap.parse_args()
     kick_sim = os.path.join(a.build_dir, "sim", "kick_sim")
     region = os.path.join(a.build_dir, "src", "naokick_region")
-    extra = a.kick_sim_arg or []
+    # the engine without a region table: the passes measure the face along the target (the aim
+    # pass turns it by aim.fixed), not the table being replaced
+    extra = ["--regions", "none"] + (a.kick_sim_arg or [])
     # per strength: the kick_sim arguments of each run of a sample
     speeds = per_mode(a.foot_speeds)
     if speeds and any(x.startswith("--config") for x in extra):
@@ -313,21 +320,44 @@ def main():
                   file=sys.stderr)
     ran, total = ran + ran_fb, total + total_fb
     # the aim pass: a bearing still without a region whose kicks went short on one side, again with
-    # the face turned against the median signed error of its samples that ran
-    aimed = []
+    # the face turned, by a secant search for the turn at which its samples' median signed error is 0
+    def rounded(turn):
+        return round(2.0 * max(-a.aim_max_deg, min(a.aim_max_deg, turn))) / 2.0
+
+    searches = []  # per bearing: [(turn [deg], median [deg], case)], the unturned main-pass case first
     for c in cases:
         if c.mode not in aim_modes or c.band or c.claim()[1] is not None:
             continue
         median, count = bias(c.results)
         if count >= 5 and abs(median) >= a.aim_min_deg:
-            turn = max(-a.aim_max_deg, min(a.aim_max_deg, -median))
-            aimed.append(Case(a, c.mode, c.bearing, c.geometric, c.leg, aim_deg=round(2.0 * turn) / 2.0))
-    ran_aim, total_aim = calibrate(aimed, "aim")
-    for r in aimed:
-        if r.claim()[1] is not None:
-            cases[next(k for k, c in enumerate(cases) if c.mode == r.mode and c.bearing == r.bearing)] = r
-        print(f"{r.mode} {r.bearing:g} deg: aim pass at {r.aim_deg:g} deg: "
-              f"{'a region' if r.claim()[1] is not None else 'no region'}", file=sys.stderr)
+            searches.append([(0.0, median, c)])
+    ran_aim = total_aim = 0
+    for step in range(1, max(1, a.aim_steps) + 1):
+        batch = []
+        for s_ in searches:
+            (t0, m0, _), (t1, m1, _) = (s_[-2], s_[-1]) if len(s_) > 1 else ((None, None, None), s_[-1])
+            if len(s_) > 1 and (abs(m1) < 1.0 or m1 == m0):
+                continue  # centred, or the secant is flat
+            turn = rounded(-m1 if t0 is None else t1 - m1 * (t1 - t0) / (m1 - m0))
+            if any(abs(turn - t) < 1e-9 for t, _, _ in s_):
+                continue  # the turn repeats
+            c = s_[0][2]
+            batch.append((s_, Case(a, c.mode, c.bearing, c.geometric, c.leg, aim_deg=turn)))
+        if not batch:
+            break
+        r_, t_ = calibrate([case for _, case in batch], "aim" if step == 1 else f"aim{step}")
+        ran_aim, total_aim = ran_aim + r_, total_aim + t_
+        for s_, case in batch:
+            s_.append((case.aim_deg, bias(case.results)[0], case))
+    for s_ in searches:
+        claiming = [(abs(m), t, case) for t, m, case in s_[1:] if case.claim()[1] is not None]
+        c = s_[0][2]
+        print(f"{c.mode} {c.bearing:g} deg: aim pass: " + ", ".join(
+            f"{t:g} deg -> median {m:+.1f} deg{' (a region)' if case.claim()[1] is not None else ''}" for t, m, case in s_),
+            file=sys.stderr)
+        if claiming:
+            best = min(claiming, key=lambda x: (x[0], abs(x[1])))[2]
+            cases[next(k for k, x in enumerate(cases) if x.mode == c.mode and x.bearing == c.bearing)] = best
     ran, total = ran + ran_aim, total + total_aim
     wall = time.time() - start
 
@@ -344,7 +374,8 @@ def main():
             f"--u-max {a.u_max:g} --v-max {a.v_max:g} --max-error {a.max_error:g} --min-half {a.min_half:g} "
             f"--min-area {a.min_area:g} --jobs {a.jobs}" + (f" --foot-speeds {a.foot_speeds}" if speeds else "")
             + (f" --fallback-speeds {a.fallback_speeds}" if fallback else "")
-            + (f" --aim-modes {a.aim_modes} --aim-min-deg {a.aim_min_deg:g} --aim-max-deg {a.aim_max_deg:g}" if aim_modes else "") + (f" --distances {a.distances}" if controlled else "") + "".join(f" --kick-sim-arg={x}" for x in extra))
+            + (f" --aim-modes {a.aim_modes} --aim-min-deg {a.aim_min_deg:g} --aim-max-deg {a.aim_max_deg:g} "
+               f"--aim-steps {a.aim_steps}" if aim_modes else "") + (f" --distances {a.distances}" if controlled else "") + "".join(f" --kick-sim-arg={x}" for x in (a.kick_sim_arg or [])))
     lines = [
         "# naokick placement regions, per strength and bearing (kick frame: u along the kick direction, v to",
         "# its left [m]): the placement lies at (shift_u, shift_v) from the geometric placement, and the region",
