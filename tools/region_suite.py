@@ -114,7 +114,7 @@ def main():
                 print(f"{mode:7} {b:8.2f} deg: region {ar * 1e4:.1f} cm^2 does not hold the 2 cm disk or 16 cm^2")
                 failed.append(f"{mode} {b}: region too small")
                 continue
-            if b in MAIN:
+            if b in MAIN and b not in claimed[mode]:  # (an --extra-bearings main bearing counts once)
                 claimed[mode].append(b)
             xs, ys = [p[0] for p in poly], [p[1] for p in poly]
             for _ in range(a.balls):
@@ -147,7 +147,7 @@ def main():
             failed.append(f"{mode}: {falls} fell")
         if len(claimed[mode]) < a.min_claimed:
             failed.append(f"{mode}: only {len(claimed[mode])} main bearings claim a region (< {a.min_claimed})")
-    print(f"seed {a.seed}, random bearings {others}: {'FAILED ' + '; '.join(failed) if failed else 'all checks passed'}")
+    print(f"seed {a.seed}, random and extra bearings {others}: {'FAILED ' + '; '.join(failed) if failed else 'all checks passed'}")
     return 1 if failed else 0
 
 
