@@ -226,6 +226,13 @@ set_tests_properties(tool_kick_grid_bad_speeds PROPERTIES LABELS "tools"
 # the geometric placement, one speed) at -60, 60 and 180 deg: the ±60° outside kicks go short on
 # one side, and turned against their median error they pass (a 4 cm^2 region at this grid's size);
 # 180° needs no turn.
+# the aim pass on prepared results (a --runs file): the secant's turns, the claimed turn of two equal
+# regions (the median closer to zero) and the mirror step (-60 deg tries the negated turn of 60's
+# claim; kick_sim runs only those 9 samples)
+add_test(NAME tool_calibrate_regions_mirror_step
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/calibrate_regions_mirror_test.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calibrate_regions_mirror)
+set_tests_properties(tool_calibrate_regions_mirror_step PROPERTIES LABELS "sim;tools" TIMEOUT 120)
 add_test(NAME tool_calibrate_regions_aim_pass
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/calibrate_regions.py ${PROJECT_BINARY_DIR} --modes precise
                  --step 120 --u-min 0.02 --u-max 0.04 --v-max 0.01 --min-half 0.01 --min-area 1 --max-error 8

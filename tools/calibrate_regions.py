@@ -33,9 +33,13 @@ least --aim-min-deg), is calibrated again at --foot-speeds with the face turned 
 for the turn at which that median is zero: first by the negative of the unturned median, then
 --aim-steps - 1 times by the secant through the last two turns (the ball turns by more than the
 face: turned by the first step's 9 deg, the 60 deg kicks went 5 deg past the target). It stops
-where the median lies within 1 deg or the turn repeats. Of the turns that claim a region, the one
-whose median lies closest to zero is claimed, written as the entry's aim_offset_deg: the library
-turns the face by it for kicks at that bearing (KickPlan::aim_offset_rad).
+where the median lies within 1 deg or the turn repeats. Of the turns that claim a region (and the
+unturned kick, if it claims one) the one with the largest region is claimed, ties to the median
+closest to zero, written as the entry's aim_offset_deg: the library turns the face by it for kicks
+at that bearing (KickPlan::aim_offset_rad). With --aim-claimed the pass also searches the bearings
+that already claim a region unturned, for a larger one or one better centred. A bearing whose search
+claims none (or a smaller region than its mirror bearing's turned claim: -bearing, the other leg; the
+robot is mirror-symmetric) tries once more the negated turn of the mirror bearing's claim.
 
 The claim is the largest rectangle of grid samples that all pass (sides through the outermost
 passing samples, so no part of it lies beyond a measured pass), among those that hold the 2 cm disk
@@ -152,6 +156,11 @@ class Case:
     def passed(self, r):
         return r[0] == "ok" and r[1] is not None and abs(r[1]) <= self.a.max_error
 
+    def area(self):
+        """The claimed region's area [m^2] (0: none)."""
+        sizes = self.claim()[1]
+        return (sizes["back"] + sizes["front"]) * (sizes["right"] + sizes["left"]) if sizes else 0.0
+
     def claim(self):
         nu, nv = len(self.us), len(self.vs)
         passed = [[self.passed(self.results[(i, j)]) for j in range(nv)] for i in range(nu)]
@@ -204,6 +213,10 @@ def main():
                     "went short on one side is calibrated again with the face turned against that bias (aim_offset_deg)")
     ap.add_argument("--aim-min-deg", type=float, default=2.0, help="smallest |median signed error| the aim pass turns against [deg]")
     ap.add_argument("--aim-max-deg", type=float, default=15.0, help="largest turn of the face [deg]")
+    ap.add_argument("--aim-claimed", action="store_true", help="the aim pass also searches the bearings that "
+                    "already claim a region (a turn is kept where its region is larger, or as large with the median closer to zero; "
+                    "the library claims nothing between entries of different turns, so on the shipped grid it cut the 1-deg "
+                    "bearings with a claim from 92 to 22 while ±90 deg grew from 40 to 48 cm^2: not used for the shipped table)")
     ap.add_argument("--aim-steps", type=int, default=3, help="turns the aim pass tries per bearing, at most (secant search)")
     ap.add_argument("--runs", help="append every sample's result as a JSON line to this file (mode, bearing, u, v, ball, "
                     "status, error, pass); results already in it for the same strength, bearing, sample and pass are "
@@ -326,7 +339,7 @@ def main():
 
     searches = []  # per bearing: [(turn [deg], median [deg], case)], the unturned main-pass case first
     for c in cases:
-        if c.mode not in aim_modes or c.band or c.claim()[1] is not None:
+        if c.mode not in aim_modes or c.band or (c.claim()[1] is not None and not a.aim_claimed):
             continue
         median, count = bias(c.results)
         if count >= 5 and abs(median) >= a.aim_min_deg:
@@ -349,14 +362,43 @@ def main():
         ran_aim, total_aim = ran_aim + r_, total_aim + t_
         for s_, case in batch:
             s_.append((case.aim_deg, bias(case.results)[0], case))
+    # the mirror step: the robot and its stance are mirror-symmetric about the sagittal plane, so a
+    # bearing whose search claims no region, or a smaller one than its mirror bearing's (the other
+    # leg, -bearing) turned claim, tries the negated turn of that claim if it was not tried here. The
+    # median is a poor guide where it jumps with the turn (60 deg: 9 deg -> +5.1, 6.5 deg -> +2.4,
+    # 5.5 deg -> -2.3), and the searches of a bearing and its mirror need not land on the same turns.
+    def best_claim(s_, turned_only=True):
+        """The search's case (turned only, or the unturned one too) that claims the largest region,
+        ties to the median closest to zero and then to the smaller turn; None if none claims."""
+        claiming = [(-case.area(), abs(m), abs(t), case) for t, m, case in (s_[1:] if turned_only else s_)
+                    if case.claim()[1] is not None]
+        return min(claiming, key=lambda x: x[:3])[3] if claiming else None
+
+    by_bearing = {(s_[0][2].mode, round(s_[0][2].bearing, 6)): s_ for s_ in searches}
+    batch = []
     for s_ in searches:
-        claiming = [(abs(m), t, case) for t, m, case in s_[1:] if case.claim()[1] is not None]
+        c = s_[0][2]
+        mirror = by_bearing.get((c.mode, round(math.remainder(-c.bearing, 360.0), 6)))
+        if mirror is None or mirror is s_:
+            continue
+        mine, theirs = best_claim(s_, turned_only=False), best_claim(mirror, turned_only=False)
+        if theirs is None or theirs.aim_deg == 0.0 or (mine is not None and mine.area() >= theirs.area()):
+            continue
+        turn = -theirs.aim_deg
+        if not any(abs(turn - t) < 1e-9 for t, _, _ in s_):
+            batch.append((s_, Case(a, c.mode, c.bearing, c.geometric, c.leg, aim_deg=turn)))
+    if batch:
+        r_, t_ = calibrate([case for _, case in batch], "aim-mirror")
+        ran_aim, total_aim = ran_aim + r_, total_aim + t_
+        for s_, case in batch:
+            s_.append((case.aim_deg, bias(case.results)[0], case))
+    for s_ in searches:
         c = s_[0][2]
         print(f"{c.mode} {c.bearing:g} deg: aim pass: " + ", ".join(
             f"{t:g} deg -> median {m:+.1f} deg{' (a region)' if case.claim()[1] is not None else ''}" for t, m, case in s_),
             file=sys.stderr)
-        if claiming:
-            best = min(claiming, key=lambda x: (x[0], abs(x[1])))[2]
+        best = best_claim(s_, turned_only=False)
+        if best is not None and best is not c:
             cases[next(k for k, x in enumerate(cases) if x.mode == c.mode and x.bearing == c.bearing)] = best
     ran, total = ran + ran_aim, total + total_aim
     wall = time.time() - start
@@ -375,7 +417,7 @@ def main():
             f"--min-area {a.min_area:g} --jobs {a.jobs}" + (f" --foot-speeds {a.foot_speeds}" if speeds else "")
             + (f" --fallback-speeds {a.fallback_speeds}" if fallback else "")
             + (f" --aim-modes {a.aim_modes} --aim-min-deg {a.aim_min_deg:g} --aim-max-deg {a.aim_max_deg:g} "
-               f"--aim-steps {a.aim_steps}" if aim_modes else "") + (f" --distances {a.distances}" if controlled else "") + "".join(f" --kick-sim-arg={x}" for x in (a.kick_sim_arg or [])))
+               f"--aim-steps {a.aim_steps}" + (" --aim-claimed" if a.aim_claimed else "") if aim_modes else "") + (f" --distances {a.distances}" if controlled else "") + "".join(f" --kick-sim-arg={x}" for x in (a.kick_sim_arg or [])))
     lines = [
         "# naokick placement regions, per strength and bearing (kick frame: u along the kick direction, v to",
         "# its left [m]): the placement lies at (shift_u, shift_v) from the geometric placement, and the region",
