@@ -6,11 +6,11 @@
 # measured spreads (median |direction error| [deg], median |D / D_model - 1|), and the launch's
 # gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).
 provenance:
-  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --regions models/kick_regions.yaml --keep strong:models/kick_distance.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 4 --seed 1 --duration 15
+  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --regions models/kick_regions.yaml --keep strong:/tmp/s18/kick_distance.before.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 4 --seed 1 --duration 15
   date: 2026-12-24
-  commit: b5cc32c
+  commit: cbd7575
   scene_sha256_16: f6e384ce678a3ed5
-  runs: 1008
+  runs: 1021
   kept: strong tables copied unmeasured from models/kick_distance.yaml (commit 4c50b3f, 2026-12-22)
 ball:
   rolling_deceleration_m_s2: 0.13  # models/nao_facts.yaml spl_ball; the scene's carpet (sim_ball_roll_test)
@@ -83,7 +83,7 @@ precise:
       reference_u_m: 0.0067
     - bearing_deg: -120  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6]
-      launch_speed_mps: [0.3351, 0.4182, 0.4831, 0.5385, 0.6126, 0.6762, 0.7378]
+      launch_speed_mps: [0.3351, 0.4182, 0.483, 0.5385, 0.6126, 0.6762, 0.7378]
       roll_fraction: 1.0168
       direction_spread_deg: 1.51
       distance_spread: 0.171
@@ -91,7 +91,7 @@ precise:
       reference_u_m: 0.0094
     - bearing_deg: -105  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.7, 0.8]
-      launch_speed_mps: [0.3534, 0.4341, 0.4801, 0.5965, 0.6657, 0.7367, 0.7536, 0.8257]
+      launch_speed_mps: [0.3534, 0.4341, 0.4801, 0.5965, 0.6656, 0.7367, 0.7536, 0.8257]
       roll_fraction: 1.0177
       direction_spread_deg: 1.94
       distance_spread: 0.166
@@ -113,22 +113,22 @@ precise:
       distance_spread: 0.306
       launch_gain_per_m: 0
       reference_u_m: 0.0108
-    - bearing_deg: -60  # 77 runs
-      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.65]
-      launch_speed_mps: [0.3955, 0.4362, 0.5663, 0.644, 0.667, 0.6928]
-      roll_fraction: 1.0224
-      direction_spread_deg: 4.53
-      distance_spread: 0.195
+    - bearing_deg: -60  # 96 runs
+      foot_speed_mps: [0.25, 0.35, 0.4, 0.5, 0.55]
+      launch_speed_mps: [0.3605, 0.4008, 0.5061, 0.6284, 0.643]
+      roll_fraction: 1.0233
+      direction_spread_deg: 4.25
+      distance_spread: 0.203
       launch_gain_per_m: 0
-      reference_u_m: 0.023
-    - bearing_deg: 60  # 77 runs
-      foot_speed_mps: [0.25, 0.3, 0.4, 0.45, 0.55, 0.65]
-      launch_speed_mps: [0.3955, 0.4362, 0.5663, 0.644, 0.667, 0.6928]
-      roll_fraction: 1.0224
-      direction_spread_deg: 4.53
-      distance_spread: 0.195
+      reference_u_m: 0.028
+    - bearing_deg: 60  # 96 runs
+      foot_speed_mps: [0.25, 0.35, 0.4, 0.5, 0.55]
+      launch_speed_mps: [0.3605, 0.4008, 0.5061, 0.6284, 0.643]
+      roll_fraction: 1.0233
+      direction_spread_deg: 4.25
+      distance_spread: 0.203
       launch_gain_per_m: 0
-      reference_u_m: 0.023
+      reference_u_m: 0.028
     - bearing_deg: 75  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55]
       launch_speed_mps: [0.3491, 0.435, 0.4682, 0.5543, 0.6262, 0.6485, 0.7281]
@@ -147,7 +147,7 @@ precise:
       reference_u_m: 0.0096
     - bearing_deg: 105  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.7, 0.8]
-      launch_speed_mps: [0.3534, 0.4341, 0.4801, 0.5965, 0.6657, 0.7367, 0.7536, 0.8257]
+      launch_speed_mps: [0.3534, 0.4341, 0.4801, 0.5965, 0.6656, 0.7367, 0.7536, 0.8257]
       roll_fraction: 1.0177
       direction_spread_deg: 1.94
       distance_spread: 0.166
@@ -155,7 +155,7 @@ precise:
       reference_u_m: 0.0001
     - bearing_deg: 120  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6]
-      launch_speed_mps: [0.3351, 0.4182, 0.4831, 0.5385, 0.6126, 0.6762, 0.7378]
+      launch_speed_mps: [0.3351, 0.4182, 0.483, 0.5385, 0.6126, 0.6762, 0.7378]
       roll_fraction: 1.0168
       direction_spread_deg: 1.51
       distance_spread: 0.171

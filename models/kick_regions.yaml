@@ -9,10 +9,10 @@
 provenance:
   tool: tools/calibrate_regions.py BUILD --modes precise,strong --step 7.5 --distance precise:2,strong:6 --grid 0.01 --u-min -0.02 --u-max 0.08 --v-max 0.06 --max-error 8 --min-half 0.02 --min-area 16 --jobs 2 --foot-speeds precise:0.25/0.45/0.65/0.9,strong:0.7/0.9 --fallback-speeds precise:0.9/1.05/1.2 --aim-modes precise --aim-min-deg 2 --aim-max-deg 15 --aim-steps 3
   date: 2026-12-24
-  commit: b5cc32c (with local changes)
+  commit: cbd7575 (with local changes)
   scene_sha256_16: f6e384ce678a3ed5
-  runs: 27599 samples (27599 of them reused from an earlier run, region_runs.jsonl)
-  wall_time_s: 2 (for the samples run here)
+  runs: 27885 samples (27599 of them reused from an earlier run, region_runs.jsonl)
+  wall_time_s: 48 (for the samples run here)
 precise:
   - {bearing_deg: -172.5, shift_u_m: 0.01, shift_v_m: 0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, foot_speeds_mps: [0.9, 1.2]}  # 16 cm^2, samples inside 3.1 deg mean, at 0.9/1.05/1.2 m/s only (--fallback-speeds); 106 of 143 samples failed
   - {bearing_deg: -165, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 121 of 143 samples failed
@@ -29,7 +29,7 @@ precise:
   - {bearing_deg: -82.5, shift_u_m: 0.01, shift_v_m: -0.01, back_m: 0.02, front_m: 0.02, right_m: 0.03, left_m: 0.03}  # 24 cm^2, samples inside 4.7 deg mean; 79 of 143 samples failed
   - {bearing_deg: -75, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.8 deg mean; 97 of 143 samples failed
   - {bearing_deg: -67.5, shift_u_m: 0, shift_v_m: -0.01, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 111 of 143 samples failed
-  - {bearing_deg: -60, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 130 of 143 samples failed
+  - {bearing_deg: -60, shift_u_m: 0.03, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, aim_offset_deg: -9}  # 16 cm^2, samples inside 5.0 deg mean, the face turned -9 deg (--aim-modes); 86 of 143 samples failed
   - {bearing_deg: -52.5, shift_u_m: 0.02, shift_v_m: -0.03, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 141 of 143 samples failed
   - {bearing_deg: -45, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 101 of 143 samples failed
   - {bearing_deg: -37.5, shift_u_m: 0, shift_v_m: -0.03, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.6 deg mean; 96 of 143 samples failed
@@ -52,7 +52,7 @@ precise:
   - {bearing_deg: 90, shift_u_m: 0.01, shift_v_m: 3.469e-18, back_m: 0.02, front_m: 0.02, right_m: 0.05, left_m: 0.05}  # 40 cm^2, samples inside 4.0 deg mean; 72 of 143 samples failed
   - {bearing_deg: 97.5, shift_u_m: 0.01, shift_v_m: -0.015, back_m: 0.02, front_m: 0.02, right_m: 0.045, left_m: 0.045}  # 36 cm^2, samples inside 4.3 deg mean; 66 of 143 samples failed
   - {bearing_deg: 105, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 87 of 143 samples failed
-  - {bearing_deg: 112.5, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 97 of 143 samples failed
+  - {bearing_deg: 112.5, shift_u_m: 0.01, shift_v_m: -0.01, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, aim_offset_deg: -4.5}  # 16 cm^2, samples inside 4.9 deg mean, the face turned -4.5 deg (--aim-modes); 94 of 143 samples failed
   - {bearing_deg: 120, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}  # 16 cm^2, samples inside 4.4 deg mean; 102 of 143 samples failed
   - {bearing_deg: 127.5, shift_u_m: 0.01, shift_v_m: -0.02, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02, aim_offset_deg: -4}  # 16 cm^2, samples inside 4.6 deg mean, the face turned -4 deg (--aim-modes); 101 of 143 samples failed
   - {bearing_deg: 135, shift_u_m: 0, shift_v_m: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0}  # no region: no passing rectangle holds the 2 cm disk and 16 cm^2; 106 of 143 samples failed

@@ -59,25 +59,26 @@ set_tests_properties(experiment_directions_full_circle_distance_control PROPERTI
 #     30° bearings and 6 seeded random ones, every claimed region holds the 2 cm disk around its
 #     placement and covers >= 16 cm^2, and 24 balls drawn uniformly inside each (seeded;
 #     tools/region_suite.py takes any --seed) go >= 95 % within 10° of a target 2 m away and none
-#     falls; precise: >= 8 of the 12 main bearings claim a region (none at ±60°, ±150°: README,
-#     "Where the ball should lie"). The regions were checked at fixed speed commands 0.25-0.9 m/s,
+#     falls; precise: >= 10 of the 12 main bearings claim a region (none at ±150°: README,
+#     "What is not there yet"). The regions were checked at fixed speed commands 0.25-0.9 m/s,
 #     those at 172.5-180° only at 0.9-1.2 m/s (calibrate_regions.py --fallback-speeds), and every
 #     precise distance table a claimed kick uses lies within its claims' band
 #     (models_calibrations_agree), so the claim holds for any requested distance. Measured with 24
-#     balls, seeds 1-3: 288/288, 216/216, 240/240; with 6 balls seeds 1-8 all 468 within 10°.
-#     The same with targets drawn from 1-3.5 m (seed 2; seeds 1-4 with 6 balls: 240/240 within 10°).
+#     balls, seeds 1-3: 336/336, 264/264, 288/288; with 6 balls seeds 1-4 all 288, with 12 balls
+#     seeds 5-16 all 1656 within 10°. The same with targets drawn from 1-3.5 m (seed 2; seeds 1-4
+#     with 6 balls: 288/288 within 10°).
 #     DISABLED: the strong kick claims no region (at 0.7 and 0.9 m/s it goes beyond 8° over most of
 #     the grid), so its check would check nothing.
 if(TARGET naokick_region)
   add_test(NAME experiment_placement_regions
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 1 --balls 24
-                   --random-bearings 6 --modes precise --min-claimed 9)
+                   --random-bearings 6 --modes precise --min-claimed 10)
   set_tests_properties(experiment_placement_regions PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
   add_test(NAME experiment_placement_regions_distances
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 2 --balls 6
-                   --random-bearings 6 --modes precise --min-claimed 9 --distance precise:1..3.5)
+                   --random-bearings 6 --modes precise --min-claimed 10 --distance precise:1..3.5)
   set_tests_properties(experiment_placement_regions_distances PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
   add_test(NAME experiment_placement_regions_strong
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
