@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Kicks with the ball as perception gives it (issue 13): late by --latency ticks and with
 Gaussian noise of --noise m per coordinate, over --seeds seeds, against the clean ball, for the
-default kick and hand placements (PLACEMENT below; one precise kick per 30 deg bearing, target
-2 m from the ball).
+default kick and one precise kick per 30 deg bearing, target 2 m from the ball, from
+naokick_region's placement for it (the direction suite's; --hand-placements: the hand-made table
+PLACEMENT below, which the README's figures before 2026-12-24 were measured from).
 
     tools/perceived_ball_suite.py KICK_SIM [--latency 2] [--noise 0.01] [--seeds 5]
                                   [--bearings 0,-90,90,...] [--config YAML] [--jobs N]
+                                  [--region NAOKICK_REGION] [--hand-placements]
 
 Prints one line per bearing (clean: error, distance; perceived: median and worst error, median
 distance, falls, runs not ok, kicks the engine refused for the ball it saw) and the totals. Exits 1
@@ -20,8 +22,12 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from placements import region_placement  # noqa: E402
+
 # bearing [deg] -> ball centre (x, y) [m]: the hand placements tools/direction_suite.py used
-# before it took naokick_region's (the README's perceived-ball figures were measured from these).
+# before it took naokick_region's (--hand-placements; at 120 deg the engine now refuses its ball:
+# out of reach, the nearest kickable ball 1 cm away).
 PLACEMENT = {
     -180: (-0.15, -0.05), -150: (-0.05, -0.16), -120: (0.07, -0.19), -90: (0.05, -0.16),
     -60: (0.05, -0.16), -30: (0.10, -0.16), 0: (0.17, -0.05), 30: (0.10, 0.16),
@@ -29,11 +35,11 @@ PLACEMENT = {
 }
 
 
-def run(kick_sim, bearing, extra):
+def run(kick_sim, bearing, placement, extra):
     if bearing == "default":
         args = []
     else:
-        bx, by = PLACEMENT[bearing]
+        bx, by = placement[bearing]
         tx = bx + 2.0 * math.cos(math.radians(bearing))
         ty = by + 2.0 * math.sin(math.radians(bearing))
         args = ["--ball", f"{bx},{by}", "--target", f"{tx:.4f},{ty:.4f}", "--kick", "precise"]
@@ -59,8 +65,20 @@ def main():
     ap.add_argument("--request-at", type=float, default=0.0,
                     help="the kick request from this time on [s] (kick_sim --request-at), clean runs too")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--region", help="naokick_region (default: src/naokick_region beside KICK_SIM's sim/)")
+    ap.add_argument("--hand-placements", action="store_true", help="the hand-made PLACEMENT table instead of naokick_region's")
     a = ap.parse_args()
     bearings = [b if b == "default" else int(b) for b in a.bearings.split(",")]
+    if a.hand_placements:
+        placement = PLACEMENT
+    else:
+        region = a.region or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(a.kick_sim))), "src", "naokick_region")
+        # (the same distance model as the kicks: at full speed the geometric placements)
+        placement = {b: region_placement(region, b, distance_model=a.distance_model) for b in bearings if b != "default"}
+        unnamed = [b for b, p in placement.items() if p is None]
+        if unnamed:
+            print(f"perceived_ball_suite.py: naokick_region names no placement at {unnamed} deg", file=sys.stderr)
+            return 2
     common = (["--config", a.config] if a.config else []) + (["--request-at", str(a.request_at)] if a.request_at else [])
     common += ["--distance-model", a.distance_model] if a.distance_model else []
     jobs = []
@@ -70,10 +88,11 @@ def main():
             jobs.append((b, seed, common + ["--ball-latency", str(a.latency), "--ball-noise", str(a.noise),
                                             "--noise-seed", str(seed)]))
     with ThreadPoolExecutor(a.jobs) as ex:
-        results = list(ex.map(lambda j: (j[0], j[1], run(a.kick_sim, j[0], j[2])), jobs))
+        results = list(ex.map(lambda j: (j[0], j[1], run(a.kick_sim, j[0], placement, j[2])), jobs))
     missing = 0
     all_clean, all_noisy, all_falls, all_failed, all_refused, all_runs = [], [], 0, 0, 0, 0
-    print(f"perceived ball: latency {a.latency} ticks, noise {a.noise} m, seeds 1..{a.seeds}"
+    print(f"perceived ball: latency {a.latency} ticks, noise {a.noise} m, seeds 1..{a.seeds}, "
+          f"{'hand placements' if a.hand_placements else 'naokick_region placements'}"
           + (f", request at {a.request_at} s" if a.request_at else "") + (f", config {a.config}" if a.config else ""))
     for b in bearings:
         clean = [s for (bb, seed, s) in results if bb == b and seed is None][0]
