@@ -33,3 +33,13 @@ foreach(_seed 1 2 3 4 5)
     CHECKS --status ok --max-error 10 --distance-within 0.2
     ARGS --ball-latency 2 --ball-noise 0.01 --noise-seed ${_seed} --duration 15)
 endforeach()
+# ... and one precise kick per 30° bearing from naokick_region's placement (tools/perceived_ball_suite.py,
+# seeds 1-5, 65 kicks): at most 5 % of the perceived kicks that run go over 10°, none falls. Measured
+# on 2026-12-24 with seeds 1-5, 6-10 and 11-15 (--first-seed): 0 of 63, 60 and 61 over 10°, no fall
+# (the ball filter off, test/config/ball_filter_off.yaml: 1 of 59 over 10°, 30.6°).
+if(TARGET naokick_region)
+  add_test(NAME experiment_perceived_ball_full_circle
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/perceived_ball_suite.py $<TARGET_FILE:kick_sim>
+                   --region $<TARGET_FILE:naokick_region> --jobs 2 --max-share-over-10 0.05 --max-falls 0)
+  set_tests_properties(experiment_perceived_ball_full_circle PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
+endif()

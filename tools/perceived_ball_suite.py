@@ -7,11 +7,13 @@ PLACEMENT below, which the README's figures before 2026-12-24 were measured from
 
     tools/perceived_ball_suite.py KICK_SIM [--latency 2] [--noise 0.01] [--seeds 5]
                                   [--bearings 0,-90,90,...] [--config YAML] [--jobs N]
-                                  [--region NAOKICK_REGION] [--hand-placements]
+                                  [--region NAOKICK_REGION] [--hand-placements] [--first-seed 1]
+                                  [--max-share-over-10 SHARE] [--max-falls N]
 
 Prints one line per bearing (clean: error, distance; perceived: median and worst error, median
 distance, falls, runs not ok, kicks the engine refused for the ball it saw) and the totals. Exits 1
-if a run gives no summary for another reason.
+if a clean kick is refused or a run gives no summary for another reason, or, where asked, if more
+than SHARE of the perceived kicks that ran went over 10 deg or more than N of them fell.
 """
 import argparse
 import json
@@ -59,6 +61,9 @@ def main():
     ap.add_argument("--latency", type=int, default=2)
     ap.add_argument("--noise", type=float, default=0.01)
     ap.add_argument("--seeds", type=int, default=5)
+    ap.add_argument("--first-seed", type=int, default=1, help="the noise seeds are FIRST..FIRST+SEEDS-1")
+    ap.add_argument("--max-share-over-10", type=float, help="fail if more of the perceived kicks went over 10 deg")
+    ap.add_argument("--max-falls", type=int, help="fail if more of the perceived kicks fell")
     ap.add_argument("--bearings", default="default," + ",".join(str(b) for b in sorted(PLACEMENT)))
     ap.add_argument("--config", help="engine configuration for every run (e.g. ball_filter: {enabled: false})")
     ap.add_argument("--distance-model", help="passed to kick_sim ('none': the full-speed kick; default kick_sim's)")
@@ -84,14 +89,14 @@ def main():
     jobs = []
     for b in bearings:
         jobs.append((b, None, common))
-        for seed in range(1, a.seeds + 1):
+        for seed in range(a.first_seed, a.first_seed + a.seeds):
             jobs.append((b, seed, common + ["--ball-latency", str(a.latency), "--ball-noise", str(a.noise),
                                             "--noise-seed", str(seed)]))
     with ThreadPoolExecutor(a.jobs) as ex:
         results = list(ex.map(lambda j: (j[0], j[1], run(a.kick_sim, j[0], placement, j[2])), jobs))
     missing = 0
     all_clean, all_noisy, all_falls, all_failed, all_refused, all_runs = [], [], 0, 0, 0, 0
-    print(f"perceived ball: latency {a.latency} ticks, noise {a.noise} m, seeds 1..{a.seeds}, "
+    print(f"perceived ball: latency {a.latency} ticks, noise {a.noise} m, seeds {a.first_seed}..{a.first_seed + a.seeds - 1}, "
           f"{'hand placements' if a.hand_placements else 'naokick_region placements'}"
           + (f", request at {a.request_at} s" if a.request_at else "") + (f", config {a.config}" if a.config else ""))
     for b in bearings:
@@ -125,7 +130,17 @@ def main():
               f"{statistics.median(all_noisy):.1f} deg, worst {max(all_noisy):.1f} deg, "
               f"{sum(1 for e in all_noisy if e > 10)} of {len(all_noisy)} over 10 deg, falls {all_falls}, "
               f"not ok {all_failed}, refused {all_refused} of {all_runs} runs")
-    return 1 if missing else 0
+    failed = []
+    over = sum(1 for e in all_noisy if e > 10)
+    if a.max_share_over_10 is not None and (not all_noisy or over > a.max_share_over_10 * len(all_noisy)):
+        failed.append(f"{over} of {len(all_noisy)} perceived kicks over 10 deg (more than {a.max_share_over_10:g})")
+    if a.max_falls is not None and all_falls > a.max_falls:
+        failed.append(f"{all_falls} perceived kicks fell (more than {a.max_falls})")
+    if missing:
+        failed.append(f"{missing} bearings without a clean kick or a summary")
+    if failed:
+        print("FAILED: " + "; ".join(failed))
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
