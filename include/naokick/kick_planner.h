@@ -96,11 +96,12 @@ struct KickPlan {
   bool have_request = false;                                 ///< ball/target below are set
   Eigen::Vector2d planned_ball = Eigen::Vector2d::Zero();    ///< ball of the last planning step
   Eigen::Vector2d planned_target = Eigen::Vector2d::Zero();  ///< target of the last planning step
-  /// The face's turn from the target direction d [rad], counter-clockwise (AimConfig): the face,
-  /// the contact point c = ball − r·d_a, the foot yaw and the curve are planned along
-  /// d_a = R(aim_offset_rad)·d, so that the ball, dragged towards the foot's motion by
-  /// predicted_drag_rad, leaves along d. Set by Plan() (0 with aim.enabled false) and kept for
-  /// the kick's later planning steps.
+  /// The face's turn from the target direction d [rad], counter-clockwise: the face, the contact
+  /// point c = ball − r·d_a, the foot yaw and the curve are planned along d_a = R(aim_offset_rad)·d,
+  /// so that the ball, which the foot drags towards its motion where the calibration measured a
+  /// one-sided bias, leaves along d. Set by Plan() from the region table's entry for the bearing
+  /// (KickRegionEntry::aim_offset_rad, the table's leg and speed-controlled kicks only), or from
+  /// AimConfig's fixed probe; 0 otherwise. Kept for the kick's later planning steps.
   double aim_offset_rad = 0.0;
   /// planned_target − planned_ball turned by aim_offset_rad: the offset the face is planned along [m].
   Eigen::Vector2d AimedOffset() const noexcept {
