@@ -393,11 +393,14 @@ Eigen::Vector2d KickPlanner::AimedDirection(const KickRequest& request, const Ki
   return Eigen::Rotation2Dd(AimOffsetFor(std::atan2(d.y(), d.x()), choice)).toRotationMatrix() * d;
 }
 
+bool KickPlanner::SpeedControlled() const noexcept {
+  return distance_ != nullptr || config_.distance.foot_speed_mps > 0.0;
+}
+
 double KickPlanner::AimOffsetFor(double bearing, const KickChoice& choice) const noexcept {
   if (config_.aim.fixed) return config_.aim.fixed_offset_rad;
   // the table was measured for speed-controlled kicks (as Placement() uses it): not at full speed
-  const bool controlled = distance_ != nullptr || config_.distance.foot_speed_mps > 0.0;
-  if (!controlled || regions_ == nullptr || !std::isfinite(bearing) || choice.kick_side != DefaultLeg(bearing)) return 0.0;
+  if (!SpeedControlled() || regions_ == nullptr || !std::isfinite(bearing) || choice.kick_side != DefaultLeg(bearing)) return 0.0;
   KickRegionEntry e;
   const bool found = choice.strong ? RegionSizeFor(regions_->strong, regions_->strong_count, bearing, kRegionGapRad, &e)
                                    : RegionSizeFor(regions_->precise, regions_->precise_count, bearing, kRegionGapRad, &e);
@@ -814,7 +817,7 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   const Side rule = DefaultLeg(b);
   // the table was measured for speed-controlled kicks (a distance model, or a fixed speed
   // command): a kick at full speed aims differently there, so it gets the geometric placement
-  const bool controlled = distance_ != nullptr || config_.distance.foot_speed_mps > 0.0;
+  const bool controlled = SpeedControlled();
   KickRegionEntry size;
   bool calibrated =
       controlled && (out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)

@@ -321,6 +321,9 @@ class KickPlanner {
   KickRefusal TryFace(const KickRequest& request, double face, bool swing_back_ball, KickPlan* plan) const noexcept;
   /// TryFace()'s checks at the plan's aim_offset_rad as it is.
   KickRefusal CheckFace(const KickRequest& request, double face, bool swing_back_ball, KickPlan* plan) const noexcept;
+  /// Whether the kick's speed is controlled (a distance model, or a fixed distance.foot_speed_mps):
+  /// the region table was measured for such kicks only.
+  bool SpeedControlled() const noexcept;
   /// The face's turn for a kick along `bearing` [rad] with `choice`'s leg and strength: aim.fixed's,
   /// else the region table's (RegionSizeFor's interpolation; the table's default leg only, and
   /// for speed-controlled kicks only, as Placement() uses the table; else 0).
