@@ -57,6 +57,7 @@ import hashlib
 import json
 import math
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -64,7 +65,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from kick_run import outcome, per_mode, run_kick, speed_config  # noqa: E402
+from kick_run import config_file, outcome, per_mode, run_kick, signed_error, speed_config  # noqa: E402
 from placements import region_query  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -76,30 +77,21 @@ def kick(kick_sim, mode, leg, ball, bearing_deg, distance, extra):
     """One kick_sim run with the placement's leg: (status, signed direction error [deg],
     counter-clockwise positive, or None)."""
     code, s, _ = run_kick(kick_sim, ball, bearing_deg, distance, mode, leg, extra)
-    b = s["ball"] if s else None
-    if b is None or b.get("direction_deg") is None:
-        return outcome(code, s), None
-    return outcome(code, s), math.remainder(b["direction_deg"] - b["target_direction_deg"], 360.0)
+    return outcome(code, s), signed_error(s)
 
 
 def aim_config(directory, speed_mps, aim_deg):
     """A kick_sim --config file in `directory` that fixes the speed command [m/s] and turns every
-    kick's face by aim_deg [deg] (AimConfig)."""
-    path = os.path.join(directory, f"aim_{aim_deg:g}_speed_{speed_mps:g}.yaml")
-    if not os.path.exists(path):
-        with open(path, "w") as f:
-            f.write(f"distance: {{foot_speed_mps: {speed_mps:g}}}\n"
-                    f"aim: {{fixed: true, fixed_offset_rad: {math.radians(aim_deg):.9g}}}\n")
-    return path
+    kick's face by aim_deg [deg] (AimConfig; config_file)."""
+    return config_file(directory, f"aim_{aim_deg:g}_speed_{speed_mps:g}.yaml",
+                       f"distance: {{foot_speed_mps: {speed_mps:g}}}\n"
+                       f"aim: {{fixed: true, fixed_offset_rad: {math.radians(aim_deg):.9g}}}\n")
 
 
 def bias(results):
     """The median signed error [deg] of the samples that ran (status ok), and how many did."""
-    e = sorted(r[1] for r in results.values() if r[0] == "ok" and r[1] is not None)
-    if not e:
-        return 0.0, 0
-    m = len(e) // 2
-    return (e[m] if len(e) % 2 else 0.5 * (e[m - 1] + e[m])), len(e)
+    e = [r[1] for r in results.values() if r[0] == "ok" and r[1] is not None]
+    return (statistics.median(e) if e else 0.0), len(e)
 
 
 def best_rectangle(passed, error, nu, nv, step, min_half, min_area):

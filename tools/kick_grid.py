@@ -27,7 +27,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from calibrate_regions import best_rectangle  # noqa: E402
-from kick_run import run_kick  # noqa: E402
+from kick_run import run_kick, signed_error  # noqa: E402
 from placements import region_query  # noqa: E402
 
 REFUSALS = (("touches a foot", "t"), ("reach", "r"), ("too close", "c"), ("push the ball", "p"))
@@ -39,10 +39,10 @@ def cell(code, summary, err):
         return next((letter for text, letter in REFUSALS if text in err), "X")
     if summary.get("fell"):
         return "F"
-    if summary["status"] != "ok" or summary["ball"].get("direction_deg") is None:
+    err_deg = signed_error(summary)
+    if summary["status"] != "ok" or err_deg is None:
         return "A" if summary["status"] == "aborted" else "X"
-    b = summary["ball"]
-    return math.remainder(b["direction_deg"] - b["target_direction_deg"], 360.0)
+    return err_deg
 
 
 def fail(message):

@@ -13,17 +13,31 @@ def per_mode(text):
     return {mode: [float(v) for v in values.split("/")] for mode, values in (x.split(":") for x in text.split(","))} if text else {}
 
 
-def speed_config(directory, speed_mps):
-    """The path of a kick_sim --config file in `directory` that fixes the time law's speed command
-    (distance.foot_speed_mps) to speed_mps [m/s]; written once, atomically (runs in parallel threads
-    may ask for it at the same time)."""
-    path = os.path.join(directory, f"foot_speed_{speed_mps:g}.yaml")
+def config_file(directory, name, text):
+    """The path of the kick_sim --config file `name` in `directory` holding `text`; written once,
+    atomically (runs in parallel threads may ask for it at the same time)."""
+    path = os.path.join(directory, name)
     if not os.path.exists(path):
         part = f"{path}.{os.getpid()}.{threading.get_ident()}"
         with open(part, "w") as f:
-            f.write(f"distance:\n  foot_speed_mps: {speed_mps:g}\n")
+            f.write(text)
         os.replace(part, path)
     return path
+
+
+def speed_config(directory, speed_mps):
+    """The path of a kick_sim --config file in `directory` that fixes the time law's speed command
+    (distance.foot_speed_mps) to speed_mps [m/s] (config_file)."""
+    return config_file(directory, f"foot_speed_{speed_mps:g}.yaml", f"distance:\n  foot_speed_mps: {speed_mps:g}\n")
+
+
+def signed_error(summary):
+    """The ball's direction error of a run's summary [deg], counter-clockwise positive, in
+    (-180, 180]; None without a summary or a direction (the ball did not move)."""
+    b = summary["ball"] if summary else None
+    if b is None or b.get("direction_deg") is None:
+        return None
+    return math.remainder(b["direction_deg"] - b["target_direction_deg"], 360.0)
 
 
 def target_from(ball, bearing_deg, distance_m):
