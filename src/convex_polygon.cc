@@ -113,5 +113,72 @@ double Gap(const Eigen::Vector2d* a, int na, const Eigen::Vector2d* b, int nb) n
   return gap;
 }
 
+double Area(const Eigen::Vector2d* v, int n) noexcept {
+  if (n < 3) return 0.0;
+  double twice = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& p = v[i];
+    const Eigen::Vector2d& q = v[i + 1 < n ? i + 1 : 0];
+    twice += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * twice;
+}
+
+bool IsConvexCounterClockwise(const Eigen::Vector2d* v, int n) noexcept {
+  if (n < 3) return false;
+  for (int i = 0; i < n; ++i) {
+    if (!v[i].allFinite()) return false;
+    if (!(Cross(v[i], v[(i + 1) % n], v[(i + 2) % n]) > 0.0)) return false;
+  }
+  // every turn to the left and the turns add up to one revolution (no star-shaped winding)
+  return Area(v, n) > 0.0 && [&] {
+    double turn = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d e0 = v[(i + 1) % n] - v[i], e1 = v[(i + 2) % n] - v[(i + 1) % n];
+      turn += std::atan2(e0.x() * e1.y() - e0.y() * e1.x(), e0.dot(e1));
+    }
+    return std::abs(turn - 2.0 * M_PI) < 1e-6;
+  }();
+}
+
+int Intersect(const Eigen::Vector2d* a, int na, const Eigen::Vector2d* b, int nb, Eigen::Vector2d* out,
+              int max_vertices) noexcept {
+  na = std::clamp(na, 0, kMaxHullPoints);
+  nb = std::clamp(nb, 0, kMaxHullPoints);
+  if (na < 3 || nb < 3 || max_vertices <= 0) return 0;
+  // clipping a convex polygon by a half-plane adds at most one vertex: na + nb bound the result
+  std::array<Eigen::Vector2d, kMaxIntersectionVertices + 1> cur, next;
+  int n = na;
+  for (int i = 0; i < na; ++i) cur[static_cast<std::size_t>(i)] = a[i];
+  for (int j = 0; j < nb && n > 0; ++j) {
+    const Eigen::Vector2d& e0 = b[j];
+    const Eigen::Vector2d& e1 = b[j + 1 < nb ? j + 1 : 0];
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d& p = cur[static_cast<std::size_t>(i)];
+      const Eigen::Vector2d& q = cur[static_cast<std::size_t>(i + 1 < n ? i + 1 : 0)];
+      const double sp = Cross(e0, e1, p), sq = Cross(e0, e1, q);  // ≥ 0: on the inner side of the edge
+      if (sp >= 0.0 && m <= kMaxIntersectionVertices) next[static_cast<std::size_t>(m++)] = p;
+      if (((sp >= 0.0) != (sq >= 0.0)) && m <= kMaxIntersectionVertices) {
+        next[static_cast<std::size_t>(m++)] = p + (sp / (sp - sq)) * (q - p);
+      }
+    }
+    n = std::min(m, kMaxIntersectionVertices);
+    std::swap(cur, next);
+  }
+  // drop repeated vertices (a vertex of a on an edge of b comes out twice)
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& p = cur[static_cast<std::size_t>(i)];
+    if (k > 0 && (p - cur[static_cast<std::size_t>(k - 1)]).squaredNorm() < 1e-24) continue;
+    cur[static_cast<std::size_t>(k++)] = p;
+  }
+  while (k > 1 && (cur[static_cast<std::size_t>(k - 1)] - cur[0]).squaredNorm() < 1e-24) --k;
+  if (k < 3 || !(Area(cur.data(), k) > 1e-18)) return 0;
+  const int count = std::min(k, max_vertices);
+  for (int i = 0; i < count; ++i) out[i] = cur[static_cast<std::size_t>(i)];
+  return count;
+}
+
 }  // namespace convex
 }  // namespace naokick

@@ -402,8 +402,8 @@ double KickPlanner::AimOffsetFor(double bearing, const KickChoice& choice) const
   // the table was measured for speed-controlled kicks (as Placement() uses it): not at full speed
   if (!SpeedControlled() || regions_ == nullptr || !std::isfinite(bearing) || choice.kick_side != DefaultLeg(bearing)) return 0.0;
   KickRegionEntry e;
-  const bool found = choice.strong ? RegionSizeFor(regions_->strong, regions_->strong_count, bearing, kRegionGapRad, &e)
-                                   : RegionSizeFor(regions_->precise, regions_->precise_count, bearing, kRegionGapRad, &e);
+  const bool found = choice.strong ? RegionFor(regions_->strong, regions_->strong_count, bearing, kRegionGapRad, &e)
+                                   : RegionFor(regions_->precise, regions_->precise_count, bearing, kRegionGapRad, &e);
   return found ? e.aim_offset_rad : 0.0;
 }
 
@@ -820,8 +820,8 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   const bool controlled = SpeedControlled();
   KickRegionEntry size;
   bool calibrated =
-      controlled && (out.strong ? RegionSizeFor(table.strong, table.strong_count, b, kRegionGapRad, &size)
-                                : RegionSizeFor(table.precise, table.precise_count, b, kRegionGapRad, &size));
+      controlled && (out.strong ? RegionFor(table.strong, table.strong_count, b, kRegionGapRad, &size)
+                                : RegionFor(table.precise, table.precise_count, b, kRegionGapRad, &size));
   // the table was measured with the default leg: another leg's kick is not calibrated (its faces,
   // strike points and reach differ; the shift and region would be another leg's)
   const Side side = leg == KickLeg::kLeft ? Side::kLeft : leg == KickLeg::kRight ? Side::kRight : rule;
@@ -834,12 +834,12 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
   if (calibrated && RegionNeighbours(entries, count, b, &lo, &hi)) {
     const KickRegionEntry& e_lo = entries[static_cast<std::size_t>(lo)];
     const KickRegionEntry& e_hi = entries[static_cast<std::size_t>(hi)];
-    // (at a calibrated bearing, −180° being 180°, RegionSizeFor gave that entry's own)
+    // (at a calibrated bearing, −180° being 180°, RegionFor gave that entry's own)
     const auto at = [b](const KickRegionEntry& e) { return std::abs(std::remainder(e.bearing_rad - b, 2.0 * M_PI)) < 1e-9; };
     if (!at(e_lo) && !at(e_hi) && DefaultLeg(e_lo.bearing_rad) != DefaultLeg(e_hi.bearing_rad)) {
       size = DefaultLeg(e_lo.bearing_rad) == side ? e_lo : e_hi;
       size.bearing_rad = b;
-      size.back_m = size.front_m = size.right_m = size.left_m = 0.0;
+      size.region_size = 0;
     }
   }
   out.leg = side;
@@ -886,17 +886,17 @@ KickPlacement KickPlanner::Placement(double bearing_rad, KickMode mode, KickLeg 
     out.direction_spread_deg = distance_->DirectionSpread(out.strong, face, b);
     out.distance_spread = distance_->DistanceSpread(out.strong, face, b);
   }
-  // an entry with a zero size records a bearing measured to have no region (so does a bearing
+  // an entry without vertices records a bearing measured to have no region (so does a bearing
   // between it and a neighbour without one); a placement the ring search moved off the calibrated
   // one claims none either (the region was measured around the calibrated one)
-  // one too small for a ball placed within 2 cm (the 2 cm disk, 16 cm^2) claims none either
+  // one too small for a ball placed within 2 cm (the 2 cm disk, 16 cm^2: ClaimsRegion) claims none either
   const bool moved = (request.ball_m - start).norm() > 1e-9;
-  const bool large = std::min({size.back_m, size.front_m, size.right_m, size.left_m}) >= kMinRegionHalfM - 1e-9 &&
-                     (size.back_m + size.front_m) * (size.right_m + size.left_m) >= kMinRegionAreaM2 - 1e-12;
-  if (calibrated && !moved && large) {
-    out.region = {out.placement - size.back_m * d - size.right_m * n, out.placement + size.front_m * d - size.right_m * n,
-                  out.placement + size.front_m * d + size.left_m * n, out.placement - size.back_m * d + size.left_m * n};
-    out.region_size = 4;
+  if (calibrated && !moved && ClaimsRegion(size)) {
+    for (int i = 0; i < size.region_size; ++i) {
+      const Eigen::Vector2d& uv = size.region[static_cast<std::size_t>(i)];
+      out.region[static_cast<std::size_t>(i)] = ideal + uv.x() * d + uv.y() * n;
+    }
+    out.region_size = size.region_size;
     out.region_min_foot_speed_mps = size.min_foot_speed_mps;
     out.region_max_foot_speed_mps = size.max_foot_speed_mps;
   }

@@ -1,8 +1,11 @@
-// convex::Hull, convex::SignedDistance and convex::Gap against brute-force oracles over random point sets:
+// convex::Hull, convex::SignedDistance, convex::Gap, convex::Intersect, convex::Area and
+// convex::IsConvexCounterClockwise against brute-force oracles over random point sets:
 // the hull's vertices are input points, turn left, contain every input point and reach as far
 // as the points in every direction; the signed distance has the sign of a ray-crossing
 // point-in-polygon test and the magnitude of the smallest point-to-segment distance (computed
-// in long double, the segment sampled by its closest-point parameter found by ternary search).
+// in long double, the segment sampled by its closest-point parameter found by ternary search);
+// the intersection of two hulls holds a sample point exactly where both do (ray crossing), and its
+// area is the sampled share of the box.
 #include "naokick/convex_polygon.h"
 
 #include <algorithm>
@@ -204,6 +207,82 @@ TEST(ConvexPolygonTest, GapOfRectanglesMatchesSampling) {
                                             Eigen::Vector2d(-0.1, 1)};
   EXPECT_LE(convex::Gap(h.data(), 4, v.data(), 4), 0.0);
   EXPECT_EQ(convex::Gap(h.data(), 0, v.data(), 4), std::numeric_limits<double>::infinity());
+}
+
+TEST(ConvexPolygonTest, IntersectionHoldsExactlyThePointsInBothAndItsAreaMatchesSampling) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  int overlapping = 0, apart = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Points a = HullOf(RandomPoints(&rng, 3 + trial % 14));
+    Points moved = RandomPoints(&rng, 3 + (trial * 7) % 14);
+    const Eigen::Vector2d offset(u(rng), u(rng));
+    for (auto& p : moved) p = 0.7 * p + offset;
+    const Points b = HullOf(moved);
+    if (a.size() < 3 || b.size() < 3) continue;
+    ASSERT_TRUE(convex::IsConvexCounterClockwise(a.data(), static_cast<int>(a.size())));
+    std::array<Eigen::Vector2d, convex::kMaxIntersectionVertices> out;
+    const int n = convex::Intersect(a.data(), static_cast<int>(a.size()), b.data(), static_cast<int>(b.size()), out.data(),
+                                    convex::kMaxIntersectionVertices);
+    const Points c(out.begin(), out.begin() + n);
+    int in_both = 0, samples = 0;
+    for (int i = 0; i < 120; ++i) {
+      for (int j = 0; j < 120; ++j) {
+        const Eigen::Vector2d p(-0.4 + (i + 0.5) * 0.8 / 120, -0.4 + (j + 0.5) * 0.8 / 120);
+        const bool both = InsideByRayCrossing(a, p) && InsideByRayCrossing(b, p);
+        ++samples;
+        in_both += both;
+        if (n >= 3 && std::abs(convex::SignedDistance(c.data(), n, p)) > 1e-9) {
+          EXPECT_EQ(InsideByRayCrossing(c, p), both) << "trial " << trial << " at " << p.transpose();
+        }
+      }
+    }
+    if (n == 0) {
+      ++apart;
+      EXPECT_LE(in_both, 2) << "trial " << trial << ": no intersection, yet sample points in both";
+      continue;
+    }
+    ++overlapping;
+    EXPECT_TRUE(convex::IsConvexCounterClockwise(c.data(), n)) << "trial " << trial;
+    EXPECT_NEAR(convex::Area(c.data(), n), 0.64 * in_both / samples, 0.64 * 0.02 + 0.005 * 0.64) << "trial " << trial;
+  }
+  EXPECT_GT(overlapping, 50);
+  EXPECT_GT(apart, 10);
+}
+
+TEST(ConvexPolygonTest, AreaConvexityAndDegenerateIntersections) {
+  const std::array<Eigen::Vector2d, 4> square = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1),
+                                                 Eigen::Vector2d(0, 1)};
+  const std::array<Eigen::Vector2d, 4> clockwise = {square[0], square[3], square[2], square[1]};
+  EXPECT_DOUBLE_EQ(convex::Area(square.data(), 4), 1.0);
+  EXPECT_DOUBLE_EQ(convex::Area(clockwise.data(), 4), -1.0);
+  EXPECT_TRUE(convex::IsConvexCounterClockwise(square.data(), 4));
+  EXPECT_FALSE(convex::IsConvexCounterClockwise(clockwise.data(), 4));
+  const std::array<Eigen::Vector2d, 4> repeated = {square[0], square[1], square[1], square[2]};
+  EXPECT_FALSE(convex::IsConvexCounterClockwise(repeated.data(), 4));
+  // a pentagram's points: every turn to the left, yet twice around
+  std::array<Eigen::Vector2d, 5> star;
+  for (int i = 0; i < 5; ++i) star[static_cast<std::size_t>(i)] = Eigen::Vector2d(std::cos(4 * M_PI * i / 5), std::sin(4 * M_PI * i / 5));
+  EXPECT_FALSE(convex::IsConvexCounterClockwise(star.data(), 5));
+  std::array<Eigen::Vector2d, convex::kMaxIntersectionVertices> out;
+  // the square with itself: itself; sharing only an edge or a corner: none
+  EXPECT_EQ(convex::Intersect(square.data(), 4, square.data(), 4, out.data(), convex::kMaxIntersectionVertices), 4);
+  EXPECT_DOUBLE_EQ(convex::Area(out.data(), 4), 1.0);
+  std::array<Eigen::Vector2d, 4> right = square, corner = square;
+  for (auto& p : right) p.x() += 1.0;
+  for (auto& p : corner) p += Eigen::Vector2d(1.0, 1.0);
+  EXPECT_EQ(convex::Intersect(square.data(), 4, right.data(), 4, out.data(), convex::kMaxIntersectionVertices), 0);
+  EXPECT_EQ(convex::Intersect(square.data(), 4, corner.data(), 4, out.data(), convex::kMaxIntersectionVertices), 0);
+  EXPECT_EQ(convex::Intersect(square.data(), 2, square.data(), 4, out.data(), convex::kMaxIntersectionVertices), 0);
+  // room for fewer vertices than the intersection has: as many as there is room for, inside it
+  std::array<Eigen::Vector2d, 4> turned;
+  for (int i = 0; i < 4; ++i) {
+    const double a = M_PI / 2 * i;  // a diamond whose corners stick out of the square
+    turned[static_cast<std::size_t>(i)] = Eigen::Vector2d(0.5, 0.5) + 0.7 * Eigen::Vector2d(std::cos(a), std::sin(a));
+  }
+  EXPECT_EQ(convex::Intersect(square.data(), 4, turned.data(), 4, out.data(), convex::kMaxIntersectionVertices), 8);
+  EXPECT_EQ(convex::Intersect(square.data(), 4, turned.data(), 4, out.data(), 5), 5);
+  for (int i = 0; i < 5; ++i) EXPECT_LE(convex::SignedDistance(square.data(), 4, out[static_cast<std::size_t>(i)]), 1e-12);
 }
 
 }  // namespace

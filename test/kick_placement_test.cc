@@ -4,6 +4,7 @@
 // shift of the placement.
 #include "naokick/kick_placement.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -28,6 +29,29 @@ KickEngineConfig Controlled() {
   KickEngineConfig c;
   c.distance.foot_speed_mps = 0.6;
   return c;
+}
+
+// The entry's region as the rectangle u ∈ [shift_u − back, shift_u + front], v ∈ [shift_v − right,
+// shift_v + left] that bounds it [m]; all 0 without a region.
+struct Box {
+  double back = 0.0, front = 0.0, right = 0.0, left = 0.0;
+};
+Box BoxOf(const KickRegionEntry& e) {
+  Box b;
+  if (e.region_size == 0) return b;
+  double u0 = 1e9, u1 = -1e9, v0 = 1e9, v1 = -1e9;
+  for (int i = 0; i < e.region_size; ++i) {
+    const Eigen::Vector2d& p = e.region[static_cast<std::size_t>(i)];
+    u0 = std::min(u0, p.x());
+    u1 = std::max(u1, p.x());
+    v0 = std::min(v0, p.y());
+    v1 = std::max(v1, p.y());
+  }
+  b.back = e.shift_u_m - u0;
+  b.front = u1 - e.shift_u_m;
+  b.right = e.shift_v_m - v0;
+  b.left = v1 - e.shift_v_m;
+  return b;
 }
 
 std::string Refusal(const std::string& text) {
@@ -57,28 +81,28 @@ TEST(KickRegionTable, LoadsAndClaimsTheIntersectionOfTheNeighbours) {
   ASSERT_EQ(t.precise_count, 2);
   EXPECT_EQ(t.strong_count, 0);
   KickRegionEntry e;
-  ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 15.0 * M_PI / 180.0, 0.27, &e));
+  ASSERT_TRUE(RegionFor(t.precise, t.precise_count, 15.0 * M_PI / 180.0, 0.27, &e));
   // unshifted: the intersection u in [-0.02, 0.01], v in [-0.01, 0.02], the placement in its middle
-  EXPECT_NEAR(e.shift_u_m - e.back_m, -0.02, 1e-12);
-  EXPECT_NEAR(e.shift_u_m + e.front_m, 0.01, 1e-12);
-  EXPECT_NEAR(e.shift_v_m - e.right_m, -0.01, 1e-12);
-  EXPECT_NEAR(e.shift_v_m + e.left_m, 0.02, 1e-12);
+  EXPECT_NEAR(e.shift_u_m - BoxOf(e).back, -0.02, 1e-12);
+  EXPECT_NEAR(e.shift_u_m + BoxOf(e).front, 0.01, 1e-12);
+  EXPECT_NEAR(e.shift_v_m - BoxOf(e).right, -0.01, 1e-12);
+  EXPECT_NEAR(e.shift_v_m + BoxOf(e).left, 0.02, 1e-12);
   EXPECT_NEAR(e.shift_u_m, -0.005, 1e-12);
-  ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 30.0 * M_PI / 180.0, 0.27, &e));  // its own
-  EXPECT_DOUBLE_EQ(e.back_m, 0.04);
+  ASSERT_TRUE(RegionFor(t.precise, t.precise_count, 30.0 * M_PI / 180.0, 0.27, &e));  // its own
+  EXPECT_NEAR(BoxOf(e).back, 0.04, 1e-12);
   // 90° lies 60° from the nearest calibrated bearing: no claim
-  EXPECT_FALSE(RegionSizeFor(t.precise, t.precise_count, M_PI / 2, 0.27, &e));
-  EXPECT_FALSE(RegionSizeFor(t.strong, t.strong_count, 0.0, 0.27, &e));
-  EXPECT_FALSE(RegionSizeFor(t.precise, t.precise_count, std::nan(""), 0.27, &e));
+  EXPECT_FALSE(RegionFor(t.precise, t.precise_count, M_PI / 2, 0.27, &e));
+  EXPECT_FALSE(RegionFor(t.strong, t.strong_count, 0.0, 0.27, &e));
+  EXPECT_FALSE(RegionFor(t.precise, t.precise_count, std::nan(""), 0.27, &e));
   // −180° is the calibrated 180°: its own entry, not the smaller of it and −165°
   const KickRegionTable w = LoadKickRegionTable(Write("regions_wrap.yaml",
       "precise:\n"
       "  - {bearing_deg: -165, back_m: 0.01, front_m: 0.01, right_m: 0.01, left_m: 0.01}\n"
       "  - {bearing_deg: 180, back_m: 0.03, front_m: 0.03, right_m: 0.03, left_m: 0.03}\n"));
-  ASSERT_TRUE(RegionSizeFor(w.precise, w.precise_count, -M_PI, 0.27, &e));
-  EXPECT_DOUBLE_EQ(e.back_m, 0.03);
-  ASSERT_TRUE(RegionSizeFor(w.precise, w.precise_count, M_PI, 0.27, &e));
-  EXPECT_DOUBLE_EQ(e.back_m, 0.03);
+  ASSERT_TRUE(RegionFor(w.precise, w.precise_count, -M_PI, 0.27, &e));
+  EXPECT_NEAR(BoxOf(e).back, 0.03, 1e-12);
+  ASSERT_TRUE(RegionFor(w.precise, w.precise_count, M_PI, 0.27, &e));
+  EXPECT_NEAR(BoxOf(e).back, 0.03, 1e-12);
 }
 
 // Shifted entries: between two calibrated bearings the shift is interpolated and the claim is the
@@ -90,15 +114,15 @@ TEST(KickRegionTable, ShiftsInterpolateAndTheClaimLiesInsideBothRectangles) {
       "  - {bearing_deg: 0, shift_u_m: 0.02, shift_v_m: -0.01, back_m: 0.03, front_m: 0.03, right_m: 0.03, left_m: 0.03}\n"
       "  - {bearing_deg: 30, shift_u_m: 0.04, shift_v_m: 0.01, back_m: 0.03, front_m: 0.03, right_m: 0.02, left_m: 0.04}\n"));
   KickRegionEntry e;
-  ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 0.0, 0.27, &e));  // its own
+  ASSERT_TRUE(RegionFor(t.precise, t.precise_count, 0.0, 0.27, &e));  // its own
   EXPECT_DOUBLE_EQ(e.shift_u_m, 0.02);
   EXPECT_DOUBLE_EQ(e.shift_v_m, -0.01);
-  ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 15.0 * M_PI / 180.0, 0.27, &e));
+  ASSERT_TRUE(RegionFor(t.precise, t.precise_count, 15.0 * M_PI / 180.0, 0.27, &e));
   // rectangles: u [-0.01, 0.05] and [0.01, 0.07] -> [0.01, 0.05]; v [-0.04, 0.02] and [-0.01, 0.05] -> [-0.01, 0.02]
-  EXPECT_NEAR(e.shift_u_m - e.back_m, 0.01, 1e-12);
-  EXPECT_NEAR(e.shift_u_m + e.front_m, 0.05, 1e-12);
-  EXPECT_NEAR(e.shift_v_m - e.right_m, -0.01, 1e-12);
-  EXPECT_NEAR(e.shift_v_m + e.left_m, 0.02, 1e-12);
+  EXPECT_NEAR(e.shift_u_m - BoxOf(e).back, 0.01, 1e-12);
+  EXPECT_NEAR(e.shift_u_m + BoxOf(e).front, 0.05, 1e-12);
+  EXPECT_NEAR(e.shift_v_m - BoxOf(e).right, -0.01, 1e-12);
+  EXPECT_NEAR(e.shift_v_m + BoxOf(e).left, 0.02, 1e-12);
   // the interpolated shift (0.03, 0) lies 2 cm inside along u; across, the 3 cm band's middle
   EXPECT_NEAR(e.shift_u_m, 0.03, 1e-12);
   EXPECT_NEAR(e.shift_v_m, 0.005, 1e-12);
@@ -107,8 +131,8 @@ TEST(KickRegionTable, ShiftsInterpolateAndTheClaimLiesInsideBothRectangles) {
       "precise:\n"
       "  - {bearing_deg: 0, shift_u_m: -0.05, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}\n"
       "  - {bearing_deg: 30, shift_u_m: 0.05, back_m: 0.02, front_m: 0.02, right_m: 0.02, left_m: 0.02}\n"));
-  ASSERT_TRUE(RegionSizeFor(apart.precise, apart.precise_count, 15.0 * M_PI / 180.0, 0.27, &e));
-  EXPECT_DOUBLE_EQ(e.back_m + e.front_m + e.right_m + e.left_m, 0.0);
+  ASSERT_TRUE(RegionFor(apart.precise, apart.precise_count, 15.0 * M_PI / 180.0, 0.27, &e));
+  EXPECT_EQ(e.region_size, 0);
   EXPECT_NEAR(e.shift_u_m, 0.0, 1e-12);
   EXPECT_NE(Refusal("precise: [{bearing_deg: 0, shift_u_m: 0.3, back_m: 0, front_m: 0, right_m: 0, left_m: 0}]\n")
                 .find("precise[0].shift_u_m"), std::string::npos);
@@ -209,15 +233,15 @@ TEST(KickRegionTable, ABandedRegionIsClaimedBetweenNeighboursOfTheSameBandOnly) 
   const KickRegionTable same = table(", foot_speeds_mps: [0.9, 1.2]", ", foot_speeds_mps: [0.9, 1.2]");
   EXPECT_DOUBLE_EQ(same.precise[0].min_foot_speed_mps, 0.9);
   EXPECT_DOUBLE_EQ(same.precise[0].max_foot_speed_mps, 1.2);
-  ASSERT_TRUE(RegionSizeFor(same.precise, same.precise_count, 7.5 * M_PI / 180.0, 0.27, &e));
-  EXPECT_NEAR(e.back_m + e.front_m, 0.06, 1e-12);
+  ASSERT_TRUE(RegionFor(same.precise, same.precise_count, 7.5 * M_PI / 180.0, 0.27, &e));
+  EXPECT_NEAR(BoxOf(e).back + BoxOf(e).front, 0.06, 1e-12);
   EXPECT_DOUBLE_EQ(e.max_foot_speed_mps, 1.2);
   for (const KickRegionTable& t : {table(", foot_speeds_mps: [0.9, 1.2]", ""),
                                    table("", ", foot_speeds_mps: [0.9, 1.05]")}) {
-    ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 7.5 * M_PI / 180.0, 0.27, &e));
-    EXPECT_DOUBLE_EQ(e.back_m + e.front_m + e.right_m + e.left_m, 0.0);
-    ASSERT_TRUE(RegionSizeFor(t.precise, t.precise_count, 0.0, 0.27, &e));  // each its own
-    EXPECT_DOUBLE_EQ(e.back_m, 0.03);
+    ASSERT_TRUE(RegionFor(t.precise, t.precise_count, 7.5 * M_PI / 180.0, 0.27, &e));
+    EXPECT_EQ(e.region_size, 0);
+    ASSERT_TRUE(RegionFor(t.precise, t.precise_count, 0.0, 0.27, &e));  // each its own
+    EXPECT_NEAR(BoxOf(e).back, 0.03, 1e-12);
   }
   // the placement query passes the band on with the region it claims (none: 0, 0)
   const std::string urdf = std::string(NAOKICK_MODEL_DIR) + "/nao.urdf";
@@ -252,15 +276,15 @@ TEST(KickRegionTable, AnAimedRegionIsClaimedBetweenNeighboursOfTheSameAimOnly) {
   KickRegionEntry e;
   const KickRegionTable same = table(", aim_offset_deg: 6", ", aim_offset_deg: 6");
   EXPECT_NEAR(same.precise[0].aim_offset_rad, 6.0 * M_PI / 180.0, 1e-15);
-  ASSERT_TRUE(RegionSizeFor(same.precise, same.precise_count, 7.5 * M_PI / 180.0, 0.27, &e));
-  EXPECT_NEAR(e.back_m + e.front_m, 0.06, 1e-12);
+  ASSERT_TRUE(RegionFor(same.precise, same.precise_count, 7.5 * M_PI / 180.0, 0.27, &e));
+  EXPECT_NEAR(BoxOf(e).back + BoxOf(e).front, 0.06, 1e-12);
   EXPECT_NEAR(e.aim_offset_rad, 6.0 * M_PI / 180.0, 1e-12);
   const KickRegionTable differ = table(", aim_offset_deg: 6", "");
-  ASSERT_TRUE(RegionSizeFor(differ.precise, differ.precise_count, 5.0 * M_PI / 180.0, 0.27, &e));
-  EXPECT_DOUBLE_EQ(e.back_m + e.front_m + e.right_m + e.left_m, 0.0);
+  ASSERT_TRUE(RegionFor(differ.precise, differ.precise_count, 5.0 * M_PI / 180.0, 0.27, &e));
+  EXPECT_EQ(e.region_size, 0);
   EXPECT_NEAR(e.aim_offset_rad, 4.0 * M_PI / 180.0, 1e-12);  // 2/3 of 6° at 5° of 0–15°
-  ASSERT_TRUE(RegionSizeFor(differ.precise, differ.precise_count, 0.0, 0.27, &e));  // its own entry
-  EXPECT_DOUBLE_EQ(e.back_m, 0.03);
+  ASSERT_TRUE(RegionFor(differ.precise, differ.precise_count, 0.0, 0.27, &e));  // its own entry
+  EXPECT_NEAR(BoxOf(e).back, 0.03, 1e-12);
   for (const char* bad : {"31", "-30.5", "a", "[1]", ".nan"}) {
     EXPECT_NE(Refusal(std::string("precise: [{bearing_deg: 0, back_m: 0, front_m: 0, right_m: 0, left_m: 0, "
                                   "aim_offset_deg: ") + bad + "}]\n").find("precise[0].aim_offset_deg"),
@@ -281,6 +305,121 @@ TEST(KickRegionTable, RefusesBadFilesNamingTheEntry) {
   EXPECT_NE(Refusal("precise: {a: 1}\n").find("not a list"), std::string::npos);
   EXPECT_NE(Refusal("[1, 2]\n").find("not a YAML map"), std::string::npos);
   EXPECT_THROW((void)LoadKickRegionTable("/nonexistent/regions.yaml"), std::runtime_error);
+}
+
+// Whether p lies inside the entry's polygon, by the side of each edge (an independent check of
+// RegionFor's clipping).
+bool InsideUv(const KickRegionEntry& e, const Eigen::Vector2d& p, double tol) {
+  if (e.region_size < 3) return false;
+  for (int i = 0; i < e.region_size; ++i) {
+    const Eigen::Vector2d& a = e.region[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d& b = e.region[static_cast<std::size_t>((i + 1) % e.region_size)];
+    if (((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x()) / (b - a).norm() < -tol) return false;
+  }
+  return true;
+}
+
+// A polygon entry (region_uv) is read as written, and between two of them the claim is their
+// intersection: on a 1 mm grid, a point lies in the claim exactly where it lies in both.
+TEST(KickRegionTable, APolygonRegionIsReadAndIntersectedWithItsNeighbour) {
+  const KickRegionTable t = LoadKickRegionTable(Write("regions_poly.yaml",
+      "precise:\n"
+      "  - {bearing_deg: 40, shift_u_m: 0.02, shift_v_m: 0, region_uv: [[-0.02, -0.03], [0.06, -0.03], [0.06, 0.01], [0.0, 0.04], [-0.02, 0.02]]}\n"
+      "  - {bearing_deg: 50, shift_u_m: 0.03, shift_v_m: 0.01, region_uv: [[0.03, -0.04], [0.08, 0.01], [0.03, 0.06], [-0.01, 0.01]]}\n"));
+  ASSERT_EQ(t.precise_count, 2);
+  const KickRegionEntry& first = t.precise[0];
+  ASSERT_EQ(first.region_size, 5);
+  EXPECT_DOUBLE_EQ(first.region[3].x(), 0.0);
+  EXPECT_DOUBLE_EQ(first.region[3].y(), 0.04);
+  EXPECT_TRUE(ClaimsRegion(first));  // 40 cm^2 less a corner, the shift 2 cm from the nearest edge
+  KickRegionEntry e;
+  ASSERT_TRUE(RegionFor(t.precise, t.precise_count, 45.0 * M_PI / 180.0, 0.27, &e));
+  ASSERT_GE(e.region_size, 3);
+  int in_both = 0;
+  for (int i = -40; i <= 100; ++i) {
+    for (int j = -60; j <= 80; ++j) {
+      const Eigen::Vector2d p(i * 1e-3, j * 1e-3);
+      const bool both = InsideUv(t.precise[0], p, 0.0) && InsideUv(t.precise[1], p, 0.0);
+      in_both += both;
+      if (both) {
+        EXPECT_TRUE(InsideUv(e, p, 1e-12)) << p.transpose();
+      }
+      if (!InsideUv(t.precise[0], p, 1e-12) || !InsideUv(t.precise[1], p, 1e-12)) {
+        EXPECT_FALSE(InsideUv(e, p, -1e-12)) << p.transpose();
+      }
+    }
+  }
+  EXPECT_GT(in_both, 1000);
+  // the interpolated shift (0.025, 0.005) lies 2 cm inside both: kept
+  EXPECT_NEAR(e.shift_u_m, 0.025, 1e-12);
+  EXPECT_NEAR(e.shift_v_m, 0.005, 1e-12);
+  EXPECT_TRUE(ClaimsRegion(e));
+}
+
+// The query maps a polygon entry's vertices into the robot frame from the geometric placement
+// (u along the kick, v to its left).
+TEST(KickPlacementQuery, APolygonRegionIsClaimedInTheRobotFrame) {
+  const KickEngine engine(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
+                          Write("regions_poly_engine.yaml",
+                                "precise:\n"
+                                "  - {bearing_deg: 0, shift_u_m: 0.01, region_uv: [[-0.02, -0.03], [0.05, -0.02], [0.04, 0.03], [-0.02, 0.03]]}\n"
+                                "  - {bearing_deg: 15, shift_u_m: 0.01, region_uv: []}\n"));
+  const double b = 0.0;
+  const KickPlacement p = engine.Placement(b);
+  ASSERT_EQ(p.status, PlacementStatus::kOk);
+  ASSERT_EQ(p.region_size, 4);
+  EXPECT_NEAR(p.region[1].x() - p.geometric.x(), 0.05, 1e-9);
+  EXPECT_NEAR(p.region[1].y() - p.geometric.y(), -0.02, 1e-9);
+  EXPECT_NEAR(p.placement.x() - p.geometric.x(), 0.01, 1e-9);
+  EXPECT_EQ(engine.Placement(15.0 * M_PI / 180.0).region_size, 0);  // an empty polygon: measured, none
+  EXPECT_EQ(engine.Placement(7.0 * M_PI / 180.0).region_size, 0);
+}
+
+// More vertices in the intersection than an entry holds: those whose removal loses the least area
+// go, and what remains lies inside both.
+TEST(KickRegionTable, AnIntersectionWithTooManyVerticesIsReducedInsideIt) {
+  std::string yaml = "precise:\n";
+  for (int k = 0; k < 2; ++k) {
+    yaml += "  - {bearing_deg: " + std::to_string(10 * k) + ", region_uv: [";
+    for (int i = 0; i < KickRegionEntry::kMaxVertices; ++i) {
+      const double a = 2.0 * M_PI * (i + 0.5 * k) / KickRegionEntry::kMaxVertices;
+      yaml += std::string(i ? ", " : "") + "[" + std::to_string(0.05 * std::cos(a)) + ", " + std::to_string(0.05 * std::sin(a)) + "]";
+    }
+    yaml += "]}\n";
+  }
+  const KickRegionTable t = LoadKickRegionTable(Write("regions_many.yaml", yaml));
+  KickRegionEntry e;
+  ASSERT_TRUE(RegionFor(t.precise, t.precise_count, 5.0 * M_PI / 180.0, 0.27, &e));
+  EXPECT_EQ(e.region_size, KickRegionEntry::kMaxVertices);  // 32 before the reduction
+  double area = 0.0;
+  for (int i = 0; i < e.region_size; ++i) {
+    const Eigen::Vector2d& a = e.region[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d& c = e.region[static_cast<std::size_t>((i + 1) % e.region_size)];
+    area += 0.5 * (a.x() * c.y() - a.y() * c.x());
+    EXPECT_TRUE(InsideUv(t.precise[0], a, 1e-12) && InsideUv(t.precise[1], a, 1e-12)) << i;
+  }
+  EXPECT_GT(area, 0.9 * M_PI * 0.05 * 0.05);  // most of the (nearly round) intersection: 0.947 of the disk
+  EXPECT_TRUE(ClaimsRegion(e));
+}
+
+TEST(KickRegionTable, RefusesBadPolygonsNamingTheEntry) {
+  const std::string head = "precise: [{bearing_deg: 0, ";
+  EXPECT_NE(Refusal(head + "region_uv: [[0, 0], [0, 0.03], [0.03, 0]]}]\n").find("precise[0].region_uv is not convex and counter-clockwise"),
+            std::string::npos) << "clockwise";
+  EXPECT_NE(Refusal(head + "region_uv: [[0, 0], [0.03, 0], [0.01, 0.01], [0.03, 0.03], [0, 0.03]]}]\n").find("not convex"),
+            std::string::npos) << "a notch";
+  EXPECT_NE(Refusal(head + "region_uv: [[0, 0], [0.03, 0]]}]\n").find("region_uv is not a polygon"), std::string::npos);
+  EXPECT_NE(Refusal(head + "region_uv: [[0, 0], [0.5, 0], [0, 0.03]]}]\n").find("region_uv[1] is not a vertex"), std::string::npos);
+  EXPECT_NE(Refusal(head + "region_uv: [[0, 0], [a, 0], [0, 0.03]]}]\n").find("region_uv[1]"), std::string::npos);
+  EXPECT_NE(Refusal(head + "region_uv: [], back_m: 0, front_m: 0, right_m: 0, left_m: 0}]\n").find("needs one region"),
+            std::string::npos) << "both forms";
+  EXPECT_NE(Refusal(head + "shift_u_m: 0}]\n").find("precise[0] needs one region"), std::string::npos) << "neither";
+  std::string many = head + "region_uv: [";
+  for (int i = 0; i <= KickRegionEntry::kMaxVertices; ++i) {
+    const double a = 2.0 * M_PI * i / (KickRegionEntry::kMaxVertices + 1);
+    many += std::string(i ? ", " : "") + "[" + std::to_string(0.05 * std::cos(a)) + ", " + std::to_string(0.05 * std::sin(a)) + "]";
+  }
+  EXPECT_NE(Refusal(many + "]}]\n").find("region_uv is not a polygon; accepted: an empty list or 3 to 16"), std::string::npos);
 }
 
 TEST(KickPlacementQuery, RegionIsACounterClockwiseRectangleAroundThePlacement) {
@@ -325,8 +464,8 @@ TEST(KickPlacementQuery, AZeroSizedEntryIsABearingMeasuredWithoutRegion) {
 }
 
 // The shipped calibration (models/kick_regions.yaml), every half degree for both strengths: each
-// claim is a counter-clockwise rectangle that holds the 2 cm disk around its placement and covers
-// 16 cm^2 (what tools/region_suite.py then checks in kick_sim).
+// claim is a convex counter-clockwise polygon that holds the 2 cm disk around its placement and
+// covers 16 cm^2 (what tools/region_suite.py then checks in kick_sim), checked edge by edge here.
 TEST(KickPlacementQuery, EveryClaimOfTheShippedTableHoldsTheDiskAndTheArea) {
   const KickEngine engine(Controlled(), std::string(NAOKICK_MODEL_DIR) + "/nao.urdf",
                           std::string(NAOKICK_MODEL_DIR) + "/kick_regions.yaml");
@@ -336,11 +475,14 @@ TEST(KickPlacementQuery, EveryClaimOfTheShippedTableHoldsTheDiskAndTheArea) {
       const KickPlacement p = engine.Placement(i * 0.5 * M_PI / 180.0, mode);
       if (p.status != PlacementStatus::kOk || p.region_size == 0) continue;
       ++claimed;
-      ASSERT_EQ(p.region_size, 4) << "bearing " << i * 0.5;
+      const int n = p.region_size;
+      ASSERT_GE(n, 3) << "bearing " << i * 0.5;
       double area = 0.0;
-      for (int k = 0; k < 4; ++k) {
+      for (int k = 0; k < n; ++k) {
         const Eigen::Vector2d& a = p.region[static_cast<std::size_t>(k)];
-        const Eigen::Vector2d& b = p.region[static_cast<std::size_t>((k + 1) % 4)];
+        const Eigen::Vector2d& b = p.region[static_cast<std::size_t>((k + 1) % n)];
+        const Eigen::Vector2d& c = p.region[static_cast<std::size_t>((k + 2) % n)];
+        EXPECT_GT((b - a).x() * (c - b).y() - (b - a).y() * (c - b).x(), 0.0) << "bearing " << i * 0.5 << ": convex, ccw";
         area += 0.5 * (a.x() * b.y() - a.y() * b.x());
         // the placement's distance to the edge's line, positive on its left (inside)
         const Eigen::Vector2d e = b - a;

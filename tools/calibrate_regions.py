@@ -41,11 +41,16 @@ that already claim a region unturned, for a larger one or one better centred. A 
 claims none (or a smaller region than its mirror bearing's turned claim: -bearing, the other leg; the
 robot is mirror-symmetric) tries once more the negated turn of the mirror bearing's claim.
 
-The claim is the largest rectangle of grid samples that all pass (sides through the outermost
-passing samples, so no part of it lies beyond a measured pass), among those that hold the 2 cm disk
-around their middle (half-sizes >= --min-half) and cover --min-area; ties go to the smaller mean
-error. Its middle is the calibrated placement: the entry's shift from the geometric placement. A
-bearing without such a rectangle claims no region (zero sizes) and keeps the shift of the best
+The claim starts from the largest rectangle of grid samples that all pass (sides through the
+outermost passing samples, so no part of it lies beyond a measured pass), among those that hold the
+2 cm disk around their middle (half-sizes >= --min-half) and cover --min-area; ties go to the
+smaller mean error. With --shape polygon (the default) it then grows into a convex polygon: one
+passing sample at a time, the one that enlarges it most, as long as every failing sample stays at
+least --fail-margin (half the grid: the rectangle's sides lie a grid step from the nearest failure)
+outside it; at most --max-vertices vertices (KickRegionEntry::kMaxVertices). The calibrated placement,
+the entry's shift from the geometric placement, is the point of a 1 mm grid that lies deepest
+inside the claim (ties to the rectangle's middle; with --shape rectangle: its middle). A bearing
+without such a rectangle claims no region (an empty region_uv) and keeps the shift of the best
 passing sample nearest the geometric placement (zero shift where none passes).
 
 Usage: tools/calibrate_regions.py BUILD_DIR [--out models/kick_regions.yaml] [--modes precise,strong]
@@ -67,6 +72,7 @@ from concurrent.futures import ThreadPoolExecutor
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from kick_run import config_file, outcome, per_mode, run_kick, signed_error, speed_config  # noqa: E402
 from placements import region_query  # noqa: E402
+import region_polygon  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # a region of another speed band closer than this [deg] would share distance tables with it
@@ -150,10 +156,13 @@ class Case:
 
     def area(self):
         """The claimed region's area [m^2] (0: none)."""
-        sizes = self.claim()[1]
-        return (sizes["back"] + sizes["front"]) * (sizes["right"] + sizes["left"]) if sizes else 0.0
+        poly = self.claim()[1]
+        return region_polygon.area(poly) if poly else 0.0
 
     def claim(self):
+        """(shift, polygon (u, v) counter-clockwise or None, failed samples, mean |error| inside [deg])."""
+        if getattr(self, "_claim", None) is not None and self._claim[0] == len(self.results):
+            return self._claim[1]
         nu, nv = len(self.us), len(self.vs)
         passed = [[self.passed(self.results[(i, j)]) for j in range(nv)] for i in range(nu)]
         error = [[abs(self.results[(i, j)][1] or 0.0) for j in range(nv)] for i in range(nu)]
@@ -166,12 +175,23 @@ class Case:
                 shift = (self.us[i], self.vs[j])
             else:
                 shift = (0.0, 0.0)
-            return shift, None, fails, None
-        i0, i1, j0, j1, mean = r
-        u0, u1, v0, v1 = self.us[i0], self.us[i1], self.vs[j0], self.vs[j1]
-        shift = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
-        sizes = {"back": shift[0] - u0, "front": u1 - shift[0], "right": shift[1] - v0, "left": v1 - shift[1]}
-        return shift, sizes, fails, mean
+            out = (shift, None, fails, None)
+        else:
+            i0, i1, j0, j1, _ = r
+            u0, u1, v0, v1 = self.us[i0], self.us[i1], self.vs[j0], self.vs[j1]
+            middle = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+            poly = [(u0, v0), (u1, v0), (u1, v1), (u0, v1)]
+            shift = middle
+            if self.a.shape == "polygon":
+                cells = [(self.us[i], self.vs[j], passed[i][j]) for i in range(nu) for j in range(nv)]
+                poly = region_polygon.grow(poly, [(u, v) for u, v, ok in cells if ok], [(u, v) for u, v, ok in cells if not ok],
+                                           self.a.fail_margin)
+                poly = region_polygon.reduce(poly, self.a.max_vertices)
+                shift = region_polygon.deepest(poly, 0.001, middle)
+            inner = [error[i][j] for i in range(nu) for j in range(nv) if region_polygon.inside(poly, (self.us[i], self.vs[j]))]
+            out = (shift, poly, fails, sum(inner) / len(inner))
+        self._claim = (len(self.results), out)
+        return out
 
 
 def main():
@@ -180,7 +200,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "models", "kick_regions.yaml"))
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel kick_sim runs (default: every core)")
     ap.add_argument("--modes", default="precise,strong")
-    ap.add_argument("--step", type=float, default=15.0, help="calibrated bearings every STEP degrees (RegionSizeFor's gap is 15.5)")
+    ap.add_argument("--step", type=float, default=15.0, help="calibrated bearings every STEP degrees (RegionFor's gap is 15.5)")
     ap.add_argument("--distance", default="precise:2,strong:6",
                     help="target distance from the ball per strength [m] (default precise:2,strong:6: inside each one's range)")
     ap.add_argument("--grid", type=float, default=0.01, help="grid spacing [m]")
@@ -192,6 +212,11 @@ def main():
     ap.add_argument("--min-half", type=float, default=0.02,
                     help="smallest claimed half-size [m] (default 0.02: the claim holds the 2 cm disk around the placement)")
     ap.add_argument("--min-area", type=float, default=16.0, help="smallest claimed area [cm^2]")
+    ap.add_argument("--shape", choices=("polygon", "rectangle"), default="polygon",
+                    help="the claim: the all-passing rectangle grown into a convex polygon, or the rectangle only")
+    ap.add_argument("--fail-margin", type=float, help="smallest distance of a failing sample to a polygon claim [m] "
+                    "(default: half the grid)")
+    ap.add_argument("--max-vertices", type=int, default=16, help="most vertices of a polygon claim (KickRegionEntry::kMaxVertices)")
     ap.add_argument("--foot-speeds", help="MODE:V1/V2/...[,MODE:...]: kick every sample of the strength at each of these fixed "
                     "speed commands [m/s]; it passes when all pass (default, and a strength not named: distance control for --distance)")
     ap.add_argument("--distances", help="MODE:D1/D2/...[,MODE:...]: kick every sample of the strength also under distance control "
@@ -215,6 +240,10 @@ def main():
                     "reused, not run again (the file must come from the same build, arguments and version of this tool: since the aim pass it holds signed errors)")
     ap.add_argument("--kick-sim-arg", action="append", help="one more kick_sim argument (repeatable), e.g. --kick-sim-arg=--distance-model=F")
     a = ap.parse_args()
+    if a.fail_margin is None:
+        a.fail_margin = 0.5 * a.grid
+    if not 3 <= a.max_vertices <= 16:
+        sys.exit(f"calibrate_regions.py: --max-vertices {a.max_vertices}; accepted: 3 to 16 (KickRegionEntry::kMaxVertices)")
     kick_sim = os.path.join(a.build_dir, "sim", "kick_sim")
     region = os.path.join(a.build_dir, "src", "naokick_region")
     # the engine without a region table: the passes measure the face along the target (the aim
@@ -406,19 +435,23 @@ def main():
         scene_sha = hashlib.sha256(f.read()).hexdigest()[:16]
     args = (f"--modes {a.modes} --step {a.step:g} --distance {a.distance} --grid {a.grid:g} --u-min {a.u_min:g} "
             f"--u-max {a.u_max:g} --v-max {a.v_max:g} --max-error {a.max_error:g} --min-half {a.min_half:g} "
-            f"--min-area {a.min_area:g} --jobs {a.jobs}" + (f" --foot-speeds {a.foot_speeds}" if speeds else "")
+            f"--min-area {a.min_area:g} --shape {a.shape}"
+            + (f" --fail-margin {a.fail_margin:g} --max-vertices {a.max_vertices}" if a.shape == "polygon" else "")
+            + f" --jobs {a.jobs}" + (f" --foot-speeds {a.foot_speeds}" if speeds else "")
             + (f" --fallback-speeds {a.fallback_speeds}" if fallback else "")
             + (f" --aim-modes {a.aim_modes} --aim-min-deg {a.aim_min_deg:g} --aim-max-deg {a.aim_max_deg:g} "
                f"--aim-steps {a.aim_steps}" + (" --aim-claimed" if a.aim_claimed else "") if aim_modes else "") + (f" --distances {a.distances}" if controlled else "") + "".join(f" --kick-sim-arg={x}" for x in (a.kick_sim_arg or [])))
+    shape = ("the convex polygon grown from the largest rectangle of passing samples (no failing sample "
+             f"within {a.fail_margin * 100:g} cm)" if a.shape == "polygon" else "the largest rectangle of passing samples")
     lines = [
         "# naokick placement regions, per strength and bearing (kick frame: u along the kick direction, v to",
         "# its left [m]): the placement lies at (shift_u, shift_v) from the geometric placement, and the region",
-        "# u in [shift_u - back, shift_u + front], v in [shift_v - right, shift_v + left] is the largest",
-        f"# rectangle of a {a.grid * 100:g} cm grid of kick_sim samples that all stayed up and went within {a.max_error:g} deg of",
-        "# the target (see KickRegionTable)"
+        f"# region_uv (counter-clockwise, from the geometric placement too) is {shape}",
+        f"# of a {a.grid * 100:g} cm grid of kick_sim samples; a sample passes when the robot stayed up and the ball went within",
+        f"# {a.max_error:g} deg of the target (see KickRegionTable)"
         + (f", at each speed command of --foot-speeds {a.foot_speeds} [m/s]" if speeds else "")
         + (f", and under distance control to each target distance of --distances {a.distances} [m]" if controlled else "") + ".",
-        "# Zero sizes: measured, no region. Generated by",
+        "# An empty region_uv: measured, no region. Generated by",
         "# tools/calibrate_regions.py; do not edit by hand: re-run it after a change to the kick, the plant,",
         "# the scene or the placement query.",
         "provenance:",
@@ -433,20 +466,19 @@ def main():
     for mode in a.modes.split(","):
         lines.append(f"{mode}:")
         for c in (c for c in cases if c.mode == mode):
-            shift, sizes, fails, mean = c.claim()
-            if sizes:
-                area = (sizes["back"] + sizes["front"]) * (sizes["right"] + sizes["left"])
-                note = f"{area * 1e4:.0f} cm^2, samples inside {mean:.1f} deg mean"
+            shift, poly, fails, mean = c.claim()
+            if poly:
+                note = (f"{region_polygon.area(poly) * 1e4:.0f} cm^2" + (f" ({len(poly)} vertices)" if a.shape == "polygon" else "")
+                        + f", samples inside {mean:.1f} deg mean")
                 if c.band:
                     note += f", at {'/'.join(f'{v:g}' for v in c.band)} m/s only (--fallback-speeds)"
                 if c.aim_deg:
                     note += f", the face turned {c.aim_deg:g} deg (--aim-modes)"
             else:
-                sizes = {s: 0.0 for s in ("back", "front", "right", "left")}
+                poly = []
                 note = "no region: no passing rectangle holds the 2 cm disk and 16 cm^2"
             lines.append(f"  - {{bearing_deg: {c.bearing:g}, shift_u_m: {shift[0]:.4g}, shift_v_m: {shift[1]:.4g}, "
-                         f"back_m: {sizes['back']:.4g}, front_m: {sizes['front']:.4g}, right_m: {sizes['right']:.4g}, "
-                         f"left_m: {sizes['left']:.4g}"
+                         "region_uv: [" + ", ".join(f"[{u:.4g}, {v:.4g}]" for u, v in poly) + "]"
                          + (f", foot_speeds_mps: [{min(c.band):g}, {max(c.band):g}]" if c.band else "")
                          + (f", aim_offset_deg: {c.aim_deg:g}" if c.aim_deg else "")
                          + f"}}  # {note}; {fails} of {len(c.results)} samples failed")

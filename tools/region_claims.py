@@ -1,9 +1,10 @@
 """Which distance tables the placement regions' claims use, for the calibration tools.
 
-A region table (models/kick_regions.yaml) claims a region at each calibrated bearing with non-zero
-sizes and, between two neighbouring calibrated bearings that both claim one checked at the same
-speed band, at every bearing between them (the library intersects their rectangles,
-RegionSizeFor). A claim holds for the speed commands its entry was checked at: its
+A region table (models/kick_regions.yaml) claims a region at each calibrated bearing with a region
+(a non-empty region_uv, or non-zero rectangle sizes) and, between two neighbouring calibrated
+bearings that both claim one checked at the same speed band, at every bearing between them (the
+library intersects their polygons, RegionFor; where the intersection is too small it claims none
+there, so this may name more bearings than the library claims, never fewer). A claim holds for the speed commands its entry was checked at: its
 foot_speeds_mps [lo, hi] where given (calibrate_regions.py --fallback-speeds), else the table's
 --foot-speeds range. A kick there gets its speed
 command from the distance tables KickDistanceModel::Select picks for its face and bearing: the
@@ -30,6 +31,8 @@ def wrap(deg):
 
 
 def has_region(entry):
+    if "region_uv" in entry:
+        return len(entry["region_uv"] or []) >= 3
     return all(entry.get(k, 0) > 0 for k in ("back_m", "front_m", "right_m", "left_m"))
 
 

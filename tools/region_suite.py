@@ -25,6 +25,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from kick_run import outcome, run_kick  # noqa: E402
+from region_polygon import area, disk_inside, inside  # noqa: E402
 
 MAIN = list(range(-180, 180, 30))
 MIN_HALF_M = 0.02
@@ -42,30 +43,6 @@ def query(region_bin, bearing_deg, mode, regions):
 def kick(kick_sim, mode, leg, ball, bearing_deg, distance):
     code, s, _ = run_kick(kick_sim, ball, bearing_deg, distance, mode, leg)
     return outcome(code, s), (s["ball"]["direction_error_deg"] if s else None)
-
-
-def inside(poly, p):
-    """p inside the counter-clockwise convex polygon (or on its edge)."""
-    for i in range(len(poly)):
-        a, b = poly[i], poly[(i + 1) % len(poly)]
-        if (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]) < -1e-12:
-            return False
-    return True
-
-
-def area(poly):
-    return 0.5 * sum(poly[i][0] * poly[(i + 1) % len(poly)][1] - poly[(i + 1) % len(poly)][0] * poly[i][1]
-                     for i in range(len(poly)))
-
-
-def disk_inside(poly, c, r):
-    """The disk of radius r around c lies inside the convex counter-clockwise polygon."""
-    for i in range(len(poly)):
-        a, b = poly[i], poly[(i + 1) % len(poly)]
-        e = math.hypot(b[0] - a[0], b[1] - a[1])
-        if ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / e < r - 1e-5:  # naokick_region prints 1 um
-            return False
-    return True
 
 
 def main():

@@ -1,9 +1,9 @@
 #pragma once
 /// @file convex_polygon.h
-/// The two routines on small convex polygons that the support polygon (SupportPolygon) and the
-/// kicking foot's obstacle (BezierPlanner) share: the convex hull of a few points and the
-/// signed distance of a point to a convex polygon. Allocation-free, at most kMaxHullPoints
-/// input points.
+/// Routines on small convex polygons that the support polygon (SupportPolygon), the kicking
+/// foot's obstacle (BezierPlanner) and the placement regions (RegionFor) share: the convex hull of
+/// a few points, the signed distance of a point to a convex polygon, the gap between two, their
+/// intersection and area. Allocation-free, at most kMaxHullPoints input points.
 
 #include <Eigen/Core>
 
@@ -33,6 +33,25 @@ double SignedDistance(const Eigen::Vector2d* v, int n, const Eigen::Vector2d& p,
 /// vertex inside the other, or two edges crossing: then 0 or the deepest vertex's −depth, not a
 /// penetration depth). +∞ if either is empty.
 double Gap(const Eigen::Vector2d* a, int na, const Eigen::Vector2d* b, int nb) noexcept;
+
+/// Area of the simple polygon `v[0, n)` by the shoelace formula [m²]: > 0 counter-clockwise,
+/// < 0 clockwise, 0 for n < 3.
+double Area(const Eigen::Vector2d* v, int n) noexcept;
+
+/// Whether `v[0, n)` is a strictly convex counter-clockwise polygon: n ≥ 3, every vertex finite
+/// and every turn o → a → b to the left (cross product > 0, so no repeated or collinear vertex).
+bool IsConvexCounterClockwise(const Eigen::Vector2d* v, int n) noexcept;
+
+/// Largest number of vertices of Intersect()'s output.
+inline constexpr int kMaxIntersectionVertices = 2 * kMaxHullPoints;
+
+/// Intersection of the convex counter-clockwise polygons `a[0, na)` and `b[0, nb)` (na, nb ≤
+/// kMaxHullPoints; clipped to it), by clipping a against each edge of b (Sutherland–Hodgman):
+/// writes its vertices counter-clockwise to `out` (room for `max_vertices`) and returns their
+/// number (0: they do not overlap, or only along an edge or at a point; at most max_vertices,
+/// further vertices dropped, which leaves a polygon inside the intersection).
+int Intersect(const Eigen::Vector2d* a, int na, const Eigen::Vector2d* b, int nb, Eigen::Vector2d* out,
+              int max_vertices) noexcept;
 
 }  // namespace convex
 }  // namespace naokick

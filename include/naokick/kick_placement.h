@@ -17,11 +17,11 @@
 namespace naokick {
 
 /// The measured placement and region per calibrated bearing, in the kick's own frame (u along the
-/// kick direction d, v = d turned +90°) [m]: the placement lies at (shift_u, shift_v) from the
-/// geometric placement (KickPlacement::geometric: where the planner's best face meets the ball), and
-/// the region is the rectangle u ∈ [shift_u − back, shift_u + front], v ∈ [shift_v − right,
-/// shift_v + left]. Written by tools/calibrate_regions.py from kick_sim runs. All sizes 0: the
-/// bearing was measured and has no region (KickPlanner::Placement claims none there; the shift
+/// kick direction d, v = d turned +90°) [m], both measured from the geometric placement
+/// (KickPlacement::geometric: where the planner's best face meets the ball): the placement lies at
+/// (shift_u, shift_v), and the region is the convex polygon `region` (counter-clockwise, at most
+/// kMaxVertices vertices). Written by tools/calibrate_regions.py from kick_sim runs. No vertices:
+/// the bearing was measured and has no region (KickPlanner::Placement claims none there; the shift
 /// still moves the placement to the best measured spot).
 /// The region holds for kicks at the speed commands it was checked at: those of the table's
 /// provenance (min/max_foot_speed_mps 0), or, for a region found only at a narrower band of speeds
@@ -29,13 +29,12 @@ namespace naokick {
 /// max_foot_speed_mps] [m/s]; the distance model must not command others there
 /// (tools/calibrations_agree.py).
 struct KickRegionEntry {
+  static constexpr int kMaxVertices = 16;
   double bearing_rad = 0.0;
   double shift_u_m = 0.0;
   double shift_v_m = 0.0;
-  double back_m = 0.0;
-  double front_m = 0.0;
-  double right_m = 0.0;
-  double left_m = 0.0;
+  std::array<Eigen::Vector2d, kMaxVertices> region{};  ///< (u, v) [m], from the geometric placement
+  int region_size = 0;                                 ///< 0: no region
   double min_foot_speed_mps = 0.0;
   double max_foot_speed_mps = 0.0;
   /// The face's turn from the target direction the bearing was calibrated with [rad],
@@ -61,9 +60,14 @@ inline constexpr double kMinRegionHalfM = 0.02;
 inline constexpr double kMinRegionAreaM2 = 16e-4;
 
 /// Reads a region table (YAML: `precise:`/`strong:` lists of {bearing_deg, shift_u_m, shift_v_m,
-/// back_m, front_m, right_m, left_m, foot_speeds_mps}, the shifts optional (0), foot_speeds_mps an
-/// optional [lo, hi] band [m/s], aim_offset_deg optional (0) in [−30, 30]; `provenance:` free text). Throws std::runtime_error naming the file
-/// and the bad entry (non-finite or negative sizes, sizes above 0.2 m, shifts outside [−0.1, 0.1] m,
+/// region_uv, foot_speeds_mps, aim_offset_deg}; `provenance:` free text). The region is either
+/// `region_uv: [[u, v], ...]`, the polygon's vertices [m] (empty: no region), or the rectangle
+/// about the shift `back_m, front_m, right_m, left_m` (u ∈ [shift_u − back, shift_u + front],
+/// v ∈ [shift_v − right, shift_v + left]; all four 0: no region). The shifts are optional (0),
+/// foot_speeds_mps an optional [lo, hi] band [m/s], aim_offset_deg optional (0) in [−30, 30].
+/// Throws std::runtime_error naming the file and the bad entry (non-finite or negative sizes, sizes
+/// above 0.2 m, vertices outside [−0.3, 0.3] m, a polygon that is not convex and counter-clockwise
+/// or has more than kMaxVertices vertices, both forms or neither, shifts outside [−0.1, 0.1] m,
 /// bearings outside [−180, 180], unsorted or repeated bearings, a band not 0 < lo ≤ hi ≤ 5 m/s,
 /// more than kMaxEntries).
 KickRegionTable LoadKickRegionTable(const std::string& yaml_path);
@@ -77,7 +81,7 @@ enum class PlacementStatus : int {
 
 /// The answer of the placement query.
 struct KickPlacement {
-  static constexpr int kMaxRegionVertices = 4;
+  static constexpr int kMaxRegionVertices = KickRegionEntry::kMaxVertices;
   PlacementStatus status = PlacementStatus::kOk;
   double bearing_rad = 0.0;
   bool strong = false;
@@ -116,18 +120,26 @@ struct KickPlacement {
 
 /// The shift and region for `bearing` from the table: a calibrated bearing's own entry; between
 /// the two calibrated bearings around it (cyclically) the shift is interpolated linearly in the
-/// bearing and the region is the intersection of the two measured rectangles (each about its own
-/// shift, in the kick frame), so the claim lies inside both; the shift is clamped into it, 2 cm
-/// from its sides where it is 4 cm wide or more (else to its middle), and the sizes are measured
-/// from there. No region (zero sizes) where either neighbour has none, the rectangles do not
-/// overlap, or the two were checked at different speed bands or aim offsets (KickRegionEntry: a kick
-/// between them would need to lie in both). The aim offset is interpolated like the shift. False if the table has fewer than two entries or the bearing lies
-/// further than `max_gap_rad` from a calibrated one.
-bool RegionSizeFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count,
-                   double bearing_rad, double max_gap_rad, KickRegionEntry* out) noexcept;
+/// bearing and the region is the intersection of the two measured polygons (each in the kick frame
+/// from its own geometric placement), so the claim lies inside both. The placement stays at the
+/// interpolated shift where that lies kMinRegionHalfM (a ball placed within 2 cm) inside the
+/// intersection; else it moves to the deepest of the two neighbours' shifts and the mean of the
+/// intersection's vertices (KickPlanner::Placement claims no region where even that is less deep). No region
+/// where either neighbour has none, the polygons do not overlap, or the two were checked at
+/// different speed bands or aim offsets (KickRegionEntry: a kick between them would need to lie in
+/// both). The aim offset is interpolated like the shift. An intersection with more than
+/// kMaxVertices vertices keeps those whose removal loses the least area one by one (what remains
+/// lies inside it). False if the table has fewer than two entries or the bearing lies further than
+/// `max_gap_rad` from a calibrated one.
+bool RegionFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count, double bearing_rad,
+               double max_gap_rad, KickRegionEntry* out) noexcept;
+
+/// Whether the entry's region claims one for a ball placed within 2 cm of its placement: a
+/// polygon of at least kMinRegionAreaM2 that holds the disk of kMinRegionHalfM around the shift.
+bool ClaimsRegion(const KickRegionEntry& entry) noexcept;
 
 /// The indices of the calibrated bearings around `bearing_rad`, cyclically: `hi` the first at or
-/// above it, `lo` the one before (RegionSizeFor's neighbours; at a calibrated bearing `hi` is its
+/// above it, `lo` the one before (RegionFor's neighbours; at a calibrated bearing `hi` is its
 /// own). False if the table has fewer than two entries or the bearing is not finite.
 bool RegionNeighbours(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count,
                       double bearing_rad, int* lo, int* hi) noexcept;

@@ -261,7 +261,7 @@ class KickPlanner {
   /// radius (the contact lies approach_m ahead of the neutral strike point, so the foot meets the
   /// ball at speed; KickPlacement::geometric). Where the kick's speed is controlled (a distance
   /// model, or distance.foot_speed_mps > 0: the table was measured at speed commands, and a kick
-  /// at full speed aims differently) and the table covers the bearing (RegionSizeFor,
+  /// at full speed aims differently) and the table covers the bearing (RegionFor,
   /// at most kRegionGapRad from a calibrated bearing, measured with the default leg: another leg
   /// gets neither shift nor region) the placement is shifted from there by the
   /// calibrated shift (kick frame), to the middle of the region measured in kick_sim. If Plan()
@@ -325,7 +325,7 @@ class KickPlanner {
   /// the region table was measured for such kicks only.
   bool SpeedControlled() const noexcept;
   /// The face's turn for a kick along `bearing` [rad] with `choice`'s leg and strength: aim.fixed's,
-  /// else the region table's (RegionSizeFor's interpolation; the table's default leg only, and
+  /// else the region table's (RegionFor's interpolation; the table's default leg only, and
   /// for speed-controlled kicks only, as Placement() uses the table; else 0).
   double AimOffsetFor(double bearing, const KickChoice& choice) const noexcept;
   /// The unit kick direction turned by AimOffsetFor (NaN for a target on the ball).
