@@ -174,6 +174,20 @@ int Intersect(const Eigen::Vector2d* a, int na, const Eigen::Vector2d* b, int nb
     cur[static_cast<std::size_t>(k++)] = p;
   }
   while (k > 1 && (cur[static_cast<std::size_t>(k - 1)] - cur[0]).squaredNorm() < 1e-24) --k;
+  // and vertices on a straight edge (two collinear edges of a and b, or rounding: the sine of
+  // the turn below 1e-12), so every turn of the result is to the left
+  for (int i = 0; k >= 3 && i < k;) {
+    const Eigen::Vector2d& p = cur[static_cast<std::size_t>((i + k - 1) % k)];
+    const Eigen::Vector2d& q = cur[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d& r = cur[static_cast<std::size_t>((i + 1) % k)];
+    if (Cross(p, q, r) <= 1e-12 * (q - p).norm() * (r - q).norm()) {
+      for (int j = i; j + 1 < k; ++j) cur[static_cast<std::size_t>(j)] = cur[static_cast<std::size_t>(j + 1)];
+      --k;
+      i = 0;  // (the neighbours' turns changed)
+    } else {
+      ++i;
+    }
+  }
   if (k < 3 || !(Area(cur.data(), k) > 1e-18)) return 0;
   const int count = std::min(k, max_vertices);
   for (int i = 0; i < count; ++i) out[i] = cur[static_cast<std::size_t>(i)];

@@ -268,6 +268,13 @@ TEST(ConvexPolygonTest, AreaConvexityAndDegenerateIntersections) {
   // the square with itself: itself; sharing only an edge or a corner: none
   EXPECT_EQ(convex::Intersect(square.data(), 4, square.data(), 4, out.data(), convex::kMaxIntersectionVertices), 4);
   EXPECT_DOUBLE_EQ(convex::Area(out.data(), 4), 1.0);
+  // a rectangle sharing the square's bottom edge line, and one sharing its corner (1, 0) along
+  // that line: no vertex on a straight edge in the result
+  const std::array<Eigen::Vector2d, 4> flat = {Eigen::Vector2d(0.5, 0), Eigen::Vector2d(2, 0), Eigen::Vector2d(2, 0.5),
+                                               Eigen::Vector2d(0.5, 0.5)};
+  EXPECT_EQ(convex::Intersect(square.data(), 4, flat.data(), 4, out.data(), convex::kMaxIntersectionVertices), 4);
+  EXPECT_TRUE(convex::IsConvexCounterClockwise(out.data(), 4));
+  EXPECT_DOUBLE_EQ(convex::Area(out.data(), 4), 0.25);
   std::array<Eigen::Vector2d, 4> right = square, corner = square;
   for (auto& p : right) p.x() += 1.0;
   for (auto& p : corner) p += Eigen::Vector2d(1.0, 1.0);

@@ -19,11 +19,12 @@ for d in rows:
     b = d["bearing_deg"]
     if 0 < b < 180: assert d["leg"] == "left", d
     if -180 < b < 0: assert d["leg"] == "right", d
-    r = d["region"]                                    # none, or a rectangle around the placement
-    assert len(r) in (0, 4), d
+    r = d["region"]                                    # none, or a convex polygon around the placement
+    assert len(r) == 0 or 3 <= len(r) <= 16, d
     for i in range(len(r)):
-        (ax, ay), (bx, by) = r[i], r[(i + 1) % len(r)]
+        (ax, ay), (bx, by), (cx, cy) = r[i], r[(i + 1) % len(r)], r[(i + 2) % len(r)]
         assert (bx - ax) * (y - ay) - (by - ay) * (x - ax) > 0, d   # counter-clockwise, placement inside
+        assert (bx - ax) * (cy - by) - (by - ay) * (cx - bx) > 0, d  # every turn to the left: convex
     assert d["mode"] == "precise"
 print("ok", [tuple(round(v, 3) for v in d["placement"]) for d in rows])
 ']=] ${_region})

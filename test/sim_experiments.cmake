@@ -234,6 +234,13 @@ add_test(NAME tool_calibrate_regions_mirror_step
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/calibrate_regions_mirror_test.py ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calibrate_regions_mirror)
 set_tests_properties(tool_calibrate_regions_mirror_step PROPERTIES LABELS "sim;tools" TIMEOUT 120)
+# the polygon claim on prepared results (an ellipse of passing samples with a hole): convex, its
+# vertices passing samples, no failing sample within 5 mm, larger than the rectangle, the same
+# placement, and the library reads it (no kick_sim runs)
+add_test(NAME tool_calibrate_regions_polygon
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/calibrate_regions_polygon_test.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calibrate_regions_polygon)
+set_tests_properties(tool_calibrate_regions_polygon PROPERTIES LABELS "tools" TIMEOUT 60)
 add_test(NAME tool_calibrate_regions_aim_pass
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/calibrate_regions.py ${PROJECT_BINARY_DIR} --modes precise
                  --step 120 --u-min 0.02 --u-max 0.04 --v-max 0.01 --min-half 0.01 --min-area 1 --max-error 8

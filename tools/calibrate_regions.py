@@ -48,8 +48,8 @@ smaller mean error. With --shape polygon (the default) it then grows into a conv
 passing sample at a time, the one that enlarges it most, as long as every failing sample stays at
 least --fail-margin (half the grid: the rectangle's sides lie a grid step from the nearest failure)
 outside it; at most --max-vertices vertices (KickRegionEntry::kMaxVertices). The calibrated placement,
-the entry's shift from the geometric placement, is the point of a 1 mm grid that lies deepest
-inside the claim (ties to the rectangle's middle; with --shape rectangle: its middle). A bearing
+the entry's shift from the geometric placement, is the rectangle's middle (it lies 2 cm inside the
+polygon, which holds the rectangle). A bearing
 without such a rectangle claims no region (an empty region_uv) and keeps the shift of the best
 passing sample nearest the geometric placement (zero shift where none passes).
 
@@ -179,15 +179,16 @@ class Case:
         else:
             i0, i1, j0, j1, _ = r
             u0, u1, v0, v1 = self.us[i0], self.us[i1], self.vs[j0], self.vs[j1]
-            middle = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+            # the placement stays the rectangle's middle, 2 cm from its sides and so from the polygon's:
+            # the point deepest in the polygon moved it up to 3.5 cm (-90 deg) and kicked worse from
+            # there (0 deg: 3 more of 80 straight kicks missed their distance, tools/distance_suite.py)
+            shift = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
             poly = [(u0, v0), (u1, v0), (u1, v1), (u0, v1)]
-            shift = middle
             if self.a.shape == "polygon":
                 cells = [(self.us[i], self.vs[j], passed[i][j]) for i in range(nu) for j in range(nv)]
                 poly = region_polygon.grow(poly, [(u, v) for u, v, ok in cells if ok], [(u, v) for u, v, ok in cells if not ok],
                                            self.a.fail_margin)
                 poly = region_polygon.reduce(poly, self.a.max_vertices)
-                shift = region_polygon.deepest(poly, 0.001, middle)
             inner = [error[i][j] for i in range(nu) for j in range(nv) if region_polygon.inside(poly, (self.us[i], self.vs[j]))]
             out = (shift, poly, fails, sum(inner) / len(inner))
         self._claim = (len(self.results), out)

@@ -10,6 +10,11 @@ def cross(o, a, b):
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
+# a turn below this [m^2] counts as straight (grid coordinates such as 0.06 and 0.07 are not exact
+# in binary: three collinear samples give cross products of +-1e-19)
+STRAIGHT = 1e-12
+
+
 def hull(points):
     """The convex hull (Andrew's monotone chain), counter-clockwise, collinear points dropped."""
     pts = sorted(set(points))
@@ -17,11 +22,11 @@ def hull(points):
         return pts
     lower, upper = [], []
     for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= STRAIGHT:
             lower.pop()
         lower.append(p)
     for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= STRAIGHT:
             upper.pop()
         upper.append(p)
     return lower[:-1] + upper[:-1]
@@ -96,26 +101,9 @@ def grow(start, passing, failing, margin):
                 continue
             u0, u1 = min(q[0] for q in cand) - margin, max(q[0] for q in cand) + margin
             v0, v1 = min(q[1] for q in cand) - margin, max(q[1] for q in cand) + margin
-            if any(u0 <= f[0] <= u1 and v0 <= f[1] <= v1 and distance(cand, f) < margin - 1e-12 for f in failing):
+            if any(u0 <= f[0] <= u1 and v0 <= f[1] <= v1 and distance(cand, f) < max(margin, 1e-9) for f in failing):
                 continue
             best, best_area = cand, a
         if best is None:
             return poly
         poly = best
-
-
-def deepest(poly, step, prefer):
-    """The point of a `step` grid (through `prefer`) inside the polygon that lies deepest in it,
-    ties to the one nearest `prefer`: where a ball placed a little off stays inside."""
-    us = [p[0] for p in poly]
-    vs = [p[1] for p in poly]
-    i0, i1 = int(math.floor((min(us) - prefer[0]) / step)), int(math.ceil((max(us) - prefer[0]) / step))
-    j0, j1 = int(math.floor((min(vs) - prefer[1]) / step)), int(math.ceil((max(vs) - prefer[1]) / step))
-    best, key = prefer, (round(depth(poly, prefer), 9), 0.0)
-    for i in range(i0, i1 + 1):
-        for j in range(j0, j1 + 1):
-            p = (prefer[0] + i * step, prefer[1] + j * step)
-            k = (round(depth(poly, p), 9), -math.hypot(i * step, j * step))
-            if k > key:
-                best, key = p, k
-    return best

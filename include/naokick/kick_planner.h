@@ -264,12 +264,12 @@ class KickPlanner {
   /// at full speed aims differently) and the table covers the bearing (RegionFor,
   /// at most kRegionGapRad from a calibrated bearing, measured with the default leg: another leg
   /// gets neither shift nor region) the placement is shifted from there by the
-  /// calibrated shift (kick frame), to the middle of the region measured in kick_sim. If Plan()
+  /// calibrated shift (kick frame), into the region measured in kick_sim. If Plan()
   /// refuses a kick from there, the nearest accepted position on rings of kPlacementStepM up to
-  /// kPlacementSearchM around it. The region: the table's rectangle about the shifted placement
-  /// where it holds the disk of kMinRegionHalfM around the placement and covers kMinRegionAreaM2
-  /// (a ball placed within 2 cm lies inside) and the ring search did not move the placement, else
-  /// none.
+  /// kPlacementSearchM around it. The region: the table's polygon (kick frame, from the geometric
+  /// placement) in the robot frame, where it holds the disk of kMinRegionHalfM around the placement
+  /// and covers kMinRegionAreaM2 (ClaimsRegion: a ball placed within 2 cm lies inside) and the ring
+  /// search did not move the placement, else none.
   KickPlacement Placement(double bearing_rad, KickMode mode, KickLeg leg, const KickRegionTable& table) const noexcept;
 
   /// The geometric placement for a kick along the unit direction `d` with the kicking leg
