@@ -190,8 +190,8 @@ bool ClaimsRegion(const KickRegionEntry& entry) noexcept {
          Depth(entry, Eigen::Vector2d(entry.shift_u_m, entry.shift_v_m)) >= kMinRegionHalfM - 1e-9;
 }
 
-bool RegionFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count, double bearing_rad,
-               double max_gap_rad, KickRegionEntry* out) noexcept {
+bool EntryFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count, double bearing_rad,
+              double max_gap_rad, KickRegionEntry* out) noexcept {
   int i_lo = 0, i_hi = 0;
   if (out == nullptr || !RegionNeighbours(entries, count, bearing_rad, &i_lo, &i_hi)) return false;
   const double b = std::remainder(bearing_rad, 2.0 * M_PI);
@@ -213,6 +213,20 @@ bool RegionFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& 
   out->min_foot_speed_mps = lo.min_foot_speed_mps;
   out->max_foot_speed_mps = lo.max_foot_speed_mps;
   out->region_size = 0;
+  return true;
+}
+
+bool RegionFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count, double bearing_rad,
+               double max_gap_rad, KickRegionEntry* out) noexcept {
+  int i_lo = 0, i_hi = 0;
+  if (!EntryFor(entries, count, bearing_rad, max_gap_rad, out)) return false;
+  (void)RegionNeighbours(entries, count, bearing_rad, &i_lo, &i_hi);
+  const KickRegionEntry& hi = entries[static_cast<std::size_t>(i_hi)];
+  const KickRegionEntry& lo = entries[static_cast<std::size_t>(i_lo)];
+  if (std::abs(std::remainder(out->bearing_rad - hi.bearing_rad, 2.0 * M_PI)) < 1e-9 ||
+      std::abs(std::remainder(out->bearing_rad - lo.bearing_rad, 2.0 * M_PI)) < 1e-9) {
+    return true;  // a calibrated bearing: its own entry, region and all
+  }
   const bool same_band = std::abs(lo.min_foot_speed_mps - hi.min_foot_speed_mps) < 1e-9 &&
                          std::abs(lo.max_foot_speed_mps - hi.max_foot_speed_mps) < 1e-9;
   const bool same_aim = std::abs(lo.aim_offset_rad - hi.aim_offset_rad) < 1e-9;

@@ -402,8 +402,8 @@ double KickPlanner::AimOffsetFor(double bearing, const KickChoice& choice) const
   // the table was measured for speed-controlled kicks (as Placement() uses it): not at full speed
   if (!SpeedControlled() || regions_ == nullptr || !std::isfinite(bearing) || choice.kick_side != DefaultLeg(bearing)) return 0.0;
   KickRegionEntry e;
-  const bool found = choice.strong ? RegionFor(regions_->strong, regions_->strong_count, bearing, kRegionGapRad, &e)
-                                   : RegionFor(regions_->precise, regions_->precise_count, bearing, kRegionGapRad, &e);
+  const bool found = choice.strong ? EntryFor(regions_->strong, regions_->strong_count, bearing, kRegionGapRad, &e)
+                                   : EntryFor(regions_->precise, regions_->precise_count, bearing, kRegionGapRad, &e);
   return found ? e.aim_offset_rad : 0.0;
 }
 

@@ -402,6 +402,32 @@ TEST(KickRegionTable, AnIntersectionWithTooManyVerticesIsReducedInsideIt) {
   EXPECT_TRUE(ClaimsRegion(e));
 }
 
+// EntryFor, which a plan calls for the aim offset, gives what RegionFor gives but the polygon: over
+// the shipped table every half degree, the same aim offset and band, and at a calibrated bearing the
+// entry itself.
+TEST(KickRegionTable, EntryForIsRegionForWithoutTheRegion) {
+  const KickRegionTable t = LoadKickRegionTable(std::string(NAOKICK_MODEL_DIR) + "/kick_regions.yaml");
+  int between = 0;
+  for (int i = -360; i < 360; ++i) {
+    const double b = i * 0.5 * M_PI / 180.0;
+    KickRegionEntry r, e;
+    const bool has_r = RegionFor(t.precise, t.precise_count, b, 0.27, &r);
+    ASSERT_EQ(EntryFor(t.precise, t.precise_count, b, 0.27, &e), has_r) << i * 0.5;
+    if (!has_r) continue;
+    EXPECT_DOUBLE_EQ(e.aim_offset_rad, r.aim_offset_rad) << i * 0.5;
+    EXPECT_DOUBLE_EQ(e.min_foot_speed_mps, r.min_foot_speed_mps) << i * 0.5;
+    EXPECT_DOUBLE_EQ(e.max_foot_speed_mps, r.max_foot_speed_mps) << i * 0.5;
+    if (i % 15 == 0) {  // every 7.5°: a calibrated bearing
+      EXPECT_EQ(e.region_size, r.region_size) << i * 0.5;
+      EXPECT_DOUBLE_EQ(e.shift_u_m, r.shift_u_m) << i * 0.5;
+    } else {
+      EXPECT_EQ(e.region_size, 0) << i * 0.5;
+      between += r.region_size > 0;
+    }
+  }
+  EXPECT_GT(between, 50);  // (RegionFor claims between calibrated bearings: else this compares little)
+}
+
 TEST(KickRegionTable, RefusesBadPolygonsNamingTheEntry) {
   const std::string head = "precise: [{bearing_deg: 0, ";
   EXPECT_NE(Refusal(head + "region_uv: [[0, 0], [0, 0.03], [0.03, 0]]}]\n").find("precise[0].region_uv is not convex and counter-clockwise"),

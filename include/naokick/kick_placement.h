@@ -134,6 +134,13 @@ struct KickPlacement {
 bool RegionFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count, double bearing_rad,
                double max_gap_rad, KickRegionEntry* out) noexcept;
 
+/// RegionFor without the region: the calibrated entry at `bearing_rad`, or between two the
+/// interpolated shift and aim offset and the lower neighbour's speed band, region_size 0 (what a
+/// plan needs of the table, KickPlanner::AimOffsetFor, without intersecting polygons). False as
+/// for RegionFor.
+bool EntryFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count, double bearing_rad,
+              double max_gap_rad, KickRegionEntry* out) noexcept;
+
 /// Whether the entry's region claims one for a ball placed within 2 cm of its placement: a
 /// polygon of at least kMinRegionAreaM2 that holds the disk of kMinRegionHalfM around the shift.
 bool ClaimsRegion(const KickRegionEntry& entry) noexcept;
