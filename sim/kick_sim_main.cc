@@ -19,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -230,6 +231,7 @@ struct Options {
   std::string config_path;
   std::string lcm_url;         // --lcm: the engine is naokick_bridge on this LCM URL
   double lcm_timeout_s = 2.0;  // --lcm-timeout (also --lola's wait for each answer)
+  double lcm_period_s = 0.0;   // --lcm-period (0: each state as soon as the last command came)
   std::string lola_path;       // --lola: the plant serves LoLA on this Unix socket to naokick_lola
   std::string model_path = ModelPath("kick_scene.xml");
   std::string urdf_path = ModelPath("nao.urdf");
@@ -306,9 +308,13 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   app.add_option("--camera", o.camera, "scene camera for --record/--snapshots: side|top (default side)");
   app.add_option("--config", o.config_path, "engine parameters (YAML)");
   std::string lcm_timeout = "2";
+  std::string lcm_period = "0";
   app.add_option("--lcm", o.lcm_url, "the engine runs in naokick_bridge: lock-step over this LCM URL, "
                                      "e.g. udpm://239.255.76.67:7667?ttl=0 (the plant alone runs here)");
   app.add_option("--lcm-timeout", lcm_timeout, "with --lcm/--lola: seconds to wait for a command, (0, 600] (default 2)");
+  app.add_option("--lcm-period", lcm_period,
+                 "with --lcm: publish each tick's state no sooner than this many seconds after the last, [0, 1] "
+                 "(0.01: the robot's cycle; default 0: as soon as the command came)");
   app.add_option("--lola", o.lola_path, "the plant serves LoLA's protocol on this Unix socket, lock-step at the "
                                         "config's dt_s; run naokick_lola --socket PATH (waits 10 s for it)");
   app.add_option("--model", o.model_path, "MuJoCo scene (default models/kick_scene.xml)");
@@ -397,6 +403,7 @@ std::optional<Options> ParseArgs(int argc, char** argv) {
   if (!broken_joint.empty()) std::tie(o.broken_joint, o.broken_joint_t_s) = ParseBrokenJoint(broken_joint);
   if (!ball_vanish.empty()) o.ball_vanish_s = NonNegativeTime("--ball-vanish", ball_vanish, "T >= 0 s");
   o.lcm_timeout_s = Bounded("--lcm-timeout", lcm_timeout, 0.001, 600.0, "s");
+  o.lcm_period_s = Bounded("--lcm-period", lcm_period, 0.0, 1.0, "s");
   {
     const std::string accepted = "VX,VY finite with |VX|, |VY| <= 3 m/s";
     const std::vector<std::string> v = Split(ball_velocity, ',');
@@ -483,10 +490,13 @@ void MakeRecorder(const Options& o, const mjModel* model, std::optional<Recorder
 
 #ifdef NAOKICK_HAVE_LCM
 // --lcm: the engine is naokick_bridge in another process; each tick publishes the request and the
-// state and waits for the command of that tick (bridge/remote_engine.h).
+// state and waits for the command of that tick (bridge/remote_engine.h); with a period, no sooner
+// than that after the last tick's (the robot's pace: a passive listener such as lcm-logger, which
+// cannot ask again, keeps up; lock-step alone runs about 10 times faster).
 class LcmController final : public Controller {
  public:
-  LcmController(const std::string& url, double timeout_s, const KickRequest& first_request) {
+  LcmController(const std::string& url, double timeout_s, double period_s, const KickRequest& first_request)
+      : period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s))) {
     bridge::RemoteEngineConfig rc;
     rc.url = url;
     rc.timeout_s = timeout_s;
@@ -505,6 +515,11 @@ class LcmController final : public Controller {
     timeout_s_ = timeout_s;
   }
   bool Tick(const RobotState& state, const KickRequest& request, JointCommand* command) noexcept override {
+    if (period_.count() > 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (next_ > now) std::this_thread::sleep_until(next_);
+      next_ = std::max(now, next_) + period_;
+    }
     status_ = remote_->Tick(state, request, command);
     tick_ = state.tick;
     return status_ == bridge::RemoteStatus::kOk;
@@ -519,6 +534,8 @@ class LcmController final : public Controller {
 
  private:
   std::optional<bridge::RemoteEngine> remote_;
+  std::chrono::steady_clock::duration period_;
+  std::chrono::steady_clock::time_point next_{};
   bridge::RemoteStatus status_ = bridge::RemoteStatus::kOk;
   std::uint64_t tick_ = 0;
   std::string url_;
@@ -678,7 +695,7 @@ int Run(const Options& o) {
   if (!o.lcm_url.empty()) {
     KickRequest first = lc.request;
     first.ball_m = plant->Truth().ball_m.head<2>();
-    remote.emplace(o.lcm_url, o.lcm_timeout_s, first);
+    remote.emplace(o.lcm_url, o.lcm_timeout_s, o.lcm_period_s, first);
     controller = &*remote;
   }
 #endif

@@ -69,7 +69,10 @@ i=0
 while [ ! -e kick.lcmlog ] && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
 sleep 1
 [ -e kick.lcmlog ] || fail "$logger wrote no kick.lcmlog within 5 s: $(cat logger.err)"
-run ip netns exec "$ns" "$sim" --lcm "$url" --lcm-timeout 5 --json lcm.json --log lcm.csv; rc_lcm=$?
+# at the robot's 10 ms (--lcm-period 0.01): lock-step alone runs about 1200 ticks/s, and the logger,
+# a passive receiver that cannot ask again, lost up to a third of them on a loaded machine (ctest with
+# three busy loops: 6 of 8 runs under the 90 % below; a 4 MiB socket buffer did not help)
+run ip netns exec "$ns" "$sim" --lcm "$url" --lcm-timeout 5 --lcm-period 0.01 --json lcm.json --log lcm.csv; rc_lcm=$?
 sleep 1
 kill -TERM "$bp" 2>/dev/null; wait "$bp"; rc_bridge=$?; bp=""
 stop "$lp" INT; lp=""

@@ -55,6 +55,8 @@ case "$err" in "kick_sim: "*"; accepted: "*) ;; *) echo "CHECK FAILED: not 'kick
                     --no-feedback --lcm memq://)
   kick_sim_bad_case(no_preview_with_lcm "--no-preview: configures the engine.*preview_enabled" --no-preview --lcm memq://)
   kick_sim_bad_case(no_arms_with_lcm "--no-arms: configures the engine.*arms_enabled" --no-arms --lcm memq://)
+  kick_sim_bad_case(lcm_period_range "--lcm-period: '2' is out of range; accepted: a number in \\[0, 1\\] s"
+                    --lcm-period 2 --lcm memq://)
   kick_sim_bad_case(distance_model_with_lcm "--distance-model: configures the engine.*naokick_bridge"
                     --distance-model ${PROJECT_SOURCE_DIR}/config/default.yaml --lcm memq://)
   kick_sim_bad_case(distance_model_missing "--distance-model: distance model '/nonexistent/d.yaml'"
