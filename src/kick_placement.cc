@@ -183,6 +183,40 @@ double Depth(const KickRegionEntry& e, const Eigen::Vector2d& p) noexcept {
   return e.region_size >= 3 ? -convex::SignedDistance(e.region.data(), e.region_size, p) : -1.0;
 }
 
+// Where `bearing_rad` lies in the table: at a calibrated entry (*own), or between the neighbours
+// *lo and *hi, w of the way from lo to hi; false as RegionFor.
+bool Bracket(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count, double bearing_rad,
+             double max_gap_rad, const KickRegionEntry** own, const KickRegionEntry** lo, const KickRegionEntry** hi,
+             double* w) noexcept {
+  int i_lo = 0, i_hi = 0;
+  if (!RegionNeighbours(entries, count, bearing_rad, &i_lo, &i_hi)) return false;
+  const double b = std::remainder(bearing_rad, 2.0 * M_PI);
+  *hi = &entries[static_cast<std::size_t>(i_hi)];
+  *lo = &entries[static_cast<std::size_t>(i_lo)];
+  const double gap_lo = std::abs(std::remainder(b - (*lo)->bearing_rad, 2.0 * M_PI));
+  const double gap_hi = std::abs(std::remainder((*hi)->bearing_rad - b, 2.0 * M_PI));
+  if (gap_hi < 1e-9 || gap_lo < 1e-9) {  // a calibrated bearing (−180° is 180°): its own entry
+    *own = gap_hi < 1e-9 ? *hi : *lo;
+    return true;
+  }
+  *own = nullptr;
+  if (std::min(gap_lo, gap_hi) > max_gap_rad || gap_lo + gap_hi > 2.0 * max_gap_rad + 1e-9) return false;
+  *w = gap_lo / (gap_lo + gap_hi);
+  return true;
+}
+
+// the shift, aim offset and band between lo and hi, w of the way (no region)
+void Interpolate(const KickRegionEntry& lo, const KickRegionEntry& hi, double w, double bearing_rad,
+                 KickRegionEntry* out) noexcept {
+  out->bearing_rad = std::remainder(bearing_rad, 2.0 * M_PI);
+  out->shift_u_m = (1.0 - w) * lo.shift_u_m + w * hi.shift_u_m;
+  out->shift_v_m = (1.0 - w) * lo.shift_v_m + w * hi.shift_v_m;
+  out->aim_offset_rad = (1.0 - w) * lo.aim_offset_rad + w * hi.aim_offset_rad;
+  out->min_foot_speed_mps = lo.min_foot_speed_mps;
+  out->max_foot_speed_mps = lo.max_foot_speed_mps;
+  out->region_size = 0;
+}
+
 }  // namespace
 
 bool ClaimsRegion(const KickRegionEntry& entry) noexcept {
@@ -192,41 +226,29 @@ bool ClaimsRegion(const KickRegionEntry& entry) noexcept {
 
 bool EntryFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count, double bearing_rad,
               double max_gap_rad, KickRegionEntry* out) noexcept {
-  int i_lo = 0, i_hi = 0;
-  if (out == nullptr || !RegionNeighbours(entries, count, bearing_rad, &i_lo, &i_hi)) return false;
-  const double b = std::remainder(bearing_rad, 2.0 * M_PI);
-  // the entries before and after b, cyclically
-  const KickRegionEntry& hi = entries[static_cast<std::size_t>(i_hi)];
-  const KickRegionEntry& lo = entries[static_cast<std::size_t>(i_lo)];
-  const double gap_lo = std::abs(std::remainder(b - lo.bearing_rad, 2.0 * M_PI));
-  const double gap_hi = std::abs(std::remainder(hi.bearing_rad - b, 2.0 * M_PI));
-  if (gap_hi < 1e-9 || gap_lo < 1e-9) {  // a calibrated bearing (−180° is 180°): its own entry
-    *out = gap_hi < 1e-9 ? hi : lo;
-    return true;
+  const KickRegionEntry *own = nullptr, *lo = nullptr, *hi = nullptr;
+  double w = 0.0;
+  if (out == nullptr || !Bracket(entries, count, bearing_rad, max_gap_rad, &own, &lo, &hi, &w)) return false;
+  if (own != nullptr) {
+    *out = *own;
+  } else {
+    Interpolate(*lo, *hi, w, bearing_rad, out);
   }
-  if (std::min(gap_lo, gap_hi) > max_gap_rad || gap_lo + gap_hi > 2.0 * max_gap_rad + 1e-9) return false;
-  const double w = gap_lo / (gap_lo + gap_hi);  // 0 at lo, 1 at hi
-  out->bearing_rad = b;
-  out->shift_u_m = (1.0 - w) * lo.shift_u_m + w * hi.shift_u_m;
-  out->shift_v_m = (1.0 - w) * lo.shift_v_m + w * hi.shift_v_m;
-  out->aim_offset_rad = (1.0 - w) * lo.aim_offset_rad + w * hi.aim_offset_rad;
-  out->min_foot_speed_mps = lo.min_foot_speed_mps;
-  out->max_foot_speed_mps = lo.max_foot_speed_mps;
-  out->region_size = 0;
   return true;
 }
 
 bool RegionFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& entries, int count, double bearing_rad,
                double max_gap_rad, KickRegionEntry* out) noexcept {
-  int i_lo = 0, i_hi = 0;
-  if (!EntryFor(entries, count, bearing_rad, max_gap_rad, out)) return false;
-  (void)RegionNeighbours(entries, count, bearing_rad, &i_lo, &i_hi);
-  const KickRegionEntry& hi = entries[static_cast<std::size_t>(i_hi)];
-  const KickRegionEntry& lo = entries[static_cast<std::size_t>(i_lo)];
-  if (std::abs(std::remainder(out->bearing_rad - hi.bearing_rad, 2.0 * M_PI)) < 1e-9 ||
-      std::abs(std::remainder(out->bearing_rad - lo.bearing_rad, 2.0 * M_PI)) < 1e-9) {
-    return true;  // a calibrated bearing: its own entry, region and all
+  const KickRegionEntry *own = nullptr, *plo = nullptr, *phi = nullptr;
+  double w = 0.0;
+  if (out == nullptr || !Bracket(entries, count, bearing_rad, max_gap_rad, &own, &plo, &phi, &w)) return false;
+  if (own != nullptr) {  // a calibrated bearing: its own entry, region and all
+    *out = *own;
+    return true;
   }
+  const KickRegionEntry& lo = *plo;
+  const KickRegionEntry& hi = *phi;
+  Interpolate(lo, hi, w, bearing_rad, out);
   const bool same_band = std::abs(lo.min_foot_speed_mps - hi.min_foot_speed_mps) < 1e-9 &&
                          std::abs(lo.max_foot_speed_mps - hi.max_foot_speed_mps) < 1e-9;
   const bool same_aim = std::abs(lo.aim_offset_rad - hi.aim_offset_rad) < 1e-9;
@@ -239,7 +261,7 @@ bool RegionFor(const std::array<KickRegionEntry, KickRegionTable::kMaxEntries>& 
   std::copy(both.begin(), both.begin() + n, out->region.begin());
   out->region_size = n;
   // the placement: the interpolated shift where a ball placed within 2 cm stays inside, else the
-  // deepest of the neighbours' shifts and the centroid
+  // deepest of the neighbours' shifts and the mean of the intersection's vertices
   Eigen::Vector2d shift(out->shift_u_m, out->shift_v_m);
   if (Depth(*out, shift) < kMinRegionHalfM) {
     Eigen::Vector2d centroid = Eigen::Vector2d::Zero();

@@ -144,6 +144,7 @@ class Case:
         self.us = [a.u_min + i * a.grid for i in range(int(round((a.u_max - a.u_min) / a.grid)) + 1)]
         self.vs = [-a.v_max + j * a.grid for j in range(int(round(2 * a.v_max / a.grid)) + 1)]
         self.results = {}
+        self._claim = None  # (len(results) it was made from, claim())
 
     def ball(self, u, v):
         return (self.geometric[0] + u * self.d[0] + v * self.n[0], self.geometric[1] + u * self.d[1] + v * self.n[1])
@@ -161,7 +162,7 @@ class Case:
 
     def claim(self):
         """(shift, polygon (u, v) counter-clockwise or None, failed samples, mean |error| inside [deg])."""
-        if getattr(self, "_claim", None) is not None and self._claim[0] == len(self.results):
+        if self._claim is not None and self._claim[0] == len(self.results):
             return self._claim[1]
         nu, nv = len(self.us), len(self.vs)
         passed = [[self.passed(self.results[(i, j)]) for j in range(nv)] for i in range(nu)]

@@ -47,8 +47,8 @@ inline constexpr int kMaxIntersectionVertices = 2 * kMaxHullPoints;
 
 /// Intersection of the convex counter-clockwise polygons `a[0, na)` and `b[0, nb)` (na, nb ≤
 /// kMaxHullPoints; clipped to it), by clipping a against each edge of b (Sutherland–Hodgman):
-/// writes its vertices counter-clockwise to `out` (room for `max_vertices`) and returns their
-/// number (0: they do not overlap, or only along an edge or at a point; at most max_vertices,
+/// writes its vertices counter-clockwise, every turn to the left (repeated and collinear vertices
+/// dropped), to `out` (room for `max_vertices`) and returns their number (0: they do not overlap, or only along an edge or at a point; at most max_vertices,
 /// further vertices dropped, which leaves a polygon inside the intersection).
 int Intersect(const Eigen::Vector2d* a, int na, const Eigen::Vector2d* b, int nb, Eigen::Vector2d* out,
               int max_vertices) noexcept;
