@@ -88,8 +88,9 @@ body: {max_torso_yaw_rad: 0.6, max_torso_step_m: 0.05}  # whole-body IK: torso y
 # the kicking foot's faces: cost = |foot yaw| + penalty + over_yaw_weight * (|yaw| - max_foot_yaw_rad)+ [rad]
 faces: {outer_penalty_rad: 0.05, inner_penalty_rad: 0.1, heel_penalty_rad: 0.05, over_yaw_weight: 10.0}
 # the face's turn from the target direction: the region table's per bearing (aim_offset_deg), or
-# with fixed: true fixed_offset_rad [rad, counter-clockwise] for every kick (a calibration probe)
-aim: {fixed: false, fixed_offset_rad: 0.0}
+# with fixed: true fixed_offset_rad [rad, counter-clockwise] for every kick (a calibration probe);
+# correct_bias: on top of either, turned against the distance model's measured direction bias
+aim: {fixed: false, fixed_offset_rad: 0.0, correct_bias: true}
 falling: {arm_pitch_rad: 0.3, arm_roll_rad: 0.1, stiffness: 0.2}  # the protective pose once falling
 request: {max_abs_m: 20.0, min_target_distance_m: 0.05}  # accepted ball/target coordinates [m]
 # the start gate of a kick (StartGate): it starts once |gyro| stayed below calm_gyro_rad_s for

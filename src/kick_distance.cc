@@ -60,6 +60,14 @@ void ReadTable(const YAML::Node& n, const std::string& source, const std::string
   std::copy(launch.begin(), launch.end(), t->launch_speed_mps.begin());
   t->roll_fraction = Number(n["roll_fraction"], source, name + ".roll_fraction", 0.05, 1.5);
   t->direction_spread_deg = n["direction_spread_deg"] ? Number(n["direction_spread_deg"], source, name + ".direction_spread_deg", 0.0, 180.0) : 0.0;
+  t->direction_bias_deg.fill(0.0);
+  if (n["direction_bias_deg"]) {
+    const YAML::Node b = n["direction_bias_deg"];
+    if (!b.IsSequence() || b.size() != foot.size()) Bad(source, name + ".direction_bias_deg", "is not a list as long as foot_speed_mps");
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      t->direction_bias_deg[i] = Number(b[i], source, name + ".direction_bias_deg[" + std::to_string(i) + "]", -30.0, 30.0);
+    }
+  }
   t->distance_spread = n["distance_spread"] ? Number(n["distance_spread"], source, name + ".distance_spread", 0.0, 10.0) : 0.0;
   t->launch_gain_per_m = n["launch_gain_per_m"] ? Number(n["launch_gain_per_m"], source, name + ".launch_gain_per_m", -40.0, 40.0) : 0.0;
   t->reference_u_m = n["reference_u_m"] ? Number(n["reference_u_m"], source, name + ".reference_u_m", -0.2, 0.2) : 0.0;
@@ -68,6 +76,20 @@ void ReadTable(const YAML::Node& n, const std::string& source, const std::string
 }
 
 double Lerp(double a, double b, double w) noexcept { return a + w * (b - a); }
+
+// y(v_f) of one of the table's per-point columns, linear between the points, clamped to the ends
+// (0 for a table without points or a non-finite speed).
+double OverFootSpeed(const KickDistanceTable& t, const std::array<double, KickDistanceTable::kMaxPoints>& y,
+                     double foot_speed_mps) noexcept {
+  if (t.count < 2 || !std::isfinite(foot_speed_mps)) return 0.0;
+  const auto n = static_cast<std::size_t>(t.count);
+  if (foot_speed_mps <= t.foot_speed_mps[0]) return y[0];
+  if (foot_speed_mps >= t.foot_speed_mps[n - 1]) return y[n - 1];
+  std::size_t i = 1;
+  while (t.foot_speed_mps[i] < foot_speed_mps) ++i;
+  const double w = (foot_speed_mps - t.foot_speed_mps[i - 1]) / (t.foot_speed_mps[i] - t.foot_speed_mps[i - 1]);
+  return Lerp(y[i - 1], y[i], w);
+}
 
 }  // namespace
 
@@ -181,14 +203,11 @@ double KickDistanceModel::RestDistance(const KickDistanceTable& t, double launch
 }
 
 double KickDistanceModel::LaunchSpeed(const KickDistanceTable& t, double foot_speed_mps) noexcept {
-  if (t.count < 2 || !std::isfinite(foot_speed_mps)) return 0.0;
-  const auto n = static_cast<std::size_t>(t.count);
-  if (foot_speed_mps <= t.foot_speed_mps[0]) return t.launch_speed_mps[0];
-  if (foot_speed_mps >= t.foot_speed_mps[n - 1]) return t.launch_speed_mps[n - 1];
-  std::size_t i = 1;
-  while (t.foot_speed_mps[i] < foot_speed_mps) ++i;
-  const double w = (foot_speed_mps - t.foot_speed_mps[i - 1]) / (t.foot_speed_mps[i] - t.foot_speed_mps[i - 1]);
-  return Lerp(t.launch_speed_mps[i - 1], t.launch_speed_mps[i], w);
+  return OverFootSpeed(t, t.launch_speed_mps, foot_speed_mps);
+}
+
+double KickDistanceTable::DirectionBias(double speed_mps) const noexcept {
+  return OverFootSpeed(*this, direction_bias_deg, speed_mps);
 }
 
 double KickDistanceTable::LaunchFactor(double ball_u_m) const noexcept {
@@ -220,6 +239,10 @@ double KickDistanceModel::DirectionSpread(bool strong, StrikeFace face, double b
 
 double KickDistanceModel::DistanceSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept {
   return Blended(Select(strong, face, bearing_rad), [](const KickDistanceTable& t) { return t.distance_spread; });
+}
+
+double KickDistanceModel::DirectionBias(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept {
+  return Blended(Select(strong, face, bearing_rad), [&](const KickDistanceTable& t) { return t.DirectionBias(foot_speed_mps); });
 }
 
 double KickDistanceModel::LongestDistance(bool strong, double bearing_rad) const noexcept {

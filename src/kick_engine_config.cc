@@ -50,6 +50,7 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "distance.foot_lag_s", &c->distance.foot_lag_s);
   AddBool(&t, "aim.fixed", &c->aim.fixed);
   AddDouble(&t, "aim.fixed_offset_rad", &c->aim.fixed_offset_rad);
+  AddBool(&t, "aim.correct_bias", &c->aim.correct_bias);
   AddDouble(&t, "distance.cruise_before_contact_m", &c->distance.cruise_before_contact_m);
   AddDouble(&t, "distance.lift_slope", &c->distance.lift_slope);
   AddDouble(&t, "distance.strong_lift_slope", &c->distance.strong_lift_slope);

@@ -384,8 +384,32 @@ bool KickPlanner::FaceTurnsAlong(double face, double bearing) const noexcept {
 KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool swing_back_ball,
                                  KickPlan* plan) const noexcept {
   const Eigen::Vector2d d = request.target_m - request.ball_m;
-  plan->aim_offset_rad = AimOffsetFor(std::atan2(d.y(), d.x()), plan->choice);
-  return CheckFace(request, face, swing_back_ball, plan);
+  const double aim = AimOffsetFor(std::atan2(d.y(), d.x()), plan->choice);
+  const double trim = BiasTrimFor(request, face, plan->choice);
+  plan->aim_offset_rad = aim + trim;
+  const KickRefusal why = CheckFace(request, face, swing_back_ball, plan);
+  if (why == KickRefusal::kNone || trim == 0.0) return why;
+  // the trim refines an accepted kick and never costs one: where the turned face is refused
+  // (e.g. its heel then comes within the margin of the support foot), the face as the table aims it
+  plan->aim_offset_rad = aim;
+  return CheckFace(request, face, swing_back_ball, plan) == KickRefusal::kNone ? KickRefusal::kNone : why;
+}
+
+double KickPlanner::BiasTrimFor(const KickRequest& request, double face, const KickChoice& choice) const noexcept {
+  const Eigen::Vector2d d = request.target_m - request.ball_m;
+  const double bearing = std::atan2(d.y(), d.x());
+  // the model was measured with the default leg
+  if (!config_.aim.correct_bias || distance_ == nullptr || !d.allFinite() || !(d.norm() > 0.0) ||
+      choice.kick_side != DefaultLeg(bearing)) {
+    return 0.0;
+  }
+  const StrikeFace f = StrikeFaceFor(face, choice.kick_side == Side::kLeft);
+  if (!distance_->has(choice.strong, f, bearing)) return 0.0;
+  // the speed command the kick will get (TargetContactSpeed; the ball at the tables' reference)
+  const double speed = config_.distance.foot_speed_mps > 0.0
+                           ? config_.distance.foot_speed_mps
+                           : distance_->FootSpeedFor(d.norm(), choice.strong, f, bearing, nullptr);
+  return -distance_->DirectionBias(speed, choice.strong, f, bearing) * M_PI / 180.0;
 }
 
 Eigen::Vector2d KickPlanner::AimedDirection(const KickRequest& request, const KickChoice& choice) const noexcept {

@@ -224,6 +224,34 @@ precise:
             m.FootSpeedFor(1.0, false, StrikeFace::kOutside, b, &limit, 0.01));
 }
 
+// The measured direction bias (KickDistanceTable::direction_bias_deg, one per point): linear in
+// the speed command between the points, clamped at the ends, blended over bearings like the
+// distances; 0 where a table has none or no table covers the kick.
+TEST(KickDistanceModelTest, TheDirectionBiasFollowsTheSpeedAndBlendsOverBearings) {
+  const KickDistanceModel m = KickDistanceModel::Parse(R"(
+ball: {rolling_deceleration_m_s2: 0.13}
+precise:
+  toe:
+    - {bearing_deg: 0, foot_speed_mps: [0.2, 0.6, 1.0], launch_speed_mps: [0.3, 0.9, 1.5], roll_fraction: 1.0,
+       direction_bias_deg: [0.5, 2.5, -1.5]}
+    - {bearing_deg: 30, foot_speed_mps: [0.2, 1.0], launch_speed_mps: [0.2, 1.0], roll_fraction: 1.0}
+)", "m.yaml");
+  const double deg = M_PI / 180.0;
+  const KickDistanceTable& at0 = *m.Select(false, StrikeFace::kToe, 0.0).lo;
+  EXPECT_DOUBLE_EQ(at0.DirectionBias(0.2), 0.5);
+  EXPECT_NEAR(at0.DirectionBias(0.4), 1.5, 1e-12);
+  EXPECT_NEAR(at0.DirectionBias(0.8), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(at0.DirectionBias(0.1), 0.5);   // below the table: its first point
+  EXPECT_DOUBLE_EQ(at0.DirectionBias(1.4), -1.5);  // above it: its last
+  EXPECT_DOUBLE_EQ(at0.DirectionBias(std::nan("")), 0.0);
+  EXPECT_NEAR(m.DirectionBias(0.6, false, StrikeFace::kToe, 0.0), 2.5, 1e-12);
+  // a third of the way to the 30° table, which measured none
+  EXPECT_NEAR(m.DirectionBias(0.6, false, StrikeFace::kToe, 10.0 * deg), 2.5 * 2.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(m.DirectionBias(0.6, false, StrikeFace::kToe, 30.0 * deg), 0.0);
+  EXPECT_DOUBLE_EQ(m.DirectionBias(0.6, false, StrikeFace::kHeel, 0.0), 0.0);  // no table
+  EXPECT_DOUBLE_EQ(m.DirectionBias(0.6, true, StrikeFace::kToe, 0.0), 0.0);
+}
+
 TEST(KickDistanceModelTest, BadFilesAreRefusedWithOneLineNamingTheKey) {
   const std::string ball = "ball: {rolling_deceleration_m_s2: 0.13}\n";
   struct Case {
@@ -253,6 +281,12 @@ TEST(KickDistanceModelTest, BadFilesAreRefusedWithOneLineNamingTheKey) {
        "precise.toe.launch_gain_per_m"},
       {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, reference_u_m: .nan}}\n",
        "precise.toe.reference_u_m"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, direction_bias_deg: [1]}}\n",
+       "precise.toe.direction_bias_deg"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, direction_bias_deg: 2}}\n",
+       "precise.toe.direction_bias_deg"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, direction_bias_deg: [1, 45]}}\n",
+       "precise.toe.direction_bias_deg[1]"},
       {"[1, 2]\n", "not a YAML map"},
   };
   for (const Case& c : cases) {

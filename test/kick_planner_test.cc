@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,7 @@
 
 #include "naokick/arm_p_controller.h"
 #include "naokick/easing.h"
+#include "naokick/kick_distance.h"
 #include "naokick/kick_engine_config.h"
 #include "naokick/nao_leg_ik.h"
 #include "naokick/robot_model.h"
@@ -284,6 +286,99 @@ TEST_F(KickPlannerTest, AnAimedPlanIsThePlanForTheTargetTurnedAboutTheBall) {
     choice.kick_side = Side::kRight;  // not the leg the table was measured with
     EXPECT_DOUBLE_EQ(from_table.Plan(r, choice).aim_offset_rad, 0.0);
   }
+}
+
+// A distance model of one precise toe table at 0° whose measured bias runs linearly from lo_deg at
+// 0.2 m/s to hi_deg at 1.0 m/s.
+KickDistanceModel ToeBiasModel(double lo_deg, double hi_deg) {
+  return KickDistanceModel::Parse("ball: {rolling_deceleration_m_s2: 0.13}\nprecise:\n  toe:\n"
+                                  "    - {bearing_deg: 0, foot_speed_mps: [0.2, 1.0], launch_speed_mps: [0.3, 1.5], "
+                                  "roll_fraction: 1.0, direction_bias_deg: [" + std::to_string(lo_deg) + ", " +
+                                  std::to_string(hi_deg) + "]}\n", "bias.yaml");
+}
+
+// With a distance model whose tables measured a direction bias, the face turns against it
+// (KickPlanner::BiasTrimFor, aim.correct_bias): by −bias at the speed command the kick gets (a
+// fixed command, or the model's for the requested distance), for the leg the model was measured
+// with (the default leg) only, and the plan is then the one aimed by that offset (aim.fixed).
+TEST_F(KickPlannerTest, TheFaceTurnsAgainstTheModelsMeasuredBiasAtTheKicksSpeed) {
+  const KickDistanceModel model = ToeBiasModel(1.0, 5.0);
+  const double deg = M_PI / 180.0;
+  const KickPlacement p = planner_.Placement(0.0, KickMode::kPrecise, KickLeg::kAuto, KickRegionTable{});
+  ASSERT_EQ(p.status, PlacementStatus::kOk);
+  ASSERT_EQ(p.leg, Side::kRight);
+  KickRequest r;
+  r.action = KickAction::kKick;
+  r.mode = KickMode::kPrecise;
+  r.ball_m = p.placement;
+  r.target_m = r.ball_m + Eigen::Vector2d(2.0, 0.0);
+  KickChoice choice = machine_.Choose(r);
+  choice.kick_side = Side::kRight;
+  // a fixed command of 0.6 m/s: bias 3°
+  KickEngineConfig fixed = config_;
+  fixed.distance.foot_speed_mps = 0.6;
+  KickPlanner at_fixed(fixed, stance_, body_, Limits());
+  at_fixed.SetDistanceModel(&model);
+  const KickPlan trimmed = at_fixed.Plan(r, choice);
+  ASSERT_TRUE(trimmed.accepted());
+  EXPECT_EQ(trimmed.face_normal_rad, 0.0);
+  EXPECT_NEAR(trimmed.aim_offset_rad, -3.0 * deg, 1e-9);
+  // the same plan as one aimed by that offset without the trim
+  KickEngineConfig probe = fixed;
+  probe.aim.correct_bias = false;
+  probe.aim.fixed = true;
+  probe.aim.fixed_offset_rad = -3.0 * deg;
+  KickPlanner aimed(probe, stance_, body_, Limits());
+  aimed.SetDistanceModel(&model);
+  const KickPlan same = aimed.Plan(r, choice);
+  ASSERT_TRUE(same.accepted());
+  EXPECT_NEAR(same.aim_offset_rad, trimmed.aim_offset_rad, 1e-12);
+  EXPECT_NEAR(same.foot_yaw_rad, trimmed.foot_yaw_rad, 1e-12);
+  EXPECT_LT((same.curve.Evaluate(1.0) - trimmed.curve.Evaluate(1.0)).norm(), 1e-12);
+  // under distance control: the bias at the model's command for the requested distance
+  KickPlanner controlled(config_, stance_, body_, Limits());
+  controlled.SetDistanceModel(&model);
+  const double v = model.FootSpeedFor(2.0, false, StrikeFace::kToe, 0.0, nullptr);
+  ASSERT_GT(v, 0.2);
+  ASSERT_LT(v, 1.0);
+  const KickPlan by_distance = controlled.Plan(r, choice);
+  ASSERT_TRUE(by_distance.accepted());
+  EXPECT_NEAR(by_distance.aim_offset_rad, -(1.0 + 4.0 * (v - 0.2) / 0.8) * deg, 1e-9);
+  // not for the other leg, nor with aim.correct_bias off, nor without a model
+  choice.kick_side = Side::kLeft;
+  const KickPlan left = at_fixed.Plan(r, choice);
+  if (left.accepted()) {
+    EXPECT_DOUBLE_EQ(left.aim_offset_rad, 0.0);
+  }
+  EXPECT_DOUBLE_EQ(at_fixed.BiasTrimFor(r, 0.0, choice), 0.0);
+  choice.kick_side = Side::kRight;
+  KickEngineConfig off = fixed;
+  off.aim.correct_bias = false;
+  KickPlanner untrimmed(off, stance_, body_, Limits());
+  untrimmed.SetDistanceModel(&model);
+  EXPECT_DOUBLE_EQ(untrimmed.Plan(r, choice).aim_offset_rad, 0.0);
+  KickPlanner no_model(fixed, stance_, body_, Limits());
+  EXPECT_DOUBLE_EQ(no_model.Plan(r, choice).aim_offset_rad, 0.0);
+  // the trim never refuses a kick: where the face turned by it is refused (a bias of 20° at the
+  // straight kick from 0.17, -0.05, whose heel would then come too close to the support foot),
+  // the face is planned as the table aims it
+  const KickDistanceModel large = ToeBiasModel(20.0, 20.0);
+  KickRequest edge = r;
+  edge.ball_m = Eigen::Vector2d(0.17, -0.05);
+  edge.target_m = edge.ball_m + Eigen::Vector2d(2.0, 0.0);
+  KickEngineConfig turned = fixed;
+  turned.aim.fixed = true;
+  turned.aim.fixed_offset_rad = -20.0 * deg;
+  turned.aim.correct_bias = false;
+  KickPlanner probe_turned(turned, stance_, body_, Limits());
+  ASSERT_FALSE(probe_turned.Plan(edge, choice).accepted());
+  ASSERT_TRUE(untrimmed.Plan(edge, choice).accepted());
+  KickPlanner with_large(fixed, stance_, body_, Limits());
+  with_large.SetDistanceModel(&large);
+  EXPECT_NEAR(with_large.BiasTrimFor(edge, 0.0, choice), -20.0 * deg, 1e-12);
+  const KickPlan kept = with_large.Plan(edge, choice);
+  ASSERT_TRUE(kept.accepted());
+  EXPECT_DOUBLE_EQ(kept.aim_offset_rad, 0.0);
 }
 
 TEST_F(KickPlannerTest, TheLegReachesEveryPointOfTheCurve) {

@@ -46,7 +46,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from kick_run import per_mode, run_kick, speed_config  # noqa: E402
+from kick_run import per_mode, run_kick, signed_error, speed_config  # noqa: E402
 from placements import around, region_query  # noqa: E402
 from region_claims import claimed_bearings, used_tables, wrap  # noqa: E402
 from calibrations_agree import checked_speeds  # noqa: E402
@@ -90,7 +90,7 @@ def run(kick_sim, tmp, duration, mode, bearing, ball, speed, u):
     return {"mode": mode, "bearing": bearing, "speed": speed, "ball": list(ball), "u": u, "status": s["status"],
             "face": s["ball"]["face"], "vf": s["ball"]["planned_foot_speed_mps"],
             "launch": s["ball"]["launch_speed_mps"], "distance": s["ball"]["distance_m"],
-            "error": s["ball"]["direction_error_deg"], "at_rest": s["ball"]["at_rest"]}
+            "error": s["ball"]["direction_error_deg"], "signed_error": signed_error(s), "at_rest": s["ball"]["at_rest"]}
 
 
 def good(r, max_error):
@@ -178,6 +178,9 @@ def table(runs, speeds, a, max_error, min_share, with_gain=True):
         "launch_speed_mps": [round(p[1], 4) for p in points],
         "roll_fraction": round(kappa, 4),
         "direction_spread_deg": round(statistics.median(r["error"] for r in used), 2),
+        # per point (the bias changes with the speed; a mirrored run's error turned back: runs at
+        # -b go the mirror way)
+        "direction_bias_deg": [round(statistics.median(r["toward"] for r in p[2]), 2) for p in points],
         "distance_spread": round(statistics.median(abs(r["distance"] / model(r["speed"], r["u"]) - 1.0) for r in used), 3),
         "launch_gain_per_m": round(gain, 3),
         "reference_u_m": round(u0, 4),
@@ -315,7 +318,8 @@ def main():
         "# to the kick, the plant or the scene. Per strength, striking face and kick bearing: the time",
         "# law's foot speed command [m/s] -> the ball's measured launch speed [m/s] (monotone fit of the",
         f"# medians of the runs within {a.max_error:g} deg of the target direction), the rolling fraction kappa, and the",
-        "# measured spreads (median |direction error| [deg], median |D / D_model - 1|), and the launch's",
+        "# measured spreads (median |direction error| [deg], median |D / D_model - 1|), the direction bias per point",
+        "# (median signed error [deg], counter-clockwise positive: the planner turns the face against it), and the launch's",
         "# gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).",
         "provenance:",
         f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds}{f' --mode-speeds {a.mode_speeds}' if a.mode_speeds else ''}{f' --regions {os.path.relpath(os.path.abspath(a.regions), ROOT)}' if a.regions else ''}{f' --keep {a.keep}' if a.keep else ''} --max-error {a.max_error:g}"
@@ -340,7 +344,8 @@ def main():
                 # towards -b is the mirror of one towards b (a face keeps its name), so both
                 # directions' runs make the table of each (twice the runs per point)
                 same = (lambda r: abs(r["bearing"]) == abs(b)) if a.mirror else (lambda r: r["bearing"] == b)
-                t = table([r for r in runs if r["mode"] == mode and r["face"] == face and same(r)],
+                t = table([dict(r, toward=(r["signed_error"] if r["bearing"] == b else -r["signed_error"]))
+                           for r in runs if r["mode"] == mode and r["face"] == face and same(r)],
                           grid_for[(mode, b)], decel, a.max_error, a.min_share, a.launch_gain)
                 if t is not None:
                     faces.setdefault(face, []).append((b, t))
@@ -351,7 +356,7 @@ def main():
             lines.append(f"  {face}:")
             for b, t in entries:
                 lines.append(f"    - bearing_deg: {b}  # {t['runs']} runs")
-                for k in ("foot_speed_mps", "launch_speed_mps"):
+                for k in ("foot_speed_mps", "launch_speed_mps", "direction_bias_deg"):
                     lines.append(f"      {k}: [{', '.join(f'{x:g}' for x in t[k])}]")
                 for k in ("roll_fraction", "direction_spread_deg", "distance_spread", "launch_gain_per_m", "reference_u_m"):
                     lines.append(f"      {k}: {t[k]:g}")

@@ -4,6 +4,7 @@ steps), the ball at naokick_region's placement for the bearing (in front, beside
 foot; the placement a behaviour layer walks to, KickEngine::Placement), target 2 m from the ball.
 
     tools/direction_suite.py KICK_SIM [--region NAOKICK_REGION] [--max-median DEG] [--max-each DEG] [--jobs N]
+                             [--config F] [--ablation F]
 
 NAOKICK_REGION defaults to src/naokick_region in KICK_SIM's build folder.
 
@@ -46,15 +47,34 @@ def main():
     ap.add_argument("--distance-model", help="passed to kick_sim (default: kick_sim's, models/kick_distance.yaml; "
                                              "'none': the full-speed kick)")
     ap.add_argument("--region", help="naokick_region (default: src/naokick_region beside KICK_SIM's sim/)")
+    ap.add_argument("--config", help="kick_sim --config for the kicks (the placements stay the shipped configuration's)")
+    ap.add_argument("--ablation", metavar="F", help="kick the same balls to the same targets again with kick_sim --config F "
+                                                  "(e.g. a component switched off) and fail unless that median error is larger")
     a = ap.parse_args()
     region = a.region or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(a.kick_sim))), "src", "naokick_region")
     # (the same distance model as the kicks: at full speed the geometric placements)
     placement = {b: region_placement(region, b, distance_model=a.distance_model) for b in BEARINGS}
-    errors, bad = [], [b for b in BEARINGS if placement[b] is None]
+    bad = [b for b in BEARINGS if placement[b] is None]
     for b in bad:
         print(f"{b:5d} deg: naokick_region names no placement")
+    extra = ["--distance-model", a.distance_model] if a.distance_model else []
+    median, worst, bad, n = suite(a, placement, extra + (["--config", a.config] if a.config else []), bad)
+    print(f"median direction error {median:.1f} deg, worst {worst:.1f} deg over {n} bearings; failed: {bad}")
+    ok = not bad and median <= a.max_median
+    if a.ablation:
+        print(f"ablation (kick_sim --config {a.ablation}):")
+        ab_median, ab_worst, _, _ = suite(a, placement, extra + ["--config", a.ablation], [])
+        print(f"ablation: median direction error {ab_median:.1f} deg, worst {ab_worst:.1f} deg; "
+              f"{'larger' if ab_median > median else 'NOT larger'} than {median:.1f} deg")
+        ok = ok and ab_median > median
+    return 0 if ok else 1
+
+
+def suite(a, placement, extra, bad):
+    """Kicks every placement once: the median and worst error [deg], the failed bearings and how many
+    kicks gave an error."""
+    errors, bad = [], list(bad)
     with ThreadPoolExecutor(a.jobs) as ex:
-        extra = ["--distance-model", a.distance_model] if a.distance_model else []
         results = list(ex.map(lambda b: run(a.kick_sim, b, placement[b], extra), [b for b in BEARINGS if placement[b]]))
     for bearing, s, rc, err in results:
         if s is None:
@@ -72,8 +92,7 @@ def main():
             errors.append(e)
     median = statistics.median(errors) if errors else float("inf")
     worst = max(errors) if errors else float("inf")
-    print(f"median direction error {median:.1f} deg, worst {worst:.1f} deg over {len(errors)} bearings; failed: {bad}")
-    return 0 if not bad and median <= a.max_median else 1
+    return median, worst, bad, len(errors)
 
 
 if __name__ == "__main__":

@@ -85,6 +85,14 @@ struct KickDistanceTable {
   double roll_fraction = 1.0;           ///< κ, rolling speed / launch speed, (0, 1.5]
   double direction_spread_deg = 0.0;    ///< measured, for the behaviour (median |error|)
   double distance_spread = 0.0;         ///< measured relative rest-distance spread (median |D/D_model − 1|)
+  /// The kick's measured direction bias per point [deg], [−30, 30]: the median signed error (ball
+  /// direction − target direction, counter-clockwise positive) of the point's runs; all 0 where not
+  /// measured. It changes with the speed (straight ahead the toe's from 0.3° at 0.25–0.45 m/s to
+  /// 3.9° at 0.9 m/s; at 30° from 4.6° at 0.4 m/s to −2.7° at 0.9 m/s). The planner turns the face
+  /// against it (KickPlanner::BiasTrimFor; AimConfig::correct_bias).
+  std::array<double, kMaxPoints> direction_bias_deg{};
+  /// The bias at speed command v_f, linear between the points, clamped to the ends [deg].
+  double DirectionBias(double speed_mps) const noexcept;
   /// Where along the kick the ball lies changes the launch: L(v_f, u) = L(v_f)·clamp(1 + g·(u − u0),
   /// kMinLaunchFactor, kMaxLaunchFactor), u the ball's offset along the kick direction from the
   /// geometric placement (KickPlanner::BallAlongKick) [m]. g [1/m], [−40, 40]: the calibration's
@@ -176,6 +184,9 @@ class KickDistanceModel {
   /// The blended measured spreads (median |direction error| [deg], median |D/D_model − 1|).
   double DirectionSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept;
   double DistanceSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept;
+  /// The blended measured direction bias at speed command v_f [deg] (KickDistanceTable::DirectionBias;
+  /// 0 without a table).
+  double DirectionBias(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept;
   /// The longest expected rest distance of any face of a strength towards `bearing_rad` [m] (0 without tables).
   double LongestDistance(bool strong, double bearing_rad) const noexcept;
   /// The shortest expected rest distance of any face of a strength towards `bearing_rad` [m] (0 without tables).

@@ -125,6 +125,12 @@ struct FaceChoiceConfig {
 struct AimConfig {
   bool fixed = false;             ///< every kick turned by fixed_offset_rad, not the table's
   double fixed_offset_rad = 0.0;  ///< counter-clockwise [rad], [-0.5, 0.5]
+  /// Turn the face, on top of the table's (or the fixed) offset, against the distance model's
+  /// measured direction bias for the kick's strength, face and bearing (KickDistanceModel::
+  /// DirectionBias; the default leg only, which the model was measured with): by −bias, since the
+  /// ball leaves along the face's normal (turned ±3° at the 12 main bearings' placements, the ball
+  /// turned 0.8–1.2 times as much).
+  bool correct_bias = true;
   void Validate() const;
 };
 

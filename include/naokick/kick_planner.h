@@ -101,7 +101,8 @@ struct KickPlan {
   /// so that the ball, which the foot drags towards its motion where the calibration measured a
   /// one-sided bias, leaves along d. Set by Plan() from the region table's entry for the bearing
   /// (KickRegionEntry::aim_offset_rad, the table's leg and speed-controlled kicks only), or from
-  /// AimConfig's fixed probe; 0 otherwise. Kept for the kick's later planning steps.
+  /// AimConfig's fixed probe, 0 otherwise; plus the distance model's bias trim for the face
+  /// (KickPlanner::BiasTrimFor). Kept for the kick's later planning steps.
   double aim_offset_rad = 0.0;
   /// planned_target − planned_ball turned by aim_offset_rad: the offset the face is planned along [m].
   Eigen::Vector2d AimedOffset() const noexcept {
@@ -158,6 +159,14 @@ class KickPlanner {
 
   /// The distance model Time() controls the kick's speed with (nullptr: none; not owned).
   void SetDistanceModel(const KickDistanceModel* model) noexcept { distance_ = model; }
+
+  /// The further turn of `face` for `request` [rad]: −KickDistanceModel::DirectionBias of the
+  /// kick's strength, face and bearing at the speed command it will get (distance.foot_speed_mps,
+  /// else FootSpeedFor the requested distance, the ball at the tables' reference) (aim.correct_bias,
+  /// a distance model with a table there, the default leg only; else 0). TryFace() adds it to
+  /// AimOffsetFor (KickPlan::aim_offset_rad) and, where the face so turned is refused, plans the
+  /// face without it (the trim never refuses a kick).
+  double BiasTrimFor(const KickRequest& request, double face, const KickChoice& choice) const noexcept;
   /// The region table whose aim offsets Plan() turns the face by (KickRegionEntry::aim_offset_rad);
   /// nullptr (the default): none. Not owned; it must outlive the planner or be reset.
   void SetRegionTable(const KickRegionTable* table) noexcept { regions_ = table; }
