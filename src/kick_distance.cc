@@ -68,6 +68,19 @@ void ReadTable(const YAML::Node& n, const std::string& source, const std::string
       t->direction_bias_deg[i] = Number(b[i], source, name + ".direction_bias_deg[" + std::to_string(i) + "]", -30.0, 30.0);
     }
   }
+  // (u, v) pairs: the bias's gradient [deg/m] and reference [m]
+  const auto pair = [&](const char* key, double limit, double* u, double* v) {
+    *u = *v = 0.0;
+    const YAML::Node p = n[key];
+    if (!p) return;
+    if (!p.IsSequence() || p.size() != 2) Bad(source, name + "." + key, "is not a list of two numbers [u, v]");
+    *u = Number(p[0], source, name + "." + key + "[0]", -limit, limit);
+    *v = Number(p[1], source, name + "." + key + "[1]", -limit, limit);
+  };
+  pair("bias_gradient_deg_per_m", KickDistanceTable::kMaxBiasGradientDegPerM, &t->bias_gradient_u_deg_per_m,
+       &t->bias_gradient_v_deg_per_m);
+  pair("bias_reference_uv_m", 0.2, &t->bias_reference_u_m, &t->bias_reference_v_m);
+  t->bias_radius_m = n["bias_radius_m"] ? Number(n["bias_radius_m"], source, name + ".bias_radius_m", 0.0, 0.2) : 0.0;
   t->distance_spread = n["distance_spread"] ? Number(n["distance_spread"], source, name + ".distance_spread", 0.0, 10.0) : 0.0;
   t->launch_gain_per_m = n["launch_gain_per_m"] ? Number(n["launch_gain_per_m"], source, name + ".launch_gain_per_m", -40.0, 40.0) : 0.0;
   t->reference_u_m = n["reference_u_m"] ? Number(n["reference_u_m"], source, name + ".reference_u_m", -0.2, 0.2) : 0.0;
@@ -206,8 +219,15 @@ double KickDistanceModel::LaunchSpeed(const KickDistanceTable& t, double foot_sp
   return OverFootSpeed(t, t.launch_speed_mps, foot_speed_mps);
 }
 
-double KickDistanceTable::DirectionBias(double speed_mps) const noexcept {
-  return OverFootSpeed(*this, direction_bias_deg, speed_mps);
+double KickDistanceTable::DirectionBias(double speed_mps, double ball_u_m, double ball_v_m) const noexcept {
+  double du = std::isfinite(ball_u_m) ? ball_u_m - bias_reference_u_m : 0.0;
+  double dv = std::isfinite(ball_v_m) ? ball_v_m - bias_reference_v_m : 0.0;
+  const double r = std::hypot(du, dv);
+  if (bias_radius_m > 0.0 && r > bias_radius_m) {  // (not extrapolated beyond the runs)
+    du *= bias_radius_m / r;
+    dv *= bias_radius_m / r;
+  }
+  return OverFootSpeed(*this, direction_bias_deg, speed_mps) + bias_gradient_u_deg_per_m * du + bias_gradient_v_deg_per_m * dv;
 }
 
 double KickDistanceTable::LaunchFactor(double ball_u_m) const noexcept {
@@ -241,8 +261,10 @@ double KickDistanceModel::DistanceSpread(bool strong, StrikeFace face, double be
   return Blended(Select(strong, face, bearing_rad), [](const KickDistanceTable& t) { return t.distance_spread; });
 }
 
-double KickDistanceModel::DirectionBias(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept {
-  return Blended(Select(strong, face, bearing_rad), [&](const KickDistanceTable& t) { return t.DirectionBias(foot_speed_mps); });
+double KickDistanceModel::DirectionBias(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad,
+                                        double ball_u_m, double ball_v_m) const noexcept {
+  return Blended(Select(strong, face, bearing_rad),
+                 [&](const KickDistanceTable& t) { return t.DirectionBias(foot_speed_mps, ball_u_m, ball_v_m); });
 }
 
 double KickDistanceModel::LongestDistance(bool strong, double bearing_rad) const noexcept {

@@ -409,7 +409,11 @@ double KickPlanner::BiasTrimFor(const KickRequest& request, double face, const K
   const double speed = config_.distance.foot_speed_mps > 0.0
                            ? config_.distance.foot_speed_mps
                            : distance_->FootSpeedFor(d.norm(), choice.strong, f, bearing, nullptr);
-  return -distance_->DirectionBias(speed, choice.strong, f, bearing) * M_PI / 180.0;
+  // where the ball lies from this face's geometric placement, along the target direction and to its left
+  const Eigen::Vector2d u_dir = d / d.norm();
+  const Eigen::Vector2d off = request.ball_m - GeometricPlacement(choice.kick_side, FootYawFor(face, u_dir), u_dir);
+  const double u = off.dot(u_dir), v = off.dot(Eigen::Vector2d(-u_dir.y(), u_dir.x()));
+  return -distance_->DirectionBias(speed, choice.strong, f, bearing, u, v) * M_PI / 180.0;
 }
 
 Eigen::Vector2d KickPlanner::AimedDirection(const KickRequest& request, const KickChoice& choice) const noexcept {

@@ -225,25 +225,34 @@ precise:
 }
 
 // The measured direction bias (KickDistanceTable::direction_bias_deg, one per point): linear in
-// the speed command between the points, clamped at the ends, blended over bearings like the
-// distances; 0 where a table has none or no table covers the kick.
+// the speed command between the points, clamped at the ends, plus its gradient over where the ball
+// lies about the reference, blended over bearings like the distances; 0 where a table has none or
+// no table covers the kick.
 TEST(KickDistanceModelTest, TheDirectionBiasFollowsTheSpeedAndBlendsOverBearings) {
   const KickDistanceModel m = KickDistanceModel::Parse(R"(
 ball: {rolling_deceleration_m_s2: 0.13}
 precise:
   toe:
     - {bearing_deg: 0, foot_speed_mps: [0.2, 0.6, 1.0], launch_speed_mps: [0.3, 0.9, 1.5], roll_fraction: 1.0,
-       direction_bias_deg: [0.5, 2.5, -1.5]}
+       direction_bias_deg: [0.5, 2.5, -1.5], bias_gradient_deg_per_m: [100, -50], bias_reference_uv_m: [0.01, 0.02],
+       bias_radius_m: 0.05}
     - {bearing_deg: 30, foot_speed_mps: [0.2, 1.0], launch_speed_mps: [0.2, 1.0], roll_fraction: 1.0}
 )", "m.yaml");
   const double deg = M_PI / 180.0;
   const KickDistanceTable& at0 = *m.Select(false, StrikeFace::kToe, 0.0).lo;
-  EXPECT_DOUBLE_EQ(at0.DirectionBias(0.2), 0.5);
-  EXPECT_NEAR(at0.DirectionBias(0.4), 1.5, 1e-12);
-  EXPECT_NEAR(at0.DirectionBias(0.8), 0.5, 1e-12);
-  EXPECT_DOUBLE_EQ(at0.DirectionBias(0.1), 0.5);   // below the table: its first point
-  EXPECT_DOUBLE_EQ(at0.DirectionBias(1.4), -1.5);  // above it: its last
-  EXPECT_DOUBLE_EQ(at0.DirectionBias(std::nan("")), 0.0);
+  const double ref = KickDistanceModel::kAtReference;
+  EXPECT_DOUBLE_EQ(at0.DirectionBias(0.2, ref, ref), 0.5);
+  EXPECT_NEAR(at0.DirectionBias(0.4, ref, ref), 1.5, 1e-12);
+  EXPECT_NEAR(at0.DirectionBias(0.8, ref, ref), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(at0.DirectionBias(0.1, ref, ref), 0.5);   // below the table: its first point
+  EXPECT_DOUBLE_EQ(at0.DirectionBias(1.4, ref, ref), -1.5);  // above it: its last
+  EXPECT_DOUBLE_EQ(at0.DirectionBias(std::nan(""), ref, ref), 0.0);
+  // over where the ball lies: the gradient [deg/m] about the reference (u0, v0)
+  EXPECT_NEAR(at0.DirectionBias(0.6, 0.03, -0.01), 2.5 + 100.0 * (0.03 - 0.01) - 50.0 * (-0.01 - 0.02), 1e-12);
+  EXPECT_NEAR(at0.DirectionBias(0.6, 0.01, 0.02), 2.5, 1e-12);  // at the reference
+  EXPECT_NEAR(m.DirectionBias(0.6, false, StrikeFace::kToe, 0.0, 0.02, 0.02), 2.5 + 1.0, 1e-12);
+  // not extrapolated beyond the runs' radius (5 cm): a ball 10 cm along u counts as 5 cm
+  EXPECT_NEAR(at0.DirectionBias(0.6, 0.11, 0.02), 2.5 + 100.0 * 0.05, 1e-12);
   EXPECT_NEAR(m.DirectionBias(0.6, false, StrikeFace::kToe, 0.0), 2.5, 1e-12);
   // a third of the way to the 30° table, which measured none
   EXPECT_NEAR(m.DirectionBias(0.6, false, StrikeFace::kToe, 10.0 * deg), 2.5 * 2.0 / 3.0, 1e-12);
@@ -287,6 +296,14 @@ TEST(KickDistanceModelTest, BadFilesAreRefusedWithOneLineNamingTheKey) {
        "precise.toe.direction_bias_deg"},
       {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, direction_bias_deg: [1, 45]}}\n",
        "precise.toe.direction_bias_deg[1]"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, bias_gradient_deg_per_m: [1]}}\n",
+       "precise.toe.bias_gradient_deg_per_m"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, bias_gradient_deg_per_m: [1, 900]}}\n",
+       "precise.toe.bias_gradient_deg_per_m[1]"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, bias_reference_uv_m: [.nan, 0]}}\n",
+       "precise.toe.bias_reference_uv_m[0]"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, bias_radius_m: -1}}\n",
+       "precise.toe.bias_radius_m"},
       {"[1, 2]\n", "not a YAML map"},
   };
   for (const Case& c : cases) {

@@ -59,6 +59,7 @@ SATURATION = 1.02
 # the launch gain's bounds [1/m] and the factor 1 + g (u - u0)'s (KickDistanceTable)
 GAIN_LIMIT = 40.0
 FACTOR_MIN, FACTOR_MAX = 0.5, 1.5
+BIAS_GRADIENT_LIMIT = 500.0  # [deg/m], KickDistanceTable::kMaxBiasGradientDegPerM
 
 
 
@@ -134,6 +135,47 @@ def launch_gain(used, launch_of):
     return max(-GAIN_LIMIT, min(GAIN_LIMIT, g)), u0
 
 
+def toward(run, b, geometric):
+    """The run as seen by bearing b's table: its signed error ("toward") and its ball's offset from
+    the geometric placement of its own bearing in that bearing's kick frame (bias_u, bias_v: along
+    the target direction and to its left [m]); a run towards -b is b's mirror image, so its error
+    and its v are counted negated."""
+    sign = 1.0 if run["bearing"] == b else -1.0
+    d = (math.cos(math.radians(run["bearing"])), math.sin(math.radians(run["bearing"])))
+    off = (run["ball"][0] - geometric[0], run["ball"][1] - geometric[1]) if geometric else (0.0, 0.0)
+    return dict(run, toward=sign * run["signed_error"], bias_u=off[0] * d[0] + off[1] * d[1],
+                bias_v=sign * (-off[0] * d[1] + off[1] * d[0]))
+
+
+def bias_fit(points):
+    """The direction bias over the table's points: per point an intercept [deg] at the runs' mean
+    offset (u0, v0) [m], and one gradient (g_u, g_v) [deg/m] over where the ball lay, the least-squares
+    slope of the error within the points (each point's runs about their own means); the intercept is
+    the median of the point's errors with the gradient taken out. (0, 0) where the runs spread less
+    than 5 mm (no slope to measure). Also the largest distance of a run's offset from (u0, v0) [m]:
+    the gradient holds within it only (beyond it the planner does not extrapolate it)."""
+    used = [r for p in points for r in p[2]]
+    u0 = statistics.fmean(r["bias_u"] for r in used)
+    v0 = statistics.fmean(r["bias_v"] for r in used)
+    suu = suv = svv = sue = sve = 0.0
+    for p in points:
+        mu = statistics.fmean(r["bias_u"] for r in p[2])
+        mv = statistics.fmean(r["bias_v"] for r in p[2])
+        me = statistics.fmean(r["toward"] for r in p[2])
+        for r in p[2]:
+            du, dv, de = r["bias_u"] - mu, r["bias_v"] - mv, r["toward"] - me
+            suu, suv, svv, sue, sve = suu + du * du, suv + du * dv, svv + dv * dv, sue + du * de, sve + dv * de
+    det = suu * svv - suv * suv
+    gu = gv = 0.0
+    if len(used) >= 6 and min(suu, svv) >= len(used) * 0.005 ** 2 and det > 1e-12:
+        gu = max(-BIAS_GRADIENT_LIMIT, min(BIAS_GRADIENT_LIMIT, (svv * sue - suv * sve) / det))
+        gv = max(-BIAS_GRADIENT_LIMIT, min(BIAS_GRADIENT_LIMIT, (suu * sve - suv * sue) / det))
+    intercepts = [statistics.median(r["toward"] - gu * (r["bias_u"] - u0) - gv * (r["bias_v"] - v0) for r in p[2])
+                  for p in points]
+    radius = max(math.hypot(r["bias_u"] - u0, r["bias_v"] - v0) for r in used)
+    return intercepts, gu, gv, u0, v0, radius
+
+
 def table(runs, speeds, a, max_error, min_share, with_gain=True):
     """One face's table from its runs, or None when it has fewer than 2 points. The table comes
     from a run of consecutive good speeds (the one whose monotone fit spans the widest range of
@@ -168,6 +210,7 @@ def table(runs, speeds, a, max_error, min_share, with_gain=True):
         return points[i - 1][1] + w * (points[i][1] - points[i - 1][1])
 
     gain, u0 = launch_gain(used, launch_of) if with_gain else (0.0, statistics.fmean(r["u"] for r in used))
+    bias = bias_fit(points)
 
     def model(vf, u):
         factor = max(FACTOR_MIN, min(FACTOR_MAX, 1.0 + gain * (u - u0)))
@@ -178,9 +221,11 @@ def table(runs, speeds, a, max_error, min_share, with_gain=True):
         "launch_speed_mps": [round(p[1], 4) for p in points],
         "roll_fraction": round(kappa, 4),
         "direction_spread_deg": round(statistics.median(r["error"] for r in used), 2),
-        # per point (the bias changes with the speed; a mirrored run's error turned back: runs at
-        # -b go the mirror way)
-        "direction_bias_deg": [round(statistics.median(r["toward"] for r in p[2]), 2) for p in points],
+        # per point (the bias changes with the speed) and over where the ball lay
+        "direction_bias_deg": [round(x, 2) for x in bias[0]],
+        "bias_gradient_deg_per_m": [round(bias[1], 1), round(bias[2], 1)],
+        "bias_reference_uv_m": [round(bias[3], 4), round(bias[4], 4)],
+        "bias_radius_m": round(bias[5], 4),
         "distance_spread": round(statistics.median(abs(r["distance"] / model(r["speed"], r["u"]) - 1.0) for r in used), 3),
         "launch_gain_per_m": round(gain, 3),
         "reference_u_m": round(u0, 4),
@@ -270,6 +315,7 @@ def main():
                          f"{os.path.relpath(os.path.abspath(kept_file), ROOT)} (commit {meta['commit']}, {meta['date']})")
     decel = rolling_deceleration()
     jobs = []
+    geometric = {}  # per (strength, bearing): the query's geometric placement (the bias's frame)
     for mode in ("precise", "strong"):
         if mode == kept_mode:
             continue
@@ -280,6 +326,7 @@ def main():
                 continue
             poly = q["region"] if a.in_region else []
             g, d = q["geometric_placement"], (math.cos(math.radians(b)), math.sin(math.radians(b)))
+            geometric[(mode, b)] = g
             for v in grid_for[(mode, b)]:
                 rng = random.Random(f"{a.seed}:{mode}:{b}:{v:g}")  # this run's own draws
                 for _ in range(a.samples):
@@ -319,7 +366,9 @@ def main():
         "# law's foot speed command [m/s] -> the ball's measured launch speed [m/s] (monotone fit of the",
         f"# medians of the runs within {a.max_error:g} deg of the target direction), the rolling fraction kappa, and the",
         "# measured spreads (median |direction error| [deg], median |D / D_model - 1|), the direction bias per point",
-        "# (median signed error [deg], counter-clockwise positive: the planner turns the face against it), and the launch's",
+        "# (median signed error [deg], counter-clockwise positive, at the runs' mean ball offset from the geometric",
+        "# placement (u0, v0) [m], u along the target direction, v to its left) and its gradient over that offset",
+        "# [deg/m], within the runs' largest offset from (u0, v0) (the planner turns the face against it), and the launch's",
         "# gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).",
         "provenance:",
         f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds}{f' --mode-speeds {a.mode_speeds}' if a.mode_speeds else ''}{f' --regions {os.path.relpath(os.path.abspath(a.regions), ROOT)}' if a.regions else ''}{f' --keep {a.keep}' if a.keep else ''} --max-error {a.max_error:g}"
@@ -344,7 +393,7 @@ def main():
                 # towards -b is the mirror of one towards b (a face keeps its name), so both
                 # directions' runs make the table of each (twice the runs per point)
                 same = (lambda r: abs(r["bearing"]) == abs(b)) if a.mirror else (lambda r: r["bearing"] == b)
-                t = table([dict(r, toward=(r["signed_error"] if r["bearing"] == b else -r["signed_error"]))
+                t = table([toward(r, b, geometric.get((mode, r["bearing"])))
                            for r in runs if r["mode"] == mode and r["face"] == face and same(r)],
                           grid_for[(mode, b)], decel, a.max_error, a.min_share, a.launch_gain)
                 if t is not None:
@@ -356,9 +405,11 @@ def main():
             lines.append(f"  {face}:")
             for b, t in entries:
                 lines.append(f"    - bearing_deg: {b}  # {t['runs']} runs")
-                for k in ("foot_speed_mps", "launch_speed_mps", "direction_bias_deg"):
+                for k in ("foot_speed_mps", "launch_speed_mps", "direction_bias_deg", "bias_gradient_deg_per_m",
+                          "bias_reference_uv_m"):
                     lines.append(f"      {k}: [{', '.join(f'{x:g}' for x in t[k])}]")
-                for k in ("roll_fraction", "direction_spread_deg", "distance_spread", "launch_gain_per_m", "reference_u_m"):
+                for k in ("bias_radius_m", "roll_fraction", "direction_spread_deg", "distance_spread", "launch_gain_per_m",
+                          "reference_u_m"):
                     lines.append(f"      {k}: {t[k]:g}")
     with open(a.out, "w") as f:
         f.write("\n".join(lines) + "\n")

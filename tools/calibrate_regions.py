@@ -70,7 +70,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from kick_run import config_file, outcome, per_mode, run_kick, signed_error, speed_config  # noqa: E402
+from kick_run import config_file, outcome, per_mode, run_kick, signed_error  # noqa: E402
 from placements import region_query  # noqa: E402
 import region_polygon  # noqa: E402
 
@@ -86,12 +86,29 @@ def kick(kick_sim, mode, leg, ball, bearing_deg, distance, extra):
     return outcome(code, s), signed_error(s)
 
 
+# Every pass measures the kick without the distance model's bias trim (aim.correct_bias): the trim
+# is measured (tools/calibrate_distance.py) at the placements this table gives, with its turns,
+# and the engine adds it on top (tools/region_suite.py checks the claims with it).
+UNTRIMMED = "correct_bias: false"
+
+
+def untrimmed_config(directory):
+    """A kick_sim --config file in `directory` that only switches the bias trim off (config_file)."""
+    return config_file(directory, "untrimmed.yaml", f"aim: {{{UNTRIMMED}}}\n")
+
+
+def speed_config(directory, speed_mps):
+    """A kick_sim --config file in `directory` that fixes the speed command [m/s], untrimmed."""
+    return config_file(directory, f"untrimmed_speed_{speed_mps:g}.yaml",
+                       f"distance: {{foot_speed_mps: {speed_mps:g}}}\naim: {{{UNTRIMMED}}}\n")
+
+
 def aim_config(directory, speed_mps, aim_deg):
     """A kick_sim --config file in `directory` that fixes the speed command [m/s] and turns every
-    kick's face by aim_deg [deg] (AimConfig; config_file)."""
+    kick's face by aim_deg [deg] (AimConfig; config_file), untrimmed."""
     return config_file(directory, f"aim_{aim_deg:g}_speed_{speed_mps:g}.yaml",
                        f"distance: {{foot_speed_mps: {speed_mps:g}}}\n"
-                       f"aim: {{fixed: true, fixed_offset_rad: {math.radians(aim_deg):.9g}}}\n")
+                       f"aim: {{fixed: true, fixed_offset_rad: {math.radians(aim_deg):.9g}, {UNTRIMMED}}}\n")
 
 
 def bias(results):
@@ -263,8 +280,10 @@ def main():
         variants[mode] = []
         for v in speeds.get(mode, []):
             variants[mode].append((distance[mode], extra + ["--config", speed_config(tmp.name, v)]))
-        variants[mode] += [(dist, extra) for dist in controlled.get(mode, [])]
-        variants[mode] = variants[mode] or [(distance[mode], extra)]
+        # (a --kick-sim-arg=--config F of the caller's stands: it says what to measure)
+        plain = extra if any(x.startswith("--config") for x in extra) else extra + ["--config", untrimmed_config(tmp.name)]
+        variants[mode] += [(dist, plain) for dist in controlled.get(mode, [])]
+        variants[mode] = variants[mode] or [(distance[mode], plain)]
     fallback = per_mode(a.fallback_speeds)
     fallback_variants = {}
     for mode, values in fallback.items():

@@ -85,14 +85,30 @@ struct KickDistanceTable {
   double roll_fraction = 1.0;           ///< κ, rolling speed / launch speed, (0, 1.5]
   double direction_spread_deg = 0.0;    ///< measured, for the behaviour (median |error|)
   double distance_spread = 0.0;         ///< measured relative rest-distance spread (median |D/D_model − 1|)
-  /// The kick's measured direction bias per point [deg], [−30, 30]: the median signed error (ball
-  /// direction − target direction, counter-clockwise positive) of the point's runs; all 0 where not
-  /// measured. It changes with the speed (straight ahead the toe's from 0.3° at 0.25–0.45 m/s to
-  /// 3.9° at 0.9 m/s; at 30° from 4.6° at 0.4 m/s to −2.7° at 0.9 m/s). The planner turns the face
-  /// against it (KickPlanner::BiasTrimFor; AimConfig::correct_bias).
+  /// The kick's measured direction bias [deg] (ball direction − target direction, counter-clockwise
+  /// positive): per point the median signed error of the point's runs, taken at the runs' mean
+  /// ball offset (bias_reference_u_m, bias_reference_v_m) [m] from the geometric placement (u along
+  /// the target direction, v to its left: KickPlanner::BiasTrimFor's frame), and one gradient over
+  /// that offset [deg/m], [−kMaxBiasGradientDegPerM, kMaxBiasGradientDegPerM], the least-squares
+  /// slope of the runs' errors within the points; all 0 where not measured. It changes with the
+  /// speed (straight ahead the toe's from 0.3° at 0.25–0.45 m/s to 3.9° at 0.9 m/s; at 30° from
+  /// 4.6° at 0.4 m/s to −2.7° at 0.9 m/s) and with where the ball lies (at ±60° about 1.1°/cm
+  /// across the kick). The planner turns the face against it (AimConfig::correct_bias).
+  static constexpr double kMaxBiasGradientDegPerM = 500.0;
   std::array<double, kMaxPoints> direction_bias_deg{};
-  /// The bias at speed command v_f, linear between the points, clamped to the ends [deg].
-  double DirectionBias(double speed_mps) const noexcept;
+  double bias_gradient_u_deg_per_m = 0.0;
+  double bias_gradient_v_deg_per_m = 0.0;
+  double bias_reference_u_m = 0.0;
+  double bias_reference_v_m = 0.0;
+  /// The largest distance of a calibration run's offset from the reference [m], [0, 0.2] (0: not
+  /// given, no limit): the gradient was measured within it, and a ball further away is taken at
+  /// that distance in its direction (the gradient is not extrapolated: at −60° a ball 4.5 cm from
+  /// the reference, outside the runs' 2 cm, was turned 6.6° by the extrapolated gradient and went
+  /// 23° off, against 3.9° untrimmed).
+  double bias_radius_m = 0.0;
+  /// The bias at speed command v_f [deg], linear between the points and clamped to the ends, for a
+  /// ball at (ball_u_m, ball_v_m) from the geometric placement (non-finite: at the reference).
+  double DirectionBias(double speed_mps, double ball_u_m, double ball_v_m) const noexcept;
   /// Where along the kick the ball lies changes the launch: L(v_f, u) = L(v_f)·clamp(1 + g·(u − u0),
   /// kMinLaunchFactor, kMaxLaunchFactor), u the ball's offset along the kick direction from the
   /// geometric placement (KickPlanner::BallAlongKick) [m]. g [1/m], [−40, 40]: the calibration's
@@ -184,9 +200,10 @@ class KickDistanceModel {
   /// The blended measured spreads (median |direction error| [deg], median |D/D_model − 1|).
   double DirectionSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept;
   double DistanceSpread(bool strong, StrikeFace face, double bearing_rad) const noexcept;
-  /// The blended measured direction bias at speed command v_f [deg] (KickDistanceTable::DirectionBias;
-  /// 0 without a table).
-  double DirectionBias(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad) const noexcept;
+  /// The blended measured direction bias at speed command v_f [deg] for a ball at (ball_u_m,
+  /// ball_v_m) from the geometric placement (KickDistanceTable::DirectionBias; 0 without a table).
+  double DirectionBias(double foot_speed_mps, bool strong, StrikeFace face, double bearing_rad,
+                       double ball_u_m = kAtReference, double ball_v_m = kAtReference) const noexcept;
   /// The longest expected rest distance of any face of a strength towards `bearing_rad` [m] (0 without tables).
   double LongestDistance(bool strong, double bearing_rad) const noexcept;
   /// The shortest expected rest distance of any face of a strength towards `bearing_rad` [m] (0 without tables).

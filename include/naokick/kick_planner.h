@@ -162,7 +162,9 @@ class KickPlanner {
 
   /// The further turn of `face` for `request` [rad]: −KickDistanceModel::DirectionBias of the
   /// kick's strength, face and bearing at the speed command it will get (distance.foot_speed_mps,
-  /// else FootSpeedFor the requested distance, the ball at the tables' reference) (aim.correct_bias,
+  /// else FootSpeedFor the requested distance, the ball at the tables' reference) and for where the
+  /// ball lies from the face's geometric placement (GeometricPlacement along the unturned target
+  /// direction d: u along d, v to its left, the frame tools/calibrate_distance.py fits in) (aim.correct_bias,
   /// a distance model with a table there, the default leg only; else 0). TryFace() adds it to
   /// AimOffsetFor (KickPlan::aim_offset_rad) and, where the face so turned is refused, plans the
   /// face without it (the trim never refuses a kick).
