@@ -386,13 +386,16 @@ KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool s
   const Eigen::Vector2d d = request.target_m - request.ball_m;
   const double aim = AimOffsetFor(std::atan2(d.y(), d.x()), plan->choice);
   const double trim = BiasTrimFor(request, face, plan->choice);
-  plan->aim_offset_rad = aim + trim;
-  const KickRefusal why = CheckFace(request, face, swing_back_ball, plan);
-  if (why == KickRefusal::kNone || trim == 0.0) return why;
-  // the trim refines an accepted kick and never costs one: where the turned face is refused
-  // (e.g. its heel then comes within the margin of the support foot), the face as the table aims it
+  // the trim refines an accepted kick and never decides which are: the face as the table aims it
+  // first (the region calibration measured those), then turned by the trim unless that face is
+  // refused (e.g. its heel then comes within the margin of the support foot)
   plan->aim_offset_rad = aim;
-  return CheckFace(request, face, swing_back_ball, plan) == KickRefusal::kNone ? KickRefusal::kNone : why;
+  const KickRefusal why = CheckFace(request, face, swing_back_ball, plan);
+  if (why != KickRefusal::kNone || trim == 0.0) return why;
+  const KickPlan untrimmed = *plan;
+  plan->aim_offset_rad = aim + trim;
+  if (CheckFace(request, face, swing_back_ball, plan) != KickRefusal::kNone) *plan = untrimmed;
+  return KickRefusal::kNone;
 }
 
 double KickPlanner::BiasTrimFor(const KickRequest& request, double face, const KickChoice& choice) const noexcept {
@@ -413,7 +416,13 @@ double KickPlanner::BiasTrimFor(const KickRequest& request, double face, const K
   const Eigen::Vector2d u_dir = d / d.norm();
   const Eigen::Vector2d off = request.ball_m - GeometricPlacement(choice.kick_side, FootYawFor(face, u_dir), u_dir);
   const double u = off.dot(u_dir), v = off.dot(Eigen::Vector2d(-u_dir.y(), u_dir.x()));
-  return -distance_->DirectionBias(speed, choice.strong, f, bearing, u, v) * M_PI / 180.0;
+  const double trim = -distance_->DirectionBias(speed, choice.strong, f, bearing, u, v) * M_PI / 180.0;
+  // never past the foot's yaw limit: the face would no longer point along the aimed direction
+  // (at 45° the toe at its limit, turned 4° further, met the ball with its corner: 2.1 m and
+  // 12.6° off for 0.5 m asked, against 0.8 m and 5.1° untrimmed)
+  const double yaw = std::remainder(bearing + AimOffsetFor(bearing, choice) - face, 2.0 * M_PI);
+  const double limit = config_.max_foot_yaw_rad;
+  return std::clamp(trim, std::min(0.0, -limit - yaw), std::max(0.0, limit - yaw));
 }
 
 Eigen::Vector2d KickPlanner::AimedDirection(const KickRequest& request, const KickChoice& choice) const noexcept {

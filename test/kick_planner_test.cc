@@ -379,6 +379,21 @@ TEST_F(KickPlannerTest, TheFaceTurnsAgainstTheModelsMeasuredBiasAtTheKicksSpeed)
   const KickPlan kept = with_large.Plan(edge, choice);
   ASSERT_TRUE(kept.accepted());
   EXPECT_DOUBLE_EQ(kept.aim_offset_rad, 0.0);
+  // nor turns the face past the foot's yaw limit (max_foot_yaw_rad, 0.8 rad): a bias of ±30° (the
+  // largest a table may hold) at a face that needs no yaw is trimmed in full; at a toe face turned
+  // 0.7 rad the other way, whose foot already needs 0.7 rad of yaw in the trim's direction, by the
+  // 0.1 rad left only
+  for (const double bias_deg : {30.0, -30.0}) {
+    const KickDistanceModel large_bias = ToeBiasModel(bias_deg, bias_deg);
+    KickPlanner with_bias(fixed, stance_, body_, Limits());
+    with_bias.SetDistanceModel(&large_bias);
+    const double sign = bias_deg > 0.0 ? 1.0 : -1.0;
+    EXPECT_NEAR(with_bias.BiasTrimFor(r, 0.0, choice), -bias_deg * deg, 1e-12) << bias_deg;
+    const double turned_face = 0.7 * sign;
+    ASSERT_EQ(StrikeFaceFor(turned_face, false), StrikeFace::kToe);
+    EXPECT_NEAR(with_bias.BiasTrimFor(r, turned_face, choice), -sign * (fixed.max_foot_yaw_rad - 0.7), 1e-12)
+        << bias_deg;
+  }
 }
 
 TEST_F(KickPlannerTest, TheLegReachesEveryPointOfTheCurve) {
