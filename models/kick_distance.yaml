@@ -3,12 +3,15 @@
 # to the kick, the plant or the scene. Per strength, striking face and kick bearing: the time
 # law's foot speed command [m/s] -> the ball's measured launch speed [m/s] (monotone fit of the
 # medians of the runs within 10 deg of the target direction), the rolling fraction kappa, and the
-# measured spreads (median |direction error| [deg], median |D / D_model - 1|), and the launch's
+# measured spreads (median |direction error| [deg], median |D / D_model - 1|), the direction bias per point
+# (median signed error [deg], counter-clockwise positive, at the runs' mean ball offset from the geometric
+# placement (u0, v0) [m], u along the target direction, v to its left) and its gradient over that offset
+# [deg/m], within the runs' largest offset from (u0, v0) (the planner turns the face against it), and the launch's
 # gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).
 provenance:
-  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --regions models/kick_regions.yaml --keep strong:/tmp/s18/kick_distance.before.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 4 --seed 1 --duration 15
+  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --regions models/kick_regions.yaml --keep strong:models/kick_distance.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 4 --seed 1 --duration 15
   date: 2026-12-24
-  commit: cbd7575
+  commit: 9d33d53
   scene_sha256_16: f6e384ce678a3ed5
   runs: 1021
   kept: strong tables copied unmeasured from models/kick_distance.yaml (commit 4c50b3f, 2026-12-22)
@@ -19,6 +22,10 @@ precise:
     - bearing_deg: -45  # 70 runs
       foot_speed_mps: [0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9]
       launch_speed_mps: [0.3128, 0.3734, 0.4566, 0.4771, 0.5607, 0.5849, 0.6024, 0.6704, 0.7372, 0.8328]
+      direction_bias_deg: [3.91, 3.96, 6.72, 5.48, 3.98, 3.56, 3.28, 2.67, 2.82, 1.33]
+      bias_gradient_deg_per_m: [-76.9, 1.7]
+      bias_reference_uv_m: [0.0005, -0.0023]
+      bias_radius_m: 0.0215
       roll_fraction: 1.0165
       direction_spread_deg: 3.06
       distance_spread: 0.11
@@ -27,6 +34,10 @@ precise:
     - bearing_deg: -30  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.65, 0.7, 0.8, 0.9]
       launch_speed_mps: [0.3526, 0.4177, 0.4552, 0.4873, 0.5296, 0.5942, 0.7181, 0.7822, 0.8345, 0.8699]
+      direction_bias_deg: [-2.07, -1.04, -3.94, -3.19, -1.45, -0.23, 1.02, 1.24, 1.58, 2.21]
+      bias_gradient_deg_per_m: [-73, -31.1]
+      bias_reference_uv_m: [-0.0016, -0.0386]
+      bias_radius_m: 0.0213
       roll_fraction: 1.0152
       direction_spread_deg: 2.01
       distance_spread: 0.109
@@ -35,6 +46,10 @@ precise:
     - bearing_deg: -15  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
       launch_speed_mps: [0.331, 0.3569, 0.4148, 0.4353, 0.4833, 0.5053, 0.5252, 0.5645, 0.5765, 0.5972, 0.6104]
+      direction_bias_deg: [-0.11, -0.46, -0.63, -0.48, -0.42, 0.62, 0.6, 1.47, 1.81, 2.23, 2.93]
+      bias_gradient_deg_per_m: [-89.4, -97.4]
+      bias_reference_uv_m: [0.0166, -0.0251]
+      bias_radius_m: 0.0223
       roll_fraction: 1.019
       direction_spread_deg: 1.41
       distance_spread: 0.075
@@ -43,6 +58,10 @@ precise:
     - bearing_deg: 0  # 44 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9]
       launch_speed_mps: [0.3469, 0.3868, 0.4334, 0.4805, 0.5309, 0.547, 0.6043, 0.6343, 0.6885, 0.7471, 0.8963]
+      direction_bias_deg: [1.26, 1.14, 0.64, 0.34, 0.81, 1.6, 2.06, 2.65, 3.18, 3.77, 3.35]
+      bias_gradient_deg_per_m: [-57.6, -27.9]
+      bias_reference_uv_m: [0.0186, -0.0271]
+      bias_radius_m: 0.0215
       roll_fraction: 1.0143
       direction_spread_deg: 1.46
       distance_spread: 0.074
@@ -51,6 +70,10 @@ precise:
     - bearing_deg: 15  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
       launch_speed_mps: [0.331, 0.3569, 0.4148, 0.4353, 0.4833, 0.5053, 0.5252, 0.5645, 0.5765, 0.5972, 0.6104]
+      direction_bias_deg: [0.11, 0.46, 0.63, 0.48, 0.42, -0.62, -0.6, -1.47, -1.81, -2.23, -2.93]
+      bias_gradient_deg_per_m: [89.4, -97.4]
+      bias_reference_uv_m: [0.0166, 0.0251]
+      bias_radius_m: 0.0223
       roll_fraction: 1.019
       direction_spread_deg: 1.41
       distance_spread: 0.075
@@ -59,6 +82,10 @@ precise:
     - bearing_deg: 30  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.65, 0.7, 0.8, 0.9]
       launch_speed_mps: [0.3526, 0.4177, 0.4552, 0.4873, 0.5296, 0.5942, 0.7181, 0.7822, 0.8345, 0.8699]
+      direction_bias_deg: [2.07, 1.04, 3.94, 3.19, 1.45, 0.23, -1.02, -1.24, -1.58, -2.21]
+      bias_gradient_deg_per_m: [73, -31.1]
+      bias_reference_uv_m: [-0.0016, 0.0386]
+      bias_radius_m: 0.0213
       roll_fraction: 1.0152
       direction_spread_deg: 2.01
       distance_spread: 0.109
@@ -67,6 +94,10 @@ precise:
     - bearing_deg: 45  # 70 runs
       foot_speed_mps: [0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9]
       launch_speed_mps: [0.3128, 0.3734, 0.4566, 0.4771, 0.5607, 0.5849, 0.6024, 0.6704, 0.7372, 0.8328]
+      direction_bias_deg: [-3.91, -3.96, -6.72, -5.48, -3.98, -3.56, -3.28, -2.67, -2.82, -1.33]
+      bias_gradient_deg_per_m: [76.9, 1.7]
+      bias_reference_uv_m: [0.0005, 0.0023]
+      bias_radius_m: 0.0215
       roll_fraction: 1.0165
       direction_spread_deg: 3.06
       distance_spread: 0.11
@@ -76,6 +107,10 @@ precise:
     - bearing_deg: -135  # 41 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.8]
       launch_speed_mps: [0.4302, 0.4611, 0.519, 0.6049, 0.6339, 0.6722, 0.7065]
+      direction_bias_deg: [-1.73, -1.73, 0.45, -0.9, -3.44, -3.96, -5.01]
+      bias_gradient_deg_per_m: [161.5, 125.4]
+      bias_reference_uv_m: [0.0067, 0.0031]
+      bias_radius_m: 0.0193
       roll_fraction: 1.0242
       direction_spread_deg: 3.03
       distance_spread: 0.064
@@ -84,6 +119,10 @@ precise:
     - bearing_deg: -120  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6]
       launch_speed_mps: [0.3351, 0.4182, 0.483, 0.5385, 0.6126, 0.6762, 0.7378]
+      direction_bias_deg: [-0.67, 0.42, -0.5, -0.45, -1.03, -0.5, -1.53]
+      bias_gradient_deg_per_m: [18.7, 89.2]
+      bias_reference_uv_m: [0.0094, 0.0209]
+      bias_radius_m: 0.0203
       roll_fraction: 1.0168
       direction_spread_deg: 1.51
       distance_spread: 0.171
@@ -92,6 +131,10 @@ precise:
     - bearing_deg: -105  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.7, 0.8]
       launch_speed_mps: [0.3534, 0.4341, 0.4801, 0.5965, 0.6656, 0.7367, 0.7536, 0.8257]
+      direction_bias_deg: [0.55, 0.93, 0.64, 1.07, 0.78, 0.18, -0.28, -0.01]
+      bias_gradient_deg_per_m: [14.4, 125.3]
+      bias_reference_uv_m: [0.0005, 0.0152]
+      bias_radius_m: 0.0338
       roll_fraction: 1.0177
       direction_spread_deg: 1.94
       distance_spread: 0.166
@@ -100,6 +143,10 @@ precise:
     - bearing_deg: -90  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.55, 0.6, 0.7, 0.9]
       launch_speed_mps: [0.287, 0.3448, 0.4085, 0.4687, 0.5803, 0.6033, 0.6398, 0.6826, 0.7551]
+      direction_bias_deg: [0.17, 1.34, 2.84, 3.12, 3.82, 3.03, 2.44, 2.16, 0.22]
+      bias_gradient_deg_per_m: [-11.2, 112.1]
+      bias_reference_uv_m: [0.0096, 0.001]
+      bias_radius_m: 0.0211
       roll_fraction: 1.0196
       direction_spread_deg: 2.46
       distance_spread: 0.166
@@ -108,6 +155,10 @@ precise:
     - bearing_deg: -75  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55]
       launch_speed_mps: [0.3491, 0.435, 0.4682, 0.5543, 0.6262, 0.6485, 0.7281]
+      direction_bias_deg: [3.14, 3.81, 4.22, 4.16, 2.74, 2.32, 1.71]
+      bias_gradient_deg_per_m: [44.6, 196.9]
+      bias_reference_uv_m: [0.0108, -0.0211]
+      bias_radius_m: 0.0208
       roll_fraction: 1.0177
       direction_spread_deg: 3.21
       distance_spread: 0.306
@@ -116,6 +167,10 @@ precise:
     - bearing_deg: -60  # 96 runs
       foot_speed_mps: [0.25, 0.35, 0.4, 0.5, 0.55]
       launch_speed_mps: [0.3605, 0.4008, 0.5061, 0.6284, 0.643]
+      direction_bias_deg: [-5.09, -4.18, -1.68, -4.75, -3.09]
+      bias_gradient_deg_per_m: [-75.5, 111.6]
+      bias_reference_uv_m: [0.0303, -0.0198]
+      bias_radius_m: 0.0201
       roll_fraction: 1.0233
       direction_spread_deg: 4.25
       distance_spread: 0.203
@@ -124,6 +179,10 @@ precise:
     - bearing_deg: 60  # 96 runs
       foot_speed_mps: [0.25, 0.35, 0.4, 0.5, 0.55]
       launch_speed_mps: [0.3605, 0.4008, 0.5061, 0.6284, 0.643]
+      direction_bias_deg: [5.09, 4.18, 1.68, 4.75, 3.09]
+      bias_gradient_deg_per_m: [75.5, 111.6]
+      bias_reference_uv_m: [0.0303, 0.0198]
+      bias_radius_m: 0.0201
       roll_fraction: 1.0233
       direction_spread_deg: 4.25
       distance_spread: 0.203
@@ -132,6 +191,10 @@ precise:
     - bearing_deg: 75  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55]
       launch_speed_mps: [0.3491, 0.435, 0.4682, 0.5543, 0.6262, 0.6485, 0.7281]
+      direction_bias_deg: [-3.14, -3.81, -4.22, -4.16, -2.74, -2.32, -1.71]
+      bias_gradient_deg_per_m: [-44.6, 196.9]
+      bias_reference_uv_m: [0.0108, 0.0211]
+      bias_radius_m: 0.0208
       roll_fraction: 1.0177
       direction_spread_deg: 3.21
       distance_spread: 0.306
@@ -140,6 +203,10 @@ precise:
     - bearing_deg: 90  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.55, 0.6, 0.7, 0.9]
       launch_speed_mps: [0.287, 0.3448, 0.4085, 0.4687, 0.5803, 0.6033, 0.6398, 0.6826, 0.7551]
+      direction_bias_deg: [-0.17, -1.34, -2.84, -3.12, -3.82, -3.03, -2.44, -2.16, -0.22]
+      bias_gradient_deg_per_m: [11.2, 112.1]
+      bias_reference_uv_m: [0.0096, -0.001]
+      bias_radius_m: 0.0211
       roll_fraction: 1.0196
       direction_spread_deg: 2.46
       distance_spread: 0.166
@@ -148,6 +215,10 @@ precise:
     - bearing_deg: 105  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.7, 0.8]
       launch_speed_mps: [0.3534, 0.4341, 0.4801, 0.5965, 0.6656, 0.7367, 0.7536, 0.8257]
+      direction_bias_deg: [-0.55, -0.93, -0.64, -1.07, -0.78, -0.18, 0.28, 0.01]
+      bias_gradient_deg_per_m: [-14.4, 125.3]
+      bias_reference_uv_m: [0.0005, -0.0152]
+      bias_radius_m: 0.0338
       roll_fraction: 1.0177
       direction_spread_deg: 1.94
       distance_spread: 0.166
@@ -156,6 +227,10 @@ precise:
     - bearing_deg: 120  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6]
       launch_speed_mps: [0.3351, 0.4182, 0.483, 0.5385, 0.6126, 0.6762, 0.7378]
+      direction_bias_deg: [0.67, -0.42, 0.5, 0.45, 1.03, 0.5, 1.53]
+      bias_gradient_deg_per_m: [-18.7, 89.2]
+      bias_reference_uv_m: [0.0094, -0.0209]
+      bias_radius_m: 0.0203
       roll_fraction: 1.0168
       direction_spread_deg: 1.51
       distance_spread: 0.171
@@ -164,6 +239,10 @@ precise:
     - bearing_deg: 135  # 41 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.8]
       launch_speed_mps: [0.4302, 0.4611, 0.519, 0.6049, 0.6339, 0.6722, 0.7065]
+      direction_bias_deg: [1.73, 1.73, -0.45, 0.9, 3.44, 3.96, 5.01]
+      bias_gradient_deg_per_m: [-161.5, 125.4]
+      bias_reference_uv_m: [0.0067, -0.0031]
+      bias_radius_m: 0.0193
       roll_fraction: 1.0242
       direction_spread_deg: 3.03
       distance_spread: 0.064
@@ -173,6 +252,10 @@ precise:
     - bearing_deg: -165  # 18 runs
       foot_speed_mps: [0.9, 1, 1.1, 1.2]
       launch_speed_mps: [0.6102, 0.7417, 0.7591, 0.7748]
+      direction_bias_deg: [-1.7, -1.71, -1.39, -1.21]
+      bias_gradient_deg_per_m: [-19.2, 159.3]
+      bias_reference_uv_m: [0.0042, 0.0052]
+      bias_radius_m: 0.016
       roll_fraction: 1.0154
       direction_spread_deg: 0.93
       distance_spread: 0.041
@@ -181,6 +264,10 @@ precise:
     - bearing_deg: -150  # 87 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.2, 1.3]
       launch_speed_mps: [0.2613, 0.316, 0.3732, 0.4043, 0.4949, 0.5264, 0.5728, 0.6394, 0.7407, 0.8136, 0.9496, 1.1168, 1.1513]
+      direction_bias_deg: [-5.14, -4.6, -3.06, -0.6, -0.05, -0.37, -0.98, -1.56, 0.15, 0.67, 0.08, -0.13, -0.59]
+      bias_gradient_deg_per_m: [83.6, 97.6]
+      bias_reference_uv_m: [0.0137, 0.0155]
+      bias_radius_m: 0.019
       roll_fraction: 1.0172
       direction_spread_deg: 1.08
       distance_spread: 0.17
@@ -189,6 +276,10 @@ precise:
     - bearing_deg: -135  # 4 runs
       foot_speed_mps: [0.3, 0.35, 0.65]
       launch_speed_mps: [0.5946, 0.7207, 0.7496]
+      direction_bias_deg: [-5.21, 2.47, 0.97]
+      bias_gradient_deg_per_m: [0, 0]
+      bias_reference_uv_m: [0.0092, 0.0095]
+      bias_radius_m: 0.0062
       roll_fraction: 1.0234
       direction_spread_deg: 2.14
       distance_spread: 0.065
@@ -197,6 +288,10 @@ precise:
     - bearing_deg: 135  # 4 runs
       foot_speed_mps: [0.3, 0.35, 0.65]
       launch_speed_mps: [0.5946, 0.7207, 0.7496]
+      direction_bias_deg: [5.21, -2.47, -0.97]
+      bias_gradient_deg_per_m: [0, 0]
+      bias_reference_uv_m: [0.0092, -0.0095]
+      bias_radius_m: 0.0062
       roll_fraction: 1.0234
       direction_spread_deg: 2.14
       distance_spread: 0.065
@@ -205,6 +300,10 @@ precise:
     - bearing_deg: 150  # 87 runs
       foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.2, 1.3]
       launch_speed_mps: [0.2613, 0.316, 0.3732, 0.4043, 0.4949, 0.5264, 0.5728, 0.6394, 0.7407, 0.8136, 0.9496, 1.1168, 1.1513]
+      direction_bias_deg: [5.14, 4.6, 3.06, 0.6, 0.05, 0.37, 0.98, 1.56, -0.15, -0.67, -0.08, 0.13, 0.59]
+      bias_gradient_deg_per_m: [-83.6, 97.6]
+      bias_reference_uv_m: [0.0137, -0.0155]
+      bias_radius_m: 0.019
       roll_fraction: 1.0172
       direction_spread_deg: 1.08
       distance_spread: 0.17
@@ -213,6 +312,10 @@ precise:
     - bearing_deg: 165  # 18 runs
       foot_speed_mps: [0.9, 1, 1.1, 1.2]
       launch_speed_mps: [0.6102, 0.7417, 0.7591, 0.7748]
+      direction_bias_deg: [1.7, 1.71, 1.39, 1.21]
+      bias_gradient_deg_per_m: [19.2, 159.3]
+      bias_reference_uv_m: [0.0042, -0.0052]
+      bias_radius_m: 0.016
       roll_fraction: 1.0154
       direction_spread_deg: 0.93
       distance_spread: 0.041
@@ -221,6 +324,10 @@ precise:
     - bearing_deg: 180  # 16 runs
       foot_speed_mps: [0.9, 1.1]
       launch_speed_mps: [0.7046, 0.7766]
+      direction_bias_deg: [0.77, -0.72]
+      bias_gradient_deg_per_m: [-101.3, 206.8]
+      bias_reference_uv_m: [0.0207, 0.0086]
+      bias_radius_m: 0.0194
       roll_fraction: 1.0154
       direction_spread_deg: 2.34
       distance_spread: 0.302
