@@ -49,11 +49,13 @@ add_test(NAME experiment_directions_full_circle
 set_tests_properties(experiment_directions_full_circle PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
 # the same with distance control (the shipped configuration; the target 2 m from the ball) from
 # the calibrated placements (models/kick_regions.yaml: without a distance model, as above, the
-# query gives the geometric ones): measured median 0.7°, worst 3.2° (0.4° with
-# the previous model, whose heel tables stopped at 0.9 m/s at ±150° too and had no region at 180°).
+# query gives the geometric ones), the face turned against the model's measured bias
+# (aim.correct_bias): measured median 0.5°, worst 1.4° (180°); issue 11 asks for the 0.8° of the
+# hand placements at most. The ablation kicks the same balls without the trim
+# (test/config/bias_trim_off.yaml: median 1.2°, worst 3.9°) and must be worse.
 add_test(NAME experiment_directions_full_circle_distance_control
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/direction_suite.py $<TARGET_FILE:kick_sim>
-                 --max-median 3 --max-each 10)
+                 --max-median 0.8 --max-each 5 --ablation ${PROJECT_SOURCE_DIR}/test/config/bias_trim_off.yaml)
 set_tests_properties(experiment_directions_full_circle_distance_control PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
 # 4b. the placement regions (models/kick_regions.yaml, tools/calibrate_regions.py): for the 12
 #     30° bearings and 6 seeded random ones, every claimed region holds the 2 cm disk around its
@@ -179,16 +181,16 @@ naokick_experiment(auto_model_far_is_strong CHECKS --status ok --mode strong --d
                    ARGS --kick auto --target 8.17,-0.05)
 # distance control with the shipped calibration (models/kick_distance.yaml; issue 13):
 # - requests of 0.5-3 m straight ahead and at +-45 / +-90 deg and of 4-6 m straight ahead, the
-#   ball within 1 cm of naokick_region's placement (seeded): at least 90 % straight ahead and 70 %
-#   of all within +-20 % (sides +-30 %, at least 0.15 m) of the request and 10 deg of its direction
-#   (measured over seeds 1-3 from the calibrated placements: straight 9 / 10 / 10, all 33 / 33 / 33
-#   of 38 with 4 balls per command in the precise tables; with 2, other draws: straight 8 / 10 / 9,
-#   31 / 33 / 31; before the precise tables were limited to the regions' checked speeds 27 / 25 / 26);
+#   ball within 1 cm of naokick_region's placement (seeded), 3 balls per request (114 kicks, 30
+#   straight ahead): at least 90 % straight ahead and 70 % of all within +-20 % (sides +-30 %, at
+#   least 0.15 m) of the request and 10 deg of its direction. One ball per request put the 90 % on
+#   a single kick of 10 (seed 1 with the bias trim: 8 of 10, its 3 m request 0.1 deg off but 2.03 m;
+#   without the trim 9); the README's distance table gives the figures per seed, trim on and off;
 # - a target beyond the longest kick gives the longest one and says so; one closer than the
 #   shortest, the shortest one, and says so.
 add_test(NAME experiment_distance_control
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/distance_suite.py ${CMAKE_BINARY_DIR}
-                 --jitter 0.01 --seed 1 --min-share 0.7 --min-share-straight 0.9 --jobs 2)
+                 --jitter 0.01 --seed 1 --repeats 3 --min-share 0.7 --min-share-straight 0.9 --jobs 2)
 set_tests_properties(experiment_distance_control PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
 # (towards -45 deg the longest kick is the precise toe's, about 2.0 m; 9.9 m asked)
 naokick_experiment(distance_beyond_longest_kick CHECKS --status ok --mode precise --distance-limit longest --max-error 10

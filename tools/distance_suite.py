@@ -51,6 +51,8 @@ def main():
                     help="exit 1 below this share of good kicks straight ahead (bearing 0)")
     ap.add_argument("--jitter", type=float, default=0.02, help="each ball drawn within this radius of the placement [m]")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--repeats", type=int, default=1,
+                    help="balls per bearing and distance, each drawn anew (a larger sample for the shares)")
     ap.add_argument("--duration", type=float, default=15.0,
                     help="simulated seconds per kick [s]: long enough for the ball to come to rest")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
@@ -75,7 +77,8 @@ def main():
             if ball is None:
                 print(f"{b} deg {mode}: no placement")
                 continue
-            jobs.append((around(ball, a.jitter, rng), b, dist))
+            for _ in range(a.repeats):
+                jobs.append((around(ball, a.jitter, rng), b, dist))
     with ThreadPoolExecutor(a.jobs) as ex:
         rows = list(ex.map(lambda j: kick(kick_sim, *j, ["--distance-model", a.model, "--duration", f"{a.duration:g}"]
                                            + a.kick_sim_args), jobs))
