@@ -407,7 +407,12 @@ double KickPlanner::BiasTrimFor(const KickRequest& request, double face, const K
     return 0.0;
   }
   const StrikeFace f = StrikeFaceFor(face, choice.kick_side == Side::kLeft);
-  if (!distance_->has(choice.strong, f, bearing)) return 0.0;
+  // a left-leg kick towards b is the mirror image of a right-leg one towards −b (its error and v
+  // negated). The tables at 0° and 180° hold right-leg kicks only, and a left-leg kick just
+  // counter-clockwise of them would blend them unmirrored with left-leg tables; asked mirrored,
+  // every table the query blends holds right-leg kicks (the others are their mirror images).
+  const double m = choice.kick_side == Side::kLeft ? -1.0 : 1.0;
+  if (!distance_->has(choice.strong, f, m * bearing)) return 0.0;
   // the speed command the kick will get (TargetContactSpeed; the ball at the tables' reference)
   const double speed = config_.distance.foot_speed_mps > 0.0
                            ? config_.distance.foot_speed_mps
@@ -416,7 +421,7 @@ double KickPlanner::BiasTrimFor(const KickRequest& request, double face, const K
   const Eigen::Vector2d u_dir = d / d.norm();
   const Eigen::Vector2d off = request.ball_m - GeometricPlacement(choice.kick_side, FootYawFor(face, u_dir), u_dir);
   const double u = off.dot(u_dir), v = off.dot(Eigen::Vector2d(-u_dir.y(), u_dir.x()));
-  const double trim = -distance_->DirectionBias(speed, choice.strong, f, bearing, u, v) * M_PI / 180.0;
+  const double trim = -m * distance_->DirectionBias(speed, choice.strong, f, m * bearing, u, m * v) * M_PI / 180.0;
   // never past the foot's yaw limit: the face would no longer point along the aimed direction
   // (at 45° the toe at its limit, turned 4° further, met the ball with its corner: 2.1 m and
   // 12.6° off for 0.5 m asked, against 0.8 m and 5.1° untrimmed)

@@ -396,6 +396,41 @@ TEST_F(KickPlannerTest, TheFaceTurnsAgainstTheModelsMeasuredBiasAtTheKicksSpeed)
   }
 }
 
+// The robot is mirror-symmetric, so the trim of a left-leg kick towards b is the negative of the
+// right-leg kick's towards −b from the mirrored ball. Just counter-clockwise of 0° the left leg
+// kicks, between the 0° table (right-leg kicks only) and the 15° one (left-leg): a bias of 6° at 0°
+// and 2° at 15° (−2° at −15°, its mirror) gives at −5° (right leg) 2/3 · 6° + 1/3 · (−2°) = 3.33°,
+// so the left-leg kick towards +5° is trimmed by +3.33°, not by −(2/3 · 6° + 1/3 · 2°).
+TEST_F(KickPlannerTest, TheBiasTrimIsMirrorSymmetricAcrossTheLegChangeAtZero) {
+  auto table = [](int bearing_deg, double bias_deg) {
+    return "    - {bearing_deg: " + std::to_string(bearing_deg) +
+           ", foot_speed_mps: [0.2, 1.0], launch_speed_mps: [0.3, 1.5], roll_fraction: 1.0, direction_bias_deg: [" +
+           std::to_string(bias_deg) + ", " + std::to_string(bias_deg) + "]}\n";
+  };
+  const KickDistanceModel model = KickDistanceModel::Parse(
+      "ball: {rolling_deceleration_m_s2: 0.13}\nprecise:\n  toe:\n" + table(-15, -2.0) + table(0, 6.0) + table(15, 2.0),
+      "mirror.yaml");
+  const double deg = M_PI / 180.0;
+  KickEngineConfig fixed = config_;
+  fixed.distance.foot_speed_mps = 0.6;
+  KickPlanner planner(fixed, stance_, body_, Limits());
+  planner.SetDistanceModel(&model);
+  KickRequest right;
+  right.action = KickAction::kKick;
+  right.mode = KickMode::kPrecise;
+  right.ball_m = Eigen::Vector2d(0.19, -0.07);
+  right.target_m = right.ball_m + 2.0 * Eigen::Vector2d(std::cos(-5.0 * deg), std::sin(-5.0 * deg));
+  KickRequest left = right;
+  left.ball_m.y() = -right.ball_m.y();
+  left.target_m.y() = -right.target_m.y();
+  KickChoice choice = machine_.Choose(right);
+  choice.kick_side = Side::kRight;
+  const double trim_right = planner.BiasTrimFor(right, 0.0, choice);
+  EXPECT_NEAR(trim_right, -(2.0 / 3.0 * 6.0 - 1.0 / 3.0 * 2.0) * deg, 1e-9);
+  choice.kick_side = Side::kLeft;
+  EXPECT_NEAR(planner.BiasTrimFor(left, 0.0, choice), -trim_right, 1e-12);
+}
+
 TEST_F(KickPlannerTest, TheLegReachesEveryPointOfTheCurve) {
   int worst_count = 0;
   double worst = 0.0;

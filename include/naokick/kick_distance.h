@@ -91,8 +91,8 @@ struct KickDistanceTable {
   /// the target direction, v to its left: KickPlanner::BiasTrimFor's frame), and one gradient over
   /// that offset [deg/m], [−kMaxBiasGradientDegPerM, kMaxBiasGradientDegPerM], the least-squares
   /// slope of the runs' errors within the points; all 0 where not measured. It changes with the
-  /// speed (straight ahead the toe's from 0.3° at 0.25–0.45 m/s to 3.9° at 0.9 m/s; at 30° from
-  /// 4.6° at 0.4 m/s to −2.7° at 0.9 m/s) and with where the ball lies (at ±60° about 1.1°/cm
+  /// speed (in models/kick_distance.yaml straight ahead the toe's 0.3–1.3° at 0.25–0.5 m/s, 3.4–3.8°
+  /// at 0.8–0.9 m/s; at 30° +3.9° at 0.35 m/s, −2.2° at 0.9 m/s) and with where the ball lies (at ±60° about 1.1°/cm
   /// across the kick). The planner turns the face against it (AimConfig::correct_bias).
   static constexpr double kMaxBiasGradientDegPerM = 500.0;
   std::array<double, kMaxPoints> direction_bias_deg{};

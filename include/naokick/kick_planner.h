@@ -165,7 +165,8 @@ class KickPlanner {
   /// else FootSpeedFor the requested distance, the ball at the tables' reference) and for where the
   /// ball lies from the face's geometric placement (GeometricPlacement along the unturned target
   /// direction d: u along d, v to its left, the frame tools/calibrate_distance.py fits in) (aim.correct_bias,
-  /// a distance model with a table there, the default leg only; else 0), limited so that the face
+  /// a distance model with a table there, the default leg only, a left-leg kick towards b asked as the
+  /// mirror image of the right-leg one towards −b; else 0), limited so that the face
   /// needs no more foot yaw than max_foot_yaw_rad (never further past it than unturned). TryFace() adds it to
   /// AimOffsetFor (KickPlan::aim_offset_rad) for a face accepted without it, and keeps the face
   /// without it where the face so turned is refused: the trim neither refuses a kick nor accepts one.
