@@ -45,6 +45,19 @@ std::vector<double> Numbers(const YAML::Node& n, const std::string& source, cons
 
 void ReadTable(const YAML::Node& n, const std::string& source, const std::string& name, KickDistanceTable* t) {
   if (!n.IsMap()) Bad(source, name, "is not a map");
+  // a misspelt key would silently drop what it holds (e.g. the bias's radius: then unbounded)
+  static constexpr std::array<const char*, 12> kKeys = {
+      "bearing_deg",      "foot_speed_mps",    "launch_speed_mps",        "roll_fraction",
+      "direction_spread_deg", "direction_bias_deg", "bias_gradient_deg_per_m", "bias_reference_uv_m",
+      "bias_radius_m",    "distance_spread",   "launch_gain_per_m",       "reference_u_m"};
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::none_of(kKeys.begin(), kKeys.end(), [&key](const char* k) { return key == k; })) {
+      std::string accepted;
+      for (const char* k : kKeys) accepted += (accepted.empty() ? "" : ", ") + std::string(k);
+      Bad(source, name + "." + key, "is not a table key; accepted: " + accepted);
+    }
+  }
   const std::vector<double> foot = Numbers(n["foot_speed_mps"], source, name + ".foot_speed_mps");
   const std::vector<double> launch = Numbers(n["launch_speed_mps"], source, name + ".launch_speed_mps");
   if (foot.size() != launch.size()) Bad(source, name, "foot_speed_mps and launch_speed_mps differ in length");
@@ -85,6 +98,10 @@ void ReadTable(const YAML::Node& n, const std::string& source, const std::string
   t->launch_gain_per_m = n["launch_gain_per_m"] ? Number(n["launch_gain_per_m"], source, name + ".launch_gain_per_m", -40.0, 40.0) : 0.0;
   t->reference_u_m = n["reference_u_m"] ? Number(n["reference_u_m"], source, name + ".reference_u_m", -0.2, 0.2) : 0.0;
   t->any_bearing = !n["bearing_deg"];
+  // a bias is signed: a kick towards −b is the mirror of one towards b, so it belongs to a bearing
+  if (t->any_bearing && (n["direction_bias_deg"] || n["bias_gradient_deg_per_m"])) {
+    Bad(source, name, "has a direction bias but no bearing_deg: the bias changes sign with the bearing");
+  }
   if (!t->any_bearing) t->bearing_rad = Number(n["bearing_deg"], source, name + ".bearing_deg", -180.0, 180.0) * M_PI / 180.0;
 }
 

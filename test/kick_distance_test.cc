@@ -304,6 +304,13 @@ TEST(KickDistanceModelTest, BadFilesAreRefusedWithOneLineNamingTheKey) {
        "precise.toe.bias_reference_uv_m[0]"},
       {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, bias_radius_m: -1}}\n",
        "precise.toe.bias_radius_m"},
+      // a misspelt key, and a bias on a table without a bearing (a bias changes sign with it)
+      {ball + "precise: {toe: [{bearing_deg: 0, foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, bias_radius: 0.1}]}\n",
+       "precise.toe[0].bias_radius is not a table key; accepted: bearing_deg"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, direction_bias_deg: [1, 2]}}\n",
+       "precise.toe has a direction bias but no bearing_deg"},
+      {ball + "precise: {toe: {foot_speed_mps: [0.1, 0.2], launch_speed_mps: [0.1, 0.2], roll_fraction: 1, bias_gradient_deg_per_m: [1, 2]}}\n",
+       "precise.toe has a direction bias but no bearing_deg"},
       {"[1, 2]\n", "not a YAML map"},
   };
   for (const Case& c : cases) {
