@@ -57,6 +57,12 @@ add_test(NAME experiment_directions_full_circle_distance_control
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/direction_suite.py $<TARGET_FILE:kick_sim>
                  --max-median 0.8 --max-each 5 --ablation ${PROJECT_SOURCE_DIR}/test/config/bias_trim_off.yaml)
 set_tests_properties(experiment_directions_full_circle_distance_control PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
+# the left leg's bias trim just counter-clockwise of 0°, between the 0° table (right-leg kicks only)
+# and the 15° one (left-leg), asks for the mirrored right-leg kick: from naokick_region's placement
+# for 3° the kick goes 1.0° off (5.3° when the 0° table was blended unmirrored and turned the face the
+# wrong way; over 2-8°, 6 balls each within 1 cm of the placement: median 0.9-1.3° against 2.6-6.1°)
+naokick_experiment(bias_trim_left_leg_at_3deg CHECKS --status ok --max-error 2.5
+                   ARGS --ball 0.185542,0.092268 --target 2.182801,0.196936)
 # 4b. the placement regions (models/kick_regions.yaml, tools/calibrate_regions.py): for the 12
 #     30° bearings and 6 seeded random ones, every claimed region holds the 2 cm disk around its
 #     placement and covers >= 16 cm^2, and 24 balls drawn uniformly inside each (seeded;
