@@ -1,6 +1,8 @@
 // Engine cost: KickEngine::Tick over a full default kick and over the kick sweep's grid with a
 // jittered ball (kinematic loop: the robot follows its commands), reported per tick with
-// median/p99/max, and the construction cost.
+// median/p99/max, each at full speed (the library's defaults) and as shipped (*Shipped: the
+// distance model with its bias trim and the region table, as kick_sim, naokick_bridge and
+// naokick_lola load them), and the construction cost.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,11 +14,21 @@
 
 #include <benchmark/benchmark.h>
 
+#include "naokick/kick_distance.h"
 #include "naokick/kick_engine.h"
+#include "naokick/kick_placement.h"
 
 namespace {
 
 const std::string kUrdf = std::string(NAOKICK_MODEL_DIR) + "/nao.urdf";
+
+// what the hosts load by default: distance control from models/kick_distance.yaml (the planner
+// then times every kick for its distance and trims the face against the measured bias) and the
+// calibrated placements and aim offsets of models/kick_regions.yaml
+void UseShippedModels(naokick::KickEngine* engine) {
+  engine->SetDistanceModel(naokick::KickDistanceModel::Load(std::string(NAOKICK_MODEL_DIR) + "/kick_distance.yaml"));
+  engine->SetRegionTable(naokick::LoadKickRegionTable(std::string(NAOKICK_MODEL_DIR) + "/kick_regions.yaml"));
+}
 
 naokick::KickRequest DefaultKick(std::uint32_t id) {
   naokick::KickRequest r;
@@ -28,8 +40,9 @@ naokick::KickRequest DefaultKick(std::uint32_t id) {
 }
 
 // One Tick per iteration, cycling through whole kicks; the per-tick wall times feed p50/p99.
-void BM_TickFullKick(benchmark::State& bench) {
+void TickFullKick(benchmark::State& bench, bool shipped) {
   naokick::KickEngine engine(naokick::KickEngineConfig{}, kUrdf);
+  if (shipped) UseShippedModels(&engine);
   naokick::RobotState s;
   s.joint_angles_rad = engine.StandPose();
   s.fsr_n.fill(13.0);
@@ -56,7 +69,10 @@ void BM_TickFullKick(benchmark::State& bench) {
   }
   bench.counters["kicks"] = id - 1;
 }
+void BM_TickFullKick(benchmark::State& bench) { TickFullKick(bench, false); }
+void BM_TickFullKickShipped(benchmark::State& bench) { TickFullKick(bench, true); }
 BENCHMARK(BM_TickFullKick)->MinTime(2.0);
+BENCHMARK(BM_TickFullKickShipped)->MinTime(2.0);
 
 // The worst case over many kicks, in the kinematic loop with the ball jittered by up to ±2 mm per
 // axis every tick (seeded), as a ball estimate would be, so that the planner re-plans the swing
@@ -89,8 +105,9 @@ Eigen::Vector2d Along(double bearing_deg, double distance_m) {
   return distance_m * Eigen::Vector2d(std::cos(b), std::sin(b));
 }
 
-void RunKicks(benchmark::State& bench, const std::vector<Kick>& kicks) {
+void RunKicks(benchmark::State& bench, const std::vector<Kick>& kicks, bool shipped) {
   naokick::KickEngine engine(naokick::KickEngineConfig{}, kUrdf);
+  if (shipped) UseShippedModels(&engine);
   std::vector<double> ns, cpu_ns;
   ns.reserve(kicks.size() * 400);
   cpu_ns.reserve(kicks.size() * 400);
@@ -158,7 +175,7 @@ void RunKicks(benchmark::State& bench, const std::vector<Kick>& kicks) {
 // the kick sweep's grid: tools/sweep.py kick --ball-x -0.15:0.2:8 --ball-y -0.2:0.2:9
 // --bearing -180:150:12 (target 2 m from the ball along the bearing), auto mode: 864 requests,
 // most of them out of reach (refused after trying every face)
-void BM_TickKickGrid(benchmark::State& bench) {
+void TickKickGrid(benchmark::State& bench, bool shipped) {
   std::vector<Kick> kicks;
   for (const double bx : Grid(-0.15, 0.2, 8)) {
     for (const double by : Grid(-0.2, 0.2, 9)) {
@@ -168,14 +185,19 @@ void BM_TickKickGrid(benchmark::State& bench) {
       }
     }
   }
-  RunKicks(bench, kicks);
+  RunKicks(bench, kicks, shipped);
 }
+void BM_TickKickGrid(benchmark::State& bench) { TickKickGrid(bench, false); }
+void BM_TickKickGridShipped(benchmark::State& bench) { TickKickGrid(bench, true); }
 BENCHMARK(BM_TickKickGrid)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TickKickGridShipped)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // the placement map's kicks: every 10° of bearing, precise and strong, the ball where
-// KickEngine::Placement puts it (accepted kicks, each through all its phases)
-void BM_TickPlacementKicks(benchmark::State& bench) {
-  const naokick::KickEngine engine(naokick::KickEngineConfig{}, kUrdf);
+// KickEngine::Placement puts it (accepted kicks, each through all its phases; as shipped, the
+// region table's calibrated placements)
+void TickPlacementKicks(benchmark::State& bench, bool shipped) {
+  naokick::KickEngine engine(naokick::KickEngineConfig{}, kUrdf);
+  if (shipped) UseShippedModels(&engine);
   std::vector<Kick> kicks;
   for (const naokick::KickMode mode : {naokick::KickMode::kPrecise, naokick::KickMode::kStrong}) {
     for (int bearing = -180; bearing < 180; bearing += 10) {
@@ -184,9 +206,12 @@ void BM_TickPlacementKicks(benchmark::State& bench) {
       kicks.push_back({p.placement, p.placement + Along(bearing, 2.0), mode});
     }
   }
-  RunKicks(bench, kicks);
+  RunKicks(bench, kicks, shipped);
 }
+void BM_TickPlacementKicks(benchmark::State& bench) { TickPlacementKicks(bench, false); }
+void BM_TickPlacementKicksShipped(benchmark::State& bench) { TickPlacementKicks(bench, true); }
 BENCHMARK(BM_TickPlacementKicks)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TickPlacementKicksShipped)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_Construction(benchmark::State& bench) {
   for (auto _ : bench) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Run the Google Benchmark binaries (bench/) and print one table: engine Tick per tick (median,
 # p99, max over a full default kick; over the kick sweep's grid and the placement map's kicks
-# with a jittered ball: the worst-case tick bound), engine construction, closed loop ticks/s and realtime
+# with a jittered ball: the worst-case tick bound; at full speed and as shipped, with the distance
+# model and the region table), engine construction, closed loop ticks/s and realtime
 # factor (plant + engine, kick_sim's loop), one mj_step.
 #   tools/bench.sh                 # uses build/ (NAOKICK_BUILD_DIR=dir for another one)
 #   BENCH_REPS=5 tools/bench.sh    # repetitions (median over them; default 3)
@@ -53,6 +54,9 @@ rows = [
     ("engine Tick, placement-map kicks (2 mm jitter): median", f"{med('BM_TickPlacementKicks', 'p50_us'):.1f} us"),
     ("engine Tick, placement-map kicks: p99 / p99.9 / max", f"{med('BM_TickPlacementKicks', 'p99_us'):.1f} / {med('BM_TickPlacementKicks', 'p999_us'):.1f} / {med('BM_TickPlacementKicks', 'max_us'):.1f} us"),
     ("engine Tick, placement-map kicks: thread CPU p99 / max (no preemption)", f"{med('BM_TickPlacementKicks', 'p99_cpu_us'):.1f} / {med('BM_TickPlacementKicks', 'max_cpu_us'):.1f} us"),
+    ("as shipped (distance model + region table), full default kick: median / p99 / max", f"{med('BM_TickFullKickShipped', 'p50_us'):.1f} / {med('BM_TickFullKickShipped', 'p99_us'):.1f} / {med('BM_TickFullKickShipped', 'max_us'):.1f} us"),
+    ("as shipped, kick sweep grid: p99 / p99.9 / thread CPU max", f"{med('BM_TickKickGridShipped', 'p99_us'):.1f} / {med('BM_TickKickGridShipped', 'p999_us'):.1f} / {med('BM_TickKickGridShipped', 'max_cpu_us'):.1f} us"),
+    ("as shipped, placement-map kicks: p99 / p99.9 / thread CPU max", f"{med('BM_TickPlacementKicksShipped', 'p99_us'):.1f} / {med('BM_TickPlacementKicksShipped', 'p999_us'):.1f} / {med('BM_TickPlacementKicksShipped', 'max_cpu_us'):.1f} us"),
     ("engine construction (URDF + Riccati)", f"{to_us('BM_Construction') / 1000:.2f} ms wall, {to_us('BM_Construction', 'cpu_time') / 1000:.2f} ms CPU"),
     ("closed loop tick (ReadState+Tick+Apply+5 mj_step)", f"{loop_wall:.0f} us wall, {loop_cpu:.0f} us CPU"),
     ("closed loop ticks per second", f"{1e6 / loop_wall:.0f} /s wall, {1e6 / loop_cpu:.0f} /s CPU"),
