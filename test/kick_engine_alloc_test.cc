@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "counting_new.h"
+#include "naokick/kick_distance.h"
 #include "naokick/kick_engine.h"
+#include "naokick/kick_placement.h"
 
 namespace {
 using naokick_test::g_counting;
@@ -128,6 +130,22 @@ TEST(KickEngineAllocation, WithDistanceControlTicksAllocateNothing) {
       "          outside: {foot_speed_mps: [0.2, 0.8], launch_speed_mps: [0.3, 0.9], roll_fraction: 0.9}}\n"
       "strong: {toe: {foot_speed_mps: [0.3, 0.9], launch_speed_mps: [0.4, 1.3], roll_fraction: 1.0}}\n",
       "test"));
+  const TickCounts n = CountTicks(engine);
+  EXPECT_EQ(n.allocations, 0) << "heap allocations during " << n.kicks << " actions";
+}
+
+// and as the hosts ship it: the calibrated distance model, whose direction bias the planner trims the
+// face against on every (re-)plan (KickPlanner::BiasTrimFor, TryFace's second check), and the region
+// table's placements and aim offsets
+TEST(KickEngineAllocation, AsShippedTicksAllocateNothing) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
+#endif
+  KickEngine engine(KickEngineConfig{}, std::string(NAOKICK_MODEL_DIR) + "/nao.urdf");
+  engine.SetDistanceModel(KickDistanceModel::Load(std::string(NAOKICK_MODEL_DIR) + "/kick_distance.yaml"));
+  engine.SetRegionTable(LoadKickRegionTable(std::string(NAOKICK_MODEL_DIR) + "/kick_regions.yaml"));
+  // the default kick (0.17, -0.05 -> 2, 0) has a bias to trim
+  ASSERT_GT(std::abs(engine.distance_model().DirectionBias(0.6, false, StrikeFace::kToe, 0.0)), 0.1);
   const TickCounts n = CountTicks(engine);
   EXPECT_EQ(n.allocations, 0) << "heap allocations during " << n.kicks << " actions";
 }
