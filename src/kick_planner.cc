@@ -385,13 +385,15 @@ KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool s
                                  KickPlan* plan) const noexcept {
   const Eigen::Vector2d d = request.target_m - request.ball_m;
   const double aim = AimOffsetFor(std::atan2(d.y(), d.x()), plan->choice);
-  const double trim = BiasTrimFor(request, face, plan->choice);
   // the trim refines an accepted kick and never decides which are: the face as the table aims it
   // first (the region calibration measured those), then turned by the trim unless that face is
-  // refused (e.g. its heel then comes within the margin of the support foot)
+  // refused (e.g. its heel then comes within the margin of the support foot); a refused face does
+  // not pay for the trim's lookup
   plan->aim_offset_rad = aim;
   const KickRefusal why = CheckFace(request, face, swing_back_ball, plan);
-  if (why != KickRefusal::kNone || trim == 0.0) return why;
+  if (why != KickRefusal::kNone) return why;
+  const double trim = BiasTrimFor(request, face, plan->choice);
+  if (trim == 0.0) return why;
   const KickPlan untrimmed = *plan;
   plan->aim_offset_rad = aim + trim;
   if (CheckFace(request, face, swing_back_ball, plan) != KickRefusal::kNone) *plan = untrimmed;
