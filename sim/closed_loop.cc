@@ -138,6 +138,7 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
     if (!anchor.first_push_s || p.t_s < *anchor.first_push_s) anchor.first_push_s = p.t_s;
   }
   RunMetrics metrics(anchor);
+  metrics.SetRobotModel(config.robot_model);
   RunSummary& summary = result.summary;
   summary.scenario = config.scenario;
   summary.delay_ticks = config.delay_ticks;
@@ -344,6 +345,8 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   summary.leg_contact_ticks = metrics.leg_contact_ticks();
   summary.leg_contact_max_depth_m = metrics.leg_contact_max_depth_m();
   summary.foot_contact_ticks = metrics.foot_contact_ticks();
+  summary.kick_foot_max_position_error_m = metrics.kick_foot_max_position_error_m();
+  summary.kick_foot_max_yaw_error_deg = metrics.kick_foot_max_yaw_error_deg();
   summary.engine_tick_us = ComputeTimingStats(tick_us);
   summary.mj_step_us = ComputeTimingStats(std::vector<double>(plant->step_times_us().begin(), plant->step_times_us().end()));
   summary.ticks = static_cast<std::uint64_t>(ticks);

@@ -94,6 +94,9 @@ struct ClosedLoopConfig {
   /// host without ball perception, e.g. naokick_lola --ball (kick_sim --fixed-ball).
   bool fixed_ball = false;
   int delay_ticks = 1;                   ///< echoed in the summary
+  /// FK of the commanded joints for the kicking foot's tracking error (RunSummary::
+  /// kick_foot_max_position_error_m); null: not measured. Not owned; outlives the run.
+  const RobotModel* robot_model = nullptr;
   std::vector<Push> pushes;              ///< echoed with their capture-point bounds
   double com_height_m = 0.26;            ///< the engine's CoM height (summary, capture-point bound) [m]
   /// The engine's ablation switches (BalanceConfig), echoed in the summary.

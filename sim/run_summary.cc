@@ -63,6 +63,24 @@ const char* RunMetrics::deviation_from() const noexcept {
   return anchor_.kick ? "kick" : "start";
 }
 
+void RunMetrics::KickFootTracking(const JointCommand& command, const PlantTruth& truth) {
+  const Side kick = command.kick_left ? Side::kLeft : Side::kRight;
+  const Side support = Other(kick);
+  const Eigen::Isometry3d commanded =
+      model_->SolePose(support, command.angles_rad).inverse() * model_->SolePose(kick, command.angles_rad);
+  const std::size_t k = static_cast<std::size_t>(kick), s = static_cast<std::size_t>(support);
+  const double support_yaw = truth.sole_yaw_rad[s];
+  const Eigen::Vector3d real =
+      Eigen::AngleAxisd(-support_yaw, Eigen::Vector3d::UnitZ()) * (truth.sole_m[k] - truth.sole_m[s]);
+  const double position = (real - commanded.translation()).norm();
+  const double yaw = std::abs(std::remainder(truth.sole_yaw_rad[k] - support_yaw -
+                                                 std::atan2(commanded.linear()(1, 0), commanded.linear()(0, 0)),
+                                             2.0 * M_PI)) * 180.0 / M_PI;
+  if (!std::isfinite(position) || !std::isfinite(yaw)) return;
+  kick_foot_position_m_ = std::max(kick_foot_position_m_.value_or(0.0), position);
+  kick_foot_yaw_deg_ = std::max(kick_foot_yaw_deg_.value_or(0.0), yaw);
+}
+
 void RunMetrics::OnTick(double t_s, const JointCommand& command, const PlantTruth& truth) {
   if (!have_phase_ || command.phase != phase_) {
     if (have_phase_) phases_.back().end_s = t_s;
@@ -105,6 +123,7 @@ void RunMetrics::OnTick(double t_s, const JointCommand& command, const PlantTrut
     }
     if (edge) ++span.sole_edge_ticks;
   }
+  if (model_ != nullptr && command.phase == Phase::kKick) KickFootTracking(command, truth);
   if (truth.legs_touched) {
     ++span.leg_contact_ticks;
     ++leg_contact_ticks_;
@@ -224,6 +243,8 @@ std::string SummaryToJson(const RunSummary& s) {
   j["leg_contact_ticks"] = s.leg_contact_ticks;
   j["leg_contact_max_depth_m"] = Finite(s.leg_contact_max_depth_m);
   j["foot_contact_ticks"] = s.foot_contact_ticks;
+  j["kick_foot_tracking"] = Json{{"max_position_error_m", Optional(s.kick_foot_max_position_error_m)},
+                                 {"max_yaw_error_deg", Optional(s.kick_foot_max_yaw_error_deg)}};
   j["ablations"] = Json{{"preview_enabled", s.preview_enabled},
                         {"feedback_enabled", s.feedback_enabled},
                         {"arms_enabled", s.arms_enabled}};

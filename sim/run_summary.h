@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "naokick/joint_command.h"
+#include "naokick/robot_model.h"
 #include "plant.h"
 
 namespace naokick::sim {
@@ -163,6 +164,13 @@ struct RunSummary {
   double leg_contact_max_depth_m = 0.0;
   /// Of those, the ticks with a contact between the two feet (PlantTruth::feet_touched).
   int foot_contact_ticks = 0;
+  /// How far the real kicking foot was from where the commanded joints put it, over the kick
+  /// phase's ticks: both relative to the support sole (the command by FK of JointCommand::angles_rad,
+  /// S_support(q)⁻¹ S_kick(q); the real one from the plant's sole frames), the largest distance
+  /// [m] and yaw difference [deg]; none without a kick phase or a robot model
+  /// (RunMetrics::SetRobotModel). The servos' lag is part of it.
+  std::optional<double> kick_foot_max_position_error_m;
+  std::optional<double> kick_foot_max_yaw_error_deg;
   // echo of the run's set-up
   bool preview_enabled = true;
   bool feedback_enabled = true;
@@ -204,6 +212,12 @@ class RunMetrics {
   /// truth.capture_margin_m while a foot is in floor contact (per phase: every tick; the run's:
   /// from the anchor tick on); ZMP: truth.zmp_outside_m.
   void OnTick(double t_s, const JointCommand& command, const PlantTruth& truth);
+
+  /// The model whose FK of the commanded joints the kicking foot's tracking error is measured
+  /// against (RunSummary::kick_foot_max_position_error_m); null: not measured. Not owned.
+  void SetRobotModel(const RobotModel* model) noexcept { model_ = model; }
+  std::optional<double> kick_foot_max_position_error_m() const noexcept { return kick_foot_position_m_; }
+  std::optional<double> kick_foot_max_yaw_error_deg() const noexcept { return kick_foot_yaw_deg_; }
 
   /// Closes the last phase span at `t_end_s`.
   void Finish(double t_end_s);
@@ -247,6 +261,10 @@ class RunMetrics {
   enum class OneFoot { kBefore, kOn, kAfter } one_foot_ = OneFoot::kBefore;
   Eigen::Vector2d lift_com_ = Eigen::Vector2d::Zero();
   std::optional<double> one_foot_deviation_m_;
+  void KickFootTracking(const JointCommand& command, const PlantTruth& truth);
+  const RobotModel* model_ = nullptr;
+  std::optional<double> kick_foot_position_m_;
+  std::optional<double> kick_foot_yaw_deg_;
 };
 
 /// The summary as JSON text (2-space indent, README key order, extras after them).

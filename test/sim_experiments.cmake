@@ -123,6 +123,16 @@ naokick_experiment(cross_kick_aborted_in_swing_back CHECKS --status aborted --ma
 # 6. strong kick at full speed (no distance control): farther than the thesis' 1.6 m, and farther than the precise kick (2.8 m).
 naokick_experiment(strong_kick CHECKS --status ok --min-distance 3.2 --max-error 10
                    ARGS --kick strong --distance-model none)
+# 6b. the real kicking foot follows its command: over the kick phase its yaw (relative to the
+#     support sole) stays within 5 deg of where FK of the commanded joints puts it (kick_sim's
+#     kick_foot_tracking, the servos' lag included; measured 3.0, 2.6 and 2.0 deg for the default,
+#     side and back kick). In the kick map's one fall (README "What is not there yet") it is 14.6 deg.
+naokick_experiment(kick_foot_follows_command_default CHECKS --status ok --max-kick-foot-yaw-error 5
+                   ARGS --ball 0.17,-0.05 --target 2,0)
+naokick_experiment(kick_foot_follows_command_side CHECKS --status ok --max-kick-foot-yaw-error 5
+                   ARGS --ball 0.05,-0.16 --target 0.05,-2.16)
+naokick_experiment(kick_foot_follows_command_back CHECKS --status ok --max-kick-foot-yaw-error 5
+                   ARGS --ball -0.15,-0.05 --target -2.15,-0.05)
 # 7. the ball moved 2 cm during the swing back (0.50-0.75 s), at 0.55 s, before the plan freezes
 #    at half of it (ball_filter.freeze_swing_back): re-planned for the moved ball, the
 #    distance-controlled kick rests within 20 % of the moved ball's distance. (A ball moved later,

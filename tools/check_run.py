@@ -96,6 +96,8 @@ def main():
     ap.add_argument("--untouched", action="store_true", help="the ball was not touched")
     ap.add_argument("--max-leg-contact-ticks", type=int, help="at most this many ticks with the legs touching each other")
     ap.add_argument("--min-leg-contact-ticks", type=int, help="at least this many (the plant shows a collision)")
+    ap.add_argument("--max-kick-foot-yaw-error", type=float, metavar="DEG",
+                    help="largest yaw of the real kicking foot off its commanded one in the kick phase (kick_foot_tracking)")
     ap.add_argument("--max-edge-share", type=float,
                     help="largest share of post-kick ticks with the true ZMP within 7 mm of a toe/heel edge")
     a = ap.parse_args(argv[:split])
@@ -182,6 +184,11 @@ def main():
         n, edge = s["post_kick_ticks"], s["post_kick_edge_ticks"]
         check(n is not None and n > 0 and edge / n <= a.max_edge_share,
               f"post-kick edge ticks {edge} of {n} > {a.max_edge_share}")
+    if a.max_kick_foot_yaw_error is not None:
+        t = s["kick_foot_tracking"]
+        check(t["max_yaw_error_deg"] is not None and t["max_yaw_error_deg"] <= a.max_kick_foot_yaw_error,
+              f"the kicking foot's yaw {t['max_yaw_error_deg']} deg off its command > {a.max_kick_foot_yaw_error} "
+              f"(position {t['max_position_error_m']} m)")
     for f in failed:
         print("FAILED:", f)
     return 1 if failed else 0
