@@ -143,6 +143,7 @@ def kick_map(recs, out):
     print(f"  accepted kicks whose legs touched each other: {len(touched)}"
           + (f" (deepest {1000.0 * max(r['summary']['leg_contact_max_depth_m'] for r in touched):.2f} mm, "
              f"bearings {', '.join(f'{b:g}' for b in where)}), {len(feet)} of them feet" if touched else ""))
+    kick_foot_tracking(recs)
     print("  per bearing, balls not on a foot: accepted (ok, aborted or fell) / all; within 10° of the accepted; "
           "median error of the ok kicks; falls")
     for b in bs:
@@ -233,6 +234,28 @@ def push_limits(recs, out):
     fig.tight_layout()
     fig.savefig(out, dpi=90)
     print(out)
+
+
+def kick_foot_tracking(recs):
+    """How far the real kicking foot's yaw was off its command in the accepted kicks (kick_sim's
+    kick_foot_tracking), and how that goes with the kicks that went wrong (over 10° off or not ok)."""
+    rows = []
+    for r in recs:
+        if outcome(r) == "refused":
+            continue
+        y = (r["summary"].get("kick_foot_tracking") or {}).get("max_yaw_error_deg")
+        if y is not None:
+            e = r["summary"]["ball"]["direction_error_deg"]
+            rows.append((y, outcome(r) != "ok" or e is None or e > 10.0))
+    if not rows:
+        return
+    ys = [y for y, _ in rows]
+    bad = [y for y, wrong in rows if wrong]
+    print(f"  kicking foot's yaw off its command (kick phase) over {len(rows)} accepted kicks: median "
+          f"{statistics.median(ys):.1f}°, p90 {quantile(ys, 0.9):.1f}°, max {max(ys):.1f}°; of the {len(bad)} "
+          f"that went wrong {sum(1 for y in bad if y > 5.0)} had more than 5° (of the other {len(rows) - len(bad)}, "
+          f"{sum(1 for y, wrong in rows if not wrong and y > 5.0)}); more than 10°: {sum(1 for y in ys if y > 10.0)}, "
+          f"{sum(1 for y in bad if y > 10.0)} of them wrong")
 
 
 def step(v):
