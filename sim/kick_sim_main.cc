@@ -595,11 +595,9 @@ int Run(const Options& o) {
   if (o.no_arms) config.balance.arms_enabled = false;
   if (o.no_feedback) config.balance.feedback_enabled = false;
   std::optional<KickEngine> engine;
-  std::optional<naokick::RobotModel> tracking_model;  // FK of the commands (summary's kick_foot_tracking)
   try {
     const SilencedStderr quiet;
     engine.emplace(config, o.urdf_path);
-    tracking_model.emplace(o.urdf_path);
     if (o.distance_path != "none") engine->SetDistanceModel(naokick::cli::LoadDistanceOption(o.distance_path));
     if (o.regions_path != "none") engine->SetRegionTable(naokick::cli::LoadRegionOption(o.regions_path));
   } catch (const UsageError&) {
@@ -678,7 +676,7 @@ int Run(const Options& o) {
   lc.ball_vanish_s = o.ball_vanish_s;
   lc.fixed_ball = o.fixed_ball;
   lc.delay_ticks = o.delay_ticks;
-  lc.robot_model = &*tracking_model;
+  lc.robot_model = &engine->model();  // FK of the commands (summary's kick_foot_tracking)
   lc.pushes = o.pushes;
   lc.com_height_m = engine->com_height_m();
   lc.preview_enabled = config.balance.preview_enabled;

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "kick_planner_internal.h"
 #include "naokick/convex_polygon.h"
 #include "naokick/easing.h"
-#include "kick_planner_internal.h"
 #include "naokick/kick_engine_config.h"
 
 namespace naokick {
