@@ -7,7 +7,6 @@
 
 #include "kick_planner_internal.h"
 #include "naokick/convex_polygon.h"
-#include "naokick/easing.h"
 #include "naokick/kick_engine_config.h"
 
 namespace naokick {
