@@ -88,6 +88,15 @@ if(TARGET naokick_region)
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 2 --balls 6
                    --random-bearings 6 --modes precise --min-claimed 10 --distance precise:1..3.5)
   set_tests_properties(experiment_placement_regions_distances PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
+  # 4b'. the same claims on a grid instead of random balls: every point of the 1 cm grid inside each
+  #     region (the 30° bearings and 6 seeded random ones), so no part of a region goes unchecked.
+  #     Measured: 519/519 within 10° (median 1.2°, worst 6.8°, none fell), 38 s; on the 5 mm grid
+  #     over the 30° bearings (--grid 0.005 --random-bearings 0) 1452/1452 (median 1.2°, worst 7.0°).
+  add_test(NAME experiment_placement_regions_grid
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
+                   --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 1 --grid 0.01
+                   --random-bearings 6 --modes precise --min-claimed 10)
+  set_tests_properties(experiment_placement_regions_grid PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
   add_test(NAME experiment_placement_regions_strong
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 1 --balls 6
@@ -236,6 +245,10 @@ add_test(NAME tool_kick_grid_small
                  --speeds 0.45 --u-min 0 --u-max 0.01 --v-max 0.01 --jobs 2)
 set_tests_properties(tool_kick_grid_small PROPERTIES LABELS "sim;tools" TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "pass at every speed \\(within 8 deg\\): [4-6] of 6")
+add_test(NAME tool_region_suite_bad_grid
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR} --seed 1 --grid 0.1)
+set_tests_properties(tool_region_suite_bad_grid PROPERTIES LABELS "tools"
+                     PASS_REGULAR_EXPRESSION "error: --grid 0.1: the grid step must lie in \\[0.001, 0.05\\] m")
 add_test(NAME tool_kick_grid_bad_speeds
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/kick_grid.py ${PROJECT_BINARY_DIR} --bearing 0 --speeds 0)
 set_tests_properties(tool_kick_grid_bad_speeds PROPERTIES LABELS "tools"

@@ -5,11 +5,12 @@ For each strength, the 12 bearings at 30 deg steps and --random-bearings seeded 
 naokick_region's region for the bearing must contain the 2 cm disk around the placement and cover
 at least 16 cm^2; --balls ball positions drawn uniformly inside it (seeded) are kicked by kick_sim
 with the placement's leg to a target --distance from the ball along the bearing (2 m precise, 6 m strong; LO..HI: drawn
-per ball, seeded). Per strength: at least
+per ball, seeded); with --grid STEP every point of the STEP grid (multiples of STEP in x and y) inside it instead,
+so no part of a region goes unchecked. Per strength: at least
 --min-share of the kicks go within --max-error of the target direction and none falls; at least
 --min-claimed of the 12 main bearings carry a region. Bearings without a region are printed.
 
-    tools/region_suite.py BUILD_DIR --seed S [--modes precise,strong] [--balls 3] [--jobs N]
+    tools/region_suite.py BUILD_DIR --seed S [--modes precise,strong] [--balls 3 | --grid 0.01] [--jobs N]
 
 Exits 1 when a check fails.
 """
@@ -40,6 +41,26 @@ def query(region_bin, bearing_deg, mode, regions):
     return json.loads(p.stdout) if p.returncode == 0 else None
 
 
+def random_points(poly, n, rng):
+    """n points drawn uniformly inside the polygon (rejection from its bounding box), one at a time,
+    so the caller's own draws between them keep their place in the seeded sequence."""
+    xs, ys = [p[0] for p in poly], [p[1] for p in poly]
+    for _ in range(n):
+        while True:
+            p = (rng.uniform(min(xs), max(xs)), rng.uniform(min(ys), max(ys)))
+            if inside(poly, p):
+                break
+        yield p
+
+
+def grid_points(poly, step):
+    """The points (i step, j step) inside the polygon."""
+    xs, ys = [p[0] for p in poly], [p[1] for p in poly]
+    i0, i1 = math.ceil(min(xs) / step), math.floor(max(xs) / step)
+    j0, j1 = math.ceil(min(ys) / step), math.floor(max(ys) / step)
+    return [(i * step, j * step) for i in range(i0, i1 + 1) for j in range(j0, j1 + 1) if inside(poly, (i * step, j * step))]
+
+
 def kick(kick_sim, mode, leg, ball, bearing_deg, distance):
     code, s, _ = run_kick(kick_sim, ball, bearing_deg, distance, mode, leg)
     return outcome(code, s), (s["ball"]["direction_error_deg"] if s else None)
@@ -51,6 +72,7 @@ def main():
     ap.add_argument("--seed", type=int, required=True, help="seed of the random bearings and balls")
     ap.add_argument("--modes", default="precise,strong")
     ap.add_argument("--balls", type=int, default=3, help="balls per bearing and strength")
+    ap.add_argument("--grid", type=float, help="[m] instead of --balls: every point of this grid inside each region")
     ap.add_argument("--distance", default="precise:2,strong:6",
                     help="target distance from the ball per strength [m], or LO..HI: drawn per ball (seeded)")
     ap.add_argument("--random-bearings", type=int, default=6)
@@ -63,6 +85,8 @@ def main():
     ap.add_argument("--region", help="naokick_region (default BUILD_DIR/src/naokick_region)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = ap.parse_args()
+    if a.grid is not None and not 0.001 <= a.grid <= 0.05:
+        ap.error(f"--grid {a.grid:g}: the grid step must lie in [0.001, 0.05] m")
     kick_sim = a.kick_sim or os.path.join(a.build_dir, "sim", "kick_sim")
     region_bin = a.region or os.path.join(a.build_dir, "src", "naokick_region")
     # per strength: a target distance [m], or LO..HI: one drawn uniformly per ball (seeded)
@@ -93,12 +117,7 @@ def main():
                 continue
             if b in MAIN and b not in claimed[mode]:  # (an --extra-bearings main bearing counts once)
                 claimed[mode].append(b)
-            xs, ys = [p[0] for p in poly], [p[1] for p in poly]
-            for _ in range(a.balls):
-                while True:
-                    p = (rng.uniform(min(xs), max(xs)), rng.uniform(min(ys), max(ys)))
-                    if inside(poly, p):
-                        break
+            for p in grid_points(poly, a.grid) if a.grid else random_points(poly, a.balls, rng):
                 dist = distance[mode]
                 jobs.append((mode, b, p, ar, q["leg"], rng.uniform(dist[0], dist[-1]) if len(dist) > 1 else dist[0]))
     with ThreadPoolExecutor(a.jobs) as ex:
