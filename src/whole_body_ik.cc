@@ -14,6 +14,7 @@ WholeBodyIK::WholeBodyIK(const WholeBodyConfig& config, const RobotModel& model,
 void WholeBodyIK::Reset() noexcept {
   torso_ = stance_.torso();
   torso_yaw_ = 0.0;
+  yaw_slope_ = 2.0;
 }
 
 Eigen::Isometry3d WholeBodyIK::RelaxedKickSole(Side kick_side, const Eigen::Isometry3d& torso,
@@ -53,6 +54,10 @@ bool WholeBodyIK::Solve(const Eigen::Vector2d& com_target, Side kick_side, bool 
   IkStatus status = IkStatus::kOk;
   const Eigen::Matrix3d upright = stance_.torso().linear();
   const double max_step = config_.max_torso_step_m, max_yaw = config_.max_torso_yaw_rad;
+  // the previous yaw step's torso yaw and yaw error (the secant of yaw_slope_), this call only
+  double last_yaw = 0.0, last_error = 0.0;
+  bool have_last = false;
+  if (!foot_in_air) yaw_slope_ = 2.0;
   for (int i = 0; i < 3; ++i) {
     torso_.linear() = Eigen::AngleAxisd(torso_yaw_, Eigen::Vector3d::UnitZ()) * upright;
     const Eigen::Isometry3d kick_sole =
@@ -64,7 +69,7 @@ bool WholeBodyIK::Solve(const Eigen::Vector2d& com_target, Side kick_side, bool 
     if (!step.allFinite()) break;
     torso_.translation().head<2>() += step.cwiseMax(-max_step).cwiseMin(max_step);
     // the coupled hip yaw-pitch: the support leg fixes it, so the kicking foot's yaw is reached
-    // by turning the torso (about half the foot yaw).
+    // by turning the torso (about half the foot yaw): a step of the yaw error over yaw_slope_.
     double desired = 0.0;
     if (foot_in_air) {
       std::array<double, 6> leg{};
@@ -72,7 +77,15 @@ bool WholeBodyIK::Solve(const Eigen::Vector2d& com_target, Side kick_side, bool 
       const Eigen::Matrix3d reached = torso_.linear() * ik_.ForwardLeg(kick_side, leg).linear();
       const double want = std::atan2(kick_sole.linear()(1, 0), kick_sole.linear()(0, 0));
       const double have = std::atan2(reached(1, 0), reached(0, 0));
-      desired = torso_yaw_ + 0.5 * std::remainder(want - have, 2.0 * M_PI);
+      const double error = std::remainder(want - have, 2.0 * M_PI);
+      if (have_last && std::abs(torso_yaw_ - last_yaw) > 1e-5) {
+        const double slope = (last_error - error) / (torso_yaw_ - last_yaw);
+        if (std::isfinite(slope)) yaw_slope_ = std::clamp(slope, 2.0, 4.0);
+      }
+      last_yaw = torso_yaw_;
+      last_error = error;
+      have_last = true;
+      desired = torso_yaw_ + error / yaw_slope_;
     }
     const double yaw_change =
         std::isfinite(desired) ? std::abs(std::clamp(desired, -max_yaw, max_yaw) - torso_yaw_) : 0.0;

@@ -30,9 +30,11 @@ class WholeBodyIK {
   /// Solves the legs for the kicking foot at `kick_sole` (ground frame; the other foot on its
   /// ground pose) with the whole-body CoM (the arms as in `q`) at `com_target` [m]: up to three
   /// steps torso_xy += g·(c* − c(q)) with g = Stance::com_shift_gain() (each at most
-  /// WholeBodyConfig::max_torso_step_m per axis); with `foot_in_air`, the torso yaw ψ ← ψ + ½·(yaw wanted − yaw
-  /// reached) of the kicking foot (the hip yaw-pitch is shared, docs/method.md), |ψ| ≤ max_torso_yaw_rad,
-  /// and the kicking sole relaxed by RelaxedKickSole(). Writes the leg joints of `q`.
+  /// WholeBodyConfig::max_torso_step_m per axis); with `foot_in_air`, the torso yaw
+  /// ψ ← ψ + e/k, e = yaw wanted − yaw reached of the kicking foot (the hip yaw-pitch is shared,
+  /// docs/method.md), k = ∂(yaw reached)/∂ψ by the secant of this call's steps, within [2, 4]
+  /// (2: a free leg; more at the leg's limits, where the half step overshot), |ψ| ≤
+  /// max_torso_yaw_rad, and the kicking sole relaxed by RelaxedKickSole(). Writes the leg joints of `q`.
   /// @return true if both legs reached their targets (else clamped by the IK).
   bool Solve(const Eigen::Vector2d& com_target, Side kick_side, bool foot_in_air,
              const Eigen::Isometry3d& kick_sole, JointArray* q) noexcept;
@@ -61,6 +63,11 @@ class WholeBodyIK {
   const Stance& stance_;
   Eigen::Isometry3d torso_ = Eigen::Isometry3d::Identity();
   double torso_yaw_ = 0.0;
+  /// d(foot yaw reached)/d(torso yaw), measured between the yaw steps of one Solve (secant),
+  /// within [2, 4]: 2 with the leg inside its ranges (the torso turns the foot by about twice its
+  /// own yaw through the shared hip yaw-pitch); more where the kicking leg is clamped at a limit,
+  /// where the half step overshoots and the yaw alternated tick by tick.
+  double yaw_slope_ = 2.0;
 };
 
 }  // namespace naokick
