@@ -135,7 +135,7 @@ naokick_experiment(strong_kick CHECKS --status ok --min-distance 3.2 --max-error
 # 6b. the real kicking foot follows its command: over the kick phase its yaw (relative to the
 #     support sole) stays within 5 deg of where FK of the commanded joints puts it (kick_sim's
 #     kick_foot_tracking, the servos' lag included; measured 3.0, 2.6 and 2.0 deg for the default,
-#     side and back kick). In the kick map's one fall (README "What is not there yet") it is 14.6 deg.
+#     side and back kick). In the kick map's one fall (README "What is not there yet") it is 14.7 deg.
 naokick_experiment(kick_foot_follows_command_default CHECKS --status ok --max-kick-foot-yaw-error 5
                    ARGS --ball 0.17,-0.05 --target 2,0)
 naokick_experiment(kick_foot_follows_command_side CHECKS --status ok --max-kick-foot-yaw-error 5
