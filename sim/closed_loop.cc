@@ -345,6 +345,7 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   summary.leg_contact_ticks = metrics.leg_contact_ticks();
   summary.leg_contact_max_depth_m = metrics.leg_contact_max_depth_m();
   summary.foot_contact_ticks = metrics.foot_contact_ticks();
+  summary.kick_foot_floor_ticks = metrics.kick_foot_floor_ticks();
   summary.kick_foot_max_position_error_m = metrics.kick_foot_max_position_error_m();
   summary.kick_foot_max_yaw_error_deg = metrics.kick_foot_max_yaw_error_deg();
   summary.engine_tick_us = ComputeTimingStats(tick_us);

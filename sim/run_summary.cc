@@ -130,6 +130,8 @@ void RunMetrics::OnTick(double t_s, const JointCommand& command, const PlantTrut
     leg_contact_max_depth_m_ = std::max(leg_contact_max_depth_m_, truth.legs_penetration_m);
   }
   if (truth.feet_touched) ++foot_contact_ticks_;
+  const bool in_air = command.phase == Phase::kSwingBack || command.phase == Phase::kKick || command.phase == Phase::kReturn;
+  if (in_air && truth.foot_down[command.kick_left ? 0 : 1]) ++kick_foot_floor_ticks_;
   // on one foot: from the first lift tick until a center or stand tick
   if (one_foot_ == OneFoot::kBefore && command.phase == Phase::kLift && truth.com_m.allFinite()) {
     one_foot_ = OneFoot::kOn;
@@ -243,6 +245,7 @@ std::string SummaryToJson(const RunSummary& s) {
   j["leg_contact_ticks"] = s.leg_contact_ticks;
   j["leg_contact_max_depth_m"] = Finite(s.leg_contact_max_depth_m);
   j["foot_contact_ticks"] = s.foot_contact_ticks;
+  j["kick_foot_floor_ticks"] = s.kick_foot_floor_ticks;
   j["kick_foot_tracking"] = Json{{"max_position_error_m", Optional(s.kick_foot_max_position_error_m)},
                                  {"max_yaw_error_deg", Optional(s.kick_foot_max_yaw_error_deg)}};
   j["ablations"] = Json{{"preview_enabled", s.preview_enabled},

@@ -164,6 +164,9 @@ struct RunSummary {
   double leg_contact_max_depth_m = 0.0;
   /// Of those, the ticks with a contact between the two feet (PlantTruth::feet_touched).
   int foot_contact_ticks = 0;
+  /// Ticks of the swing back, kick and return in which the kicking foot touched the floor
+  /// (PlantTruth::foot_down of the kicking side): the foot scuffing the ground in the air.
+  int kick_foot_floor_ticks = 0;
   /// How far the real kicking foot was from where the commanded joints put it, over the kick
   /// phase's ticks: both relative to the support sole (the command by FK of JointCommand::angles_rad,
   /// S_support(q)⁻¹ S_kick(q); the real one from the plant's sole frames), the largest distance
@@ -239,6 +242,7 @@ class RunMetrics {
   int leg_contact_ticks() const noexcept { return leg_contact_ticks_; }
   double leg_contact_max_depth_m() const noexcept { return leg_contact_max_depth_m_; }
   int foot_contact_ticks() const noexcept { return foot_contact_ticks_; }
+  int kick_foot_floor_ticks() const noexcept { return kick_foot_floor_ticks_; }
 
  private:
   DeviationAnchor anchor_;
@@ -256,6 +260,7 @@ class RunMetrics {
   int leg_contact_ticks_ = 0;
   double leg_contact_max_depth_m_ = 0.0;
   int foot_contact_ticks_ = 0;
+  int kick_foot_floor_ticks_ = 0;
   int post_kick_ticks_ = 0;
   int post_kick_edge_ticks_ = 0;
   enum class OneFoot { kBefore, kOn, kAfter } one_foot_ = OneFoot::kBefore;

@@ -143,6 +143,10 @@ def kick_map(recs, out):
     print(f"  accepted kicks whose legs touched each other: {len(touched)}"
           + (f" (deepest {1000.0 * max(r['summary']['leg_contact_max_depth_m'] for r in touched):.2f} mm, "
              f"bearings {', '.join(f'{b:g}' for b in where)}), {len(feet)} of them feet" if touched else ""))
+    floor = [r for r in recs if outcome(r) != "refused" and (r["summary"] or {}).get("kick_foot_floor_ticks", 0) > 0]
+    print(f"  accepted kicks whose kicking foot touched the floor in the swing back, kick or return "
+          f"(kick_foot_floor_ticks): {len(floor)}"
+          + (f", {sum(1 for r in floor if went_wrong(r))} of them went wrong" if floor else ""))
     kick_foot_tracking(recs)
     print("  per bearing, balls not on a foot: accepted (ok, aborted or fell) / all; within 10° of the accepted; "
           "median error of the ok kicks; falls")
@@ -236,6 +240,12 @@ def push_limits(recs, out):
     print(out)
 
 
+def went_wrong(r):
+    """An accepted kick that did not end ok or went more than 10° off its target direction."""
+    e = r["summary"]["ball"]["direction_error_deg"]
+    return outcome(r) != "ok" or e is None or e > 10.0
+
+
 def kick_foot_tracking(recs):
     """How far the real kicking foot's yaw was off its command in the accepted kicks (kick_sim's
     kick_foot_tracking), and how that goes with the kicks that went wrong (over 10° off or not ok)."""
@@ -245,8 +255,7 @@ def kick_foot_tracking(recs):
             continue
         y = (r["summary"].get("kick_foot_tracking") or {}).get("max_yaw_error_deg")
         if y is not None:
-            e = r["summary"]["ball"]["direction_error_deg"]
-            rows.append((y, outcome(r) != "ok" or e is None or e > 10.0))
+            rows.append((y, went_wrong(r)))
     if not rows:
         return
     ys = [y for y, _ in rows]
