@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "naokick/arm_p_controller.h"
 #include "naokick/balance_controller.h"
@@ -139,7 +140,7 @@ struct KickEngine::Impl {
                   balance.preview().config().com_height_m, balance.preview().config().gravity_m_s2),
         machine(config.phases),
         follow(config.joint_follow),
-        limiter(Limits(model), config.dt_s, config.stiffness_rise_per_s),
+        limiter(Limits(model), config.dt_s, config.stiffness_rise_per_s, config.coordinated_leg_limit),
         gate(config.gate),
         stability(config.stable),
         ball_filter(config.ball_filter) {
@@ -419,7 +420,9 @@ struct KickEngine::Impl {
   }
 
   void Emit(JointArray q, JointCommand* cmd) noexcept {
-    limiter.Limit(q, &cmd->angles_rad);
+    // the foot in the air keeps its path under the velocity limits; the legs on the ground are
+    // limited joint by joint
+    limiter.Limit(q, &cmd->angles_rad, machine.FootInAir() ? std::optional<Side>(kick_side) : std::nullopt);
     follow.Commanded(cmd->angles_rad);
     cmd->abort_reason = abort_reason;
     cmd->refusal = refusal;

@@ -46,6 +46,7 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "strong_toe_follow_through_m", &c->strong_toe_follow_through_m);
   AddInt(&t, "max_kick_ticks", &c->max_kick_ticks);
   AddDouble(&t, "stiffness_rise_per_s", &c->stiffness_rise_per_s);
+  AddBool(&t, "coordinated_leg_limit", &c->coordinated_leg_limit);
   AddDouble(&t, "distance.foot_speed_mps", &c->distance.foot_speed_mps);
   AddDouble(&t, "distance.foot_lag_s", &c->distance.foot_lag_s);
   AddBool(&t, "aim.fixed", &c->aim.fixed);
