@@ -90,8 +90,9 @@ if(TARGET naokick_region)
   set_tests_properties(experiment_placement_regions_distances PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
   # 4b'. the same claims on a grid instead of random balls: every point of the 1 cm grid inside each
   #     region (the 30° bearings and 6 seeded random ones), so no part of a region goes unchecked.
-  #     Measured: 519/519 within 10° (median 1.2°, worst 6.9°, none fell), 38 s; on the 5 mm grid
-  #     over the 30° bearings (--grid 0.005 --random-bearings 0) 1452/1452 (median 1.3°, worst 7.1°).
+  #     Measured: 519/519 within 10° (median 1.2°, worst 7.7°, none fell), 34 s; on the 5 mm grid
+  #     over the 30° bearings (--grid 0.005 --random-bearings 0) 1450/1452 (median 1.2°, worst 11.9°;
+  #     with the per-joint output limiter 1452/1452, worst 7.1°).
   add_test(NAME experiment_placement_regions_grid
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/region_suite.py ${PROJECT_BINARY_DIR}
                    --kick-sim $<TARGET_FILE:kick_sim> --region $<TARGET_FILE:naokick_region> --seed 1 --grid 0.01
