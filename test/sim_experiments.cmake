@@ -171,6 +171,15 @@ foreach(_speed slow fast)
   set(_conf ${PROJECT_SOURCE_DIR}/test/config/phases_${_speed}.yaml)
   naokick_experiment(kick_duration_${_speed}_phases CHECKS --status ok --phases-of ${_conf} ARGS --config ${_conf})
 endforeach()
+# 8a. the output limiter's coordinated leg limit (docs/method.md, "Where the timing falls short"):
+#     beside the right foot's toe towards -40 deg the knee meets its velocity limit in the kick.
+#     Slowing the lifted leg as a whole keeps the sole off the floor and the robot up; clamping
+#     each joint alone (the ablation) pitches the sole toe-down, it scuffs the floor (5 ticks) and
+#     the robot tips over the support foot's outer edge. The 5 mm grid around it: README results.
+set(_toe_40 --ball 0.015,-0.195 --target 1.547089,-1.480575)
+naokick_experiment(limiter_coordinated_kick_beside_toe CHECKS --status ok --max-kick-foot-floor-ticks 0 ARGS ${_toe_40})
+naokick_experiment(limiter_per_joint_kick_beside_toe_scuffs_and_falls CHECKS --status fell --min-kick-foot-floor-ticks 1
+                   ARGS ${_toe_40} --config ${PROJECT_SOURCE_DIR}/test/config/per_joint_limit.yaml)
 # 8b. the whole full-speed kick (no distance control: a slower foot takes longer) at most 1.6 s
 #     (the default timing), precise and strong, with the default and
 #     strong kicks' aim, and the robot calm after the put-down (true ZMP near a toe/heel edge in at

@@ -96,6 +96,9 @@ def main():
     ap.add_argument("--untouched", action="store_true", help="the ball was not touched")
     ap.add_argument("--max-leg-contact-ticks", type=int, help="at most this many ticks with the legs touching each other")
     ap.add_argument("--min-leg-contact-ticks", type=int, help="at least this many (the plant shows a collision)")
+    ap.add_argument("--max-kick-foot-floor-ticks", type=int,
+                    help="at most this many ticks with the kicking foot on the floor in the swing back, kick or return")
+    ap.add_argument("--min-kick-foot-floor-ticks", type=int, help="at least this many (the ablation scuffs)")
     ap.add_argument("--max-kick-foot-yaw-error", type=float, metavar="DEG",
                     help="largest yaw of the real kicking foot off its commanded one in the kick phase (kick_foot_tracking)")
     ap.add_argument("--max-edge-share", type=float,
@@ -174,12 +177,17 @@ def main():
         check(re.search(a.reason, s.get("reason") or "") is not None, f"reason {s.get('reason')!r} does not match {a.reason!r}")
     if a.untouched:
         check(not b["touched"], "the ball was touched")
-    if a.max_leg_contact_ticks is not None:
-        check(s["leg_contact_ticks"] <= a.max_leg_contact_ticks,
-              f"the legs touched in {s['leg_contact_ticks']} ticks (deepest {s['leg_contact_max_depth_m']:.4f} m) > {a.max_leg_contact_ticks}")
-    if a.min_leg_contact_ticks is not None:
-        check(s["leg_contact_ticks"] >= a.min_leg_contact_ticks,
-              f"the legs touched in {s['leg_contact_ticks']} ticks < {a.min_leg_contact_ticks}")
+    def ticks_within(key, most, least, what):
+        """The summary's tick count `key` within [least, most] (either bound None: unchecked)."""
+        if most is not None:
+            check(s[key] <= most, f"{what} in {s[key]} ticks > {most}")
+        if least is not None:
+            check(s[key] >= least, f"{what} in {s[key]} ticks < {least}")
+
+    ticks_within("leg_contact_ticks", a.max_leg_contact_ticks, a.min_leg_contact_ticks,
+                 f"the legs touched (deepest {s['leg_contact_max_depth_m']:.4f} m)")
+    ticks_within("kick_foot_floor_ticks", a.max_kick_foot_floor_ticks, a.min_kick_foot_floor_ticks,
+                 "the kicking foot touched the floor")
     if a.max_edge_share is not None:
         n, edge = s["post_kick_ticks"], s["post_kick_edge_ticks"]
         check(n is not None and n > 0 and edge / n <= a.max_edge_share,
