@@ -22,7 +22,8 @@ void OutputLimiter::Limit(JointArray q, JointArray* out, std::optional<Side> fre
       const double want = std::abs(q[i] - last_[i]), step = limits_[i].velocity_rad_s * dt_s_;
       if (want > step) share = std::min(share, step / want);
     }
-    // the hip yaw-pitch (k = 0) keeps its own clamp if that is tighter (the support leg's share)
+    // the shared hip yaw-pitch (k = 0) keeps its per-joint clamp where that moves it less: the
+    // support leg turns with it
     for (int k = 0; k < 6; ++k) {
       const std::size_t i = static_cast<std::size_t>(LegJoint(*free_leg, k));
       const double scaled = last_[i] + share * (q[i] - last_[i]);
