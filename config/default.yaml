@@ -7,7 +7,7 @@ kick_speed_fraction: 0.9
 strong_toe_follow_through_m: 0.07
 max_kick_ticks: 100          # the kick phase lasts at most this many ticks
 stiffness_rise_per_s: 2.0    # a joint's stiffness rises at most this fast [1/s] (after a fall: 0.2 -> 1 in 0.4 s)
-coordinated_leg_limit: true  # a leg's step is scaled as a whole where a joint would pass its velocity limit (false: each joint clamped alone)
+coordinated_leg_limit: true  # the lifted leg's step is scaled as a whole where a joint would pass its velocity limit (false: each joint clamped alone)
 stance: {torso_height_m: 0.305, foot_y_m: 0.05, torso_pitch_rad: 0.0, lift_height_m: 0.035}
 balance:
   preview_enabled: true

@@ -170,8 +170,9 @@ struct KickEngineConfig {
   /// How fast a joint's stiffness may rise [1/s], (0, 1000]: after a fall's protective pose (0.2)
   /// the servos take hold over 0.4 s instead of at once; stiffness may always fall at once.
   double stiffness_rise_per_s = 2.0;
-  /// The output limiter scales each leg's step as a whole where a joint would exceed its velocity
-  /// limit (OutputLimiter), instead of clamping each joint on its own, which bends the foot's path.
+  /// The output limiter scales the step of the leg whose foot is in the air as a whole where one
+  /// of its joints would exceed its velocity limit (OutputLimiter::Limit), instead of clamping each
+  /// joint on its own, which bends the foot's path; the legs on the ground are clamped per joint.
   bool coordinated_leg_limit = true;
   /// Largest length of the kick phase [ticks], [1, 1000] (a strong kick's time law is cut there).
   int max_kick_ticks = 100;
