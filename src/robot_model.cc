@@ -260,6 +260,40 @@ Eigen::Vector3d RobotModel::CenterOfMass(const JointArray& q) const noexcept {
   return CenterOfMass(poses);
 }
 
+RobotModel::AxisLoad RobotModel::LoadOnJoint(const LinkPoses& poses, int joint, const Eigen::Vector3d& gravity) const noexcept {
+  AxisLoad load;
+  if (joint < 0 || joint >= kNumJoints) return load;
+  int at = -1;
+  for (int i = 0; i < num_links_ && at < 0; ++i) {
+    if (links_[static_cast<std::size_t>(i)].joint == joint) at = i;
+  }
+  if (at < 0) return load;
+  const Eigen::Isometry3d& frame = poses[static_cast<std::size_t>(at)];
+  const Eigen::Vector3d axis = frame.linear() * links_[static_cast<std::size_t>(at)].axis.normalized();
+  const Eigen::Vector3d origin = frame.translation();
+  // links are stored parents first: a link is below `at` if its parent is `at` or below it
+  std::array<bool, kMaxLinks> below{};
+  below[static_cast<std::size_t>(at)] = true;
+  for (int i = at + 1; i < num_links_; ++i) {
+    const Link& link = links_[static_cast<std::size_t>(i)];
+    if (link.parent < 0 || !below[static_cast<std::size_t>(link.parent)]) continue;
+    below[static_cast<std::size_t>(i)] = true;
+  }
+  for (int i = 0; i < num_links_; ++i) {
+    const Link& link = links_[static_cast<std::size_t>(i)];
+    if (link.mass_kg <= 0.0) continue;
+    const Eigen::Vector3d r = poses[static_cast<std::size_t>(i)] * link.com_m - origin;
+    const double torque = link.mass_kg * r.cross(gravity).dot(axis);
+    const double inertia = link.mass_kg * (r - r.dot(axis) * axis).squaredNorm();
+    load.all_gravity_torque_nm += torque;
+    load.all_inertia_kg_m2 += inertia;
+    if (!below[static_cast<std::size_t>(i)]) continue;
+    load.inertia_kg_m2 += inertia;
+    load.gravity_torque_nm += torque;
+  }
+  return load;
+}
+
 Eigen::Vector3d RobotModel::CenterOfMass(const LinkPoses& poses) const noexcept {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i = 0; i < num_links_; ++i) {

@@ -75,6 +75,55 @@ TEST_F(RobotModelTest, KneeBendMovesTheSoleByHand) {
   EXPECT_TRUE(model_.SolePose(Side::kLeft, q).translation().isApprox(expected, 1e-12));
 }
 
+// LoadOnJoint against finite differences of the links' CoMs (not the model's tree): a joint moves
+// exactly the links below it, each CoM at ∂c/∂q = a × r, so I = Σ m |∂c/∂q|² and τ_g = Σ m g·∂c/∂q
+// (minus the potential energy's slope); τ_all against the same sum over every link with r taken
+// from the joint's origin, found as the point the moving CoMs turn about.
+TEST_F(RobotModelTest, LoadOnJointMatchesFiniteDifferencesOfTheLinks) {
+  JointArray q{};
+  q[Index(JointId::kLHipYawPitch)] = -0.3;
+  q[Index(JointId::kLHipRoll)] = 0.2;
+  q[Index(JointId::kLHipPitch)] = -0.6;
+  q[Index(JointId::kLKneePitch)] = 1.1;
+  q[Index(JointId::kLAnklePitch)] = -0.5;
+  q[Index(JointId::kLAnkleRoll)] = 0.1;
+  const Eigen::Vector3d g = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1.0, 2.0, 0.5).normalized()) * Eigen::Vector3d(0.0, 0.0, -9.81);
+  RobotModel::LinkPoses at{}, moved{};
+  model_.ForwardKinematics(q, &at);
+  const double h = 1e-6;
+  for (JointId j : {JointId::kLHipYawPitch, JointId::kLHipRoll, JointId::kLHipPitch, JointId::kLKneePitch,
+                    JointId::kLAnklePitch, JointId::kLAnkleRoll}) {
+    JointArray q2 = q;
+    q2[Index(j)] += h;
+    model_.ForwardKinematics(q2, &moved);
+    double inertia = 0.0, torque = 0.0, mass_moved = 0.0;
+    for (int l = 0; l < model_.num_links(); ++l) {
+      const Eigen::Vector3d d = (moved[l] * model_.link_com_m(l) - at[l] * model_.link_com_m(l)) / h;
+      inertia += model_.link_mass_kg(l) * d.squaredNorm();
+      torque += model_.link_mass_kg(l) * g.dot(d);
+      if (d.norm() > 1e-9) mass_moved += model_.link_mass_kg(l);
+    }
+    const RobotModel::AxisLoad load = model_.LoadOnJoint(at, Index(j), g);
+    EXPECT_GT(mass_moved, 0.1) << Index(j);
+    EXPECT_NEAR(load.inertia_kg_m2, inertia, 1e-6 * std::max(1.0, inertia)) << Index(j);
+    EXPECT_NEAR(load.gravity_torque_nm, torque, 1e-5) << Index(j);
+    EXPECT_GT(load.inertia_kg_m2, 0.0);
+  }
+  // τ_all of the left ankle roll: the whole robot's weight about the axis, which holds the
+  // ankle's origin and the sole's x axis (the ankle roll turns about it); |τ_all| = M |g_⊥| ×
+  // the CoM's distance from the axis, signed by (c − p) × g · a
+  const int ankle = Index(JointId::kLAnkleRoll);
+  const Eigen::Isometry3d sole = model_.SolePose(Side::kLeft, q);
+  const Eigen::Vector3d axis = sole.linear().col(0);
+  // the ankle roll's origin: the sole's origin raised by the foot height along the sole's z
+  const Eigen::Vector3d origin = sole.translation() + model_.leg_dimensions().foot_height_m * sole.linear().col(2);
+  const Eigen::Vector3d r = model_.CenterOfMass(q) - origin;
+  const double expected = model_.total_mass_kg() * r.cross(g).dot(axis);
+  EXPECT_NEAR(model_.LoadOnJoint(at, ankle, g).all_gravity_torque_nm, expected, 1e-6);
+  // a joint the model does not have
+  EXPECT_EQ(model_.LoadOnJoint(at, -1, g).inertia_kg_m2, 0.0);
+}
+
 // The whole-body CoM over random poses is checked against MuJoCo's subtree CoM of the scene in
 // sim_model_consistency_test; here only what the facts file says about the zero pose.
 TEST_F(RobotModelTest, ZeroPoseCenterOfMassIsOffCentreByTheV6Head) {

@@ -87,6 +87,21 @@ class RobotModel {
   /// Same from precomputed link poses.
   Eigen::Vector3d CenterOfMass(const LinkPoses& poses) const noexcept;
 
+  /// What joint `joint` (JointId index) moves, at the link poses `poses` (ForwardKinematics):
+  /// the links below it in the tree as point masses m_l at their CoMs c_l, about its axis a
+  /// through its origin p. Their inertia about the axis I = Σ m_l |r_l − (r_l·a) a|² [kg·m²],
+  /// r_l = c_l − p, and the torque gravity puts on the joint τ = Σ m_l (r_l × g)·a [N·m], `gravity`
+  /// in the torso frame [m/s²]; and the same of all links, I_all and τ_all (a joint that carries
+  /// the body from a foot on the ground moves and holds the links above it: I_all − I, τ_all − τ).
+  /// All 0 for a joint the model does not hold.
+  struct AxisLoad {
+    double inertia_kg_m2 = 0.0;
+    double gravity_torque_nm = 0.0;
+    double all_inertia_kg_m2 = 0.0;
+    double all_gravity_torque_nm = 0.0;
+  };
+  AxisLoad LoadOnJoint(const LinkPoses& poses, int joint, const Eigen::Vector3d& gravity) const noexcept;
+
  private:
   RobotModel() = default;
   void Load(const std::string& urdf_xml, const std::string& source_name);
