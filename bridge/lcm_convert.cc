@@ -144,6 +144,7 @@ void ToLcm(const JointCommand& in, double time_s, std::int64_t utime_us,
   o.kick_ticks = d.kick_ticks;
   o.face_normal_rad = d.face_normal_rad;
   o.ball_along_kick_m = d.ball_along_kick_m;
+  o.predicted_feet_gap_m = d.predicted_feet_gap_m;
 }
 
 void SetDoneSignal(const JointCommand& in, naokick_lcm::kick_status_t* out) noexcept { PutDoneSignal(in, out); }
@@ -201,6 +202,7 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   o.kick_ticks = d.kick_ticks;
   o.face_normal_rad = d.face_normal_rad;
   o.ball_along_kick_m = d.ball_along_kick_m;
+  o.predicted_feet_gap_m = d.predicted_feet_gap_m;
   return true;
 }
 

@@ -110,3 +110,9 @@ ball_filter: {enabled: true, window_s: 0.2, replan_sigmas: 3.0, move_sigmas: 5.0
 # speed the model gives for the requested distance; > 0 fixes it (calibration sweeps)
 distance: {foot_speed_mps: 0.0, foot_lag_s: 0.035, cruise_before_contact_m: 0.01, lift_slope: 1.2,
            strong_lift_slope: 0.0}
+# how the kicking leg's servos move it (each joint I q'' = sat(k (q_c(t - delay) - q), +-tau_max) - b q'
+# + gravity, I = armature + the links it moves; kick_sim's plant and the V6 stall torques): the
+# planner refuses a kick whose predicted foot comes within min_gap_m [m] of the support foot
+# (check), following it through the kick phase and settle_s [s] after it
+tracking: {check: false, stiffness_nm_per_rad: 150.0, damping_nm_s_per_rad: 1.084, armature_kg_m2: 0.045,
+           pitch_torque_nm: 8.505, roll_torque_nm: 13.085, delay_s: 0.01, settle_s: 0.1, min_gap_m: 0.004}

@@ -68,6 +68,8 @@ CsvLog::CsvLog(const std::string& path) : path_(path) {
   }
   header += ",num_control_points";
   for (const std::string_view name : kJointNames) header += "," + std::string(name);
+  for (const std::string_view name : kJointNames) header += ",true_" + std::string(name);
+  header += ",feet_gap";
   std::fprintf(file_, "%s\n", header.c_str());
 }
 
@@ -98,6 +100,8 @@ void CsvLog::Row(double t, const JointCommand& c, const PlantTruth& truth) {
   for (const Eigen::Vector3d& cp : d.control_points_m) V3(cp);
   std::fprintf(file_, ",%d", d.num_control_points);
   for (double q : c.angles_rad) V(q);
+  for (double q : truth.joint_rad) V(q);
+  V(truth.feet_gap_m);
   std::fputc('\n', file_);
 }
 
@@ -262,6 +266,8 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
         summary.ball.expected_distance_m = cmd.expected_distance_m;
         summary.ball.ball_along_kick_m = cmd.diag.ball_along_kick_m;
         summary.ball.aim_offset_deg = cmd.diag.aim_offset_rad * 180.0 / M_PI;
+        summary.ball.predicted_feet_gap_m.reset();
+        if (std::isfinite(cmd.diag.predicted_feet_gap_m)) summary.ball.predicted_feet_gap_m = cmd.diag.predicted_feet_gap_m;
         summary.ball.distance_limit = DistanceLimitName(cmd.distance_limit);
       }
       if (!kick_started && cmd.status == KickStatus::kUnreachable) {
@@ -346,6 +352,7 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
   summary.leg_contact_max_depth_m = metrics.leg_contact_max_depth_m();
   summary.foot_contact_ticks = metrics.foot_contact_ticks();
   summary.kick_foot_floor_ticks = metrics.kick_foot_floor_ticks();
+  summary.feet_min_gap_m = metrics.feet_min_gap_m();
   summary.kick_foot_max_position_error_m = metrics.kick_foot_max_position_error_m();
   summary.kick_foot_max_yaw_error_deg = metrics.kick_foot_max_yaw_error_deg();
   summary.engine_tick_us = ComputeTimingStats(tick_us);

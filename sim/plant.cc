@@ -8,6 +8,8 @@
 
 #include <mujoco/mjxmacro.h>
 
+#include "naokick/convex_polygon.h"
+
 namespace naokick::sim {
 namespace {
 
@@ -662,6 +664,7 @@ PlantTruth NaoPlant::Truth() const noexcept {
   t.legs_touched = legs_touched_;
   t.legs_penetration_m = legs_penetration_m_;
   t.feet_touched = feet_touched_;
+  for (int k = 0; k < kNumJoints; ++k) t.joint_rad[static_cast<std::size_t>(k)] = d->qpos[qpos_adr_[static_cast<std::size_t>(k)]];
   for (int s = 0; s < 2; ++s) {
     const std::size_t i = static_cast<std::size_t>(s);
     t.sole_m[i] = Eigen::Vector3d(d->site_xpos + 3 * sole_site_[i]);
@@ -708,6 +711,22 @@ PlantTruth NaoPlant::Truth() const noexcept {
     outline[i].center_m = Eigen::Vector2d::Zero();
     outline[i].size_m = Eigen::Vector2d(2.0 * m->geom_size[3 * g], 2.0 * m->geom_size[3 * g + 1]);
   }
+  std::array<std::array<Eigen::Vector2d, 4>, 2> footprint{};
+  std::array<int, 2> footprint_n{};
+  for (int s = 0; s < 2; ++s) {
+    const std::size_t i = static_cast<std::size_t>(s);
+    const int g = foot_geom_[i];
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(d->geom_xmat + 9 * g);
+    const Eigen::Vector3d centre(d->geom_xpos + 3 * g);
+    std::array<Eigen::Vector2d, 4> corners{};
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d local((k & 1 ? 1.0 : -1.0) * m->geom_size[3 * g], (k & 2 ? 1.0 : -1.0) * m->geom_size[3 * g + 1],
+                                  -m->geom_size[3 * g + 2]);
+      corners[static_cast<std::size_t>(k)] = (centre + rot * local).head<2>();
+    }
+    footprint_n[i] = convex::Hull(corners.data(), 4, footprint[i].data(), 4);
+  }
+  t.feet_gap_m = convex::Gap(footprint[0].data(), footprint_n[0], footprint[1].data(), footprint_n[1]);
   t.support = SupportPolygon::FromFeet(outline[0], face[0], t.foot_down[0], outline[1], face[1], t.foot_down[1]);
   if (t.floor_contact && t.support.size() >= 3) {
     t.zmp_outside_m = std::max(0.0, -t.support.SignedDistance(t.zmp_m));

@@ -161,6 +161,12 @@ struct PlantTruth {
   double legs_penetration_m = 0.0;
   /// The same for contacts between the two feet (l_foot, r_foot) only.
   bool feet_touched = false;
+  /// Gap between the two foot boxes' bottom faces (the soles) projected on z = 0 (convex::Gap)
+  /// [m]: the outlines KickPlanner keeps its margin between, at the true poses; ≤ 0 where they
+  /// overlap in the plane, at any height (feet_touched says whether the boxes touched).
+  double feet_gap_m = std::numeric_limits<double>::infinity();
+  /// The joints' true angles (qpos, JointId order, noise-free) [rad].
+  JointArray joint_rad{};
 };
 
 class NaoPlant {

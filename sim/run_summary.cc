@@ -132,6 +132,7 @@ void RunMetrics::OnTick(double t_s, const JointCommand& command, const PlantTrut
   if (truth.feet_touched) ++foot_contact_ticks_;
   const bool in_air = command.phase == Phase::kSwingBack || command.phase == Phase::kKick || command.phase == Phase::kReturn;
   if (in_air && truth.foot_down[command.kick_left ? 0 : 1]) ++kick_foot_floor_ticks_;
+  if (in_air && std::isfinite(truth.feet_gap_m)) KeepMin(&feet_min_gap_m_, truth.feet_gap_m);
   // on one foot: from the first lift tick until a center or stand tick
   if (one_foot_ == OneFoot::kBefore && command.phase == Phase::kLift && truth.com_m.allFinite()) {
     one_foot_ = OneFoot::kOn;
@@ -199,6 +200,7 @@ std::string SummaryToJson(const RunSummary& s) {
                    {"expected_distance_m", Finite(s.ball.expected_distance_m)},
                    {"ball_along_kick_m", Finite(s.ball.ball_along_kick_m)},
                    {"aim_offset_deg", Finite(s.ball.aim_offset_deg)},
+                   {"predicted_feet_gap_m", Optional(s.ball.predicted_feet_gap_m)},
                    {"distance_limit", s.ball.distance_limit},
                    {"direction_deg", Optional(s.ball.direction_deg)},
                    {"target_direction_deg", Finite(s.ball.target_direction_deg)},
@@ -246,6 +248,7 @@ std::string SummaryToJson(const RunSummary& s) {
   j["leg_contact_max_depth_m"] = Finite(s.leg_contact_max_depth_m);
   j["foot_contact_ticks"] = s.foot_contact_ticks;
   j["kick_foot_floor_ticks"] = s.kick_foot_floor_ticks;
+  j["feet_min_gap_m"] = Optional(s.feet_min_gap_m);
   j["kick_foot_tracking"] = Json{{"max_position_error_m", Optional(s.kick_foot_max_position_error_m)},
                                  {"max_yaw_error_deg", Optional(s.kick_foot_max_yaw_error_deg)}};
   j["ablations"] = Json{{"preview_enabled", s.preview_enabled},

@@ -86,6 +86,8 @@ struct BallSummary {
   double requested_distance_m = 0.0;         ///< |target − ball start|
   double expected_distance_m = 0.0;          ///< the engine's distance model for the planned kick (0: none)
   double aim_offset_deg = 0.0;               ///< the face's turn from the target direction (KickPlan::aim_offset_rad) [deg]
+  /// the plan's predicted smallest gap of the real foot to the support foot (KickPlan::predicted_gap_m) [m]
+  std::optional<double> predicted_feet_gap_m;
   double ball_along_kick_m = 0.0;            ///< the plan's ball offset along the kick from the geometric placement
   std::string distance_limit = "uncontrolled";  ///< none | longest | shortest | uncontrolled
   bool at_rest = true;                       ///< the ball rolled slower than 5 mm/s when the run ended
@@ -167,6 +169,9 @@ struct RunSummary {
   /// Ticks of the swing back, kick and return in which the kicking foot touched the floor
   /// (PlantTruth::foot_down of the kicking side): the foot scuffing the ground in the air.
   int kick_foot_floor_ticks = 0;
+  /// Smallest gap between the soles' outlines (PlantTruth::feet_gap_m) over the swing back,
+  /// kick and return [m]; none without those phases.
+  std::optional<double> feet_min_gap_m;
   /// How far the real kicking foot was from where the commanded joints put it, over the kick
   /// phase's ticks: both relative to the support sole (the command by FK of JointCommand::angles_rad,
   /// S_support(q)⁻¹ S_kick(q); the real one from the plant's sole frames), the largest distance
@@ -243,6 +248,7 @@ class RunMetrics {
   double leg_contact_max_depth_m() const noexcept { return leg_contact_max_depth_m_; }
   int foot_contact_ticks() const noexcept { return foot_contact_ticks_; }
   int kick_foot_floor_ticks() const noexcept { return kick_foot_floor_ticks_; }
+  std::optional<double> feet_min_gap_m() const noexcept { return feet_min_gap_m_; }
 
  private:
   DeviationAnchor anchor_;
@@ -261,6 +267,7 @@ class RunMetrics {
   double leg_contact_max_depth_m_ = 0.0;
   int foot_contact_ticks_ = 0;
   int kick_foot_floor_ticks_ = 0;
+  std::optional<double> feet_min_gap_m_;
   int post_kick_ticks_ = 0;
   int post_kick_edge_ticks_ = 0;
   enum class OneFoot { kBefore, kOn, kAfter } one_foot_ = OneFoot::kBefore;

@@ -621,6 +621,7 @@ struct KickEngine::Impl {
     diag.face_normal_rad = plan.face_normal_rad;
     diag.ball_along_kick_m = plan.ball_along_kick_m;
     diag.aim_offset_rad = plan.aim_offset_rad;
+    diag.predicted_feet_gap_m = plan.predicted_gap_m;
   }
 
   JointCommand Tick(const RobotState& state, const KickRequest& request) noexcept {

@@ -49,6 +49,15 @@ FieldTable Fields(KickEngineConfig* c) {
   AddBool(&t, "coordinated_leg_limit", &c->coordinated_leg_limit);
   AddDouble(&t, "distance.foot_speed_mps", &c->distance.foot_speed_mps);
   AddDouble(&t, "distance.foot_lag_s", &c->distance.foot_lag_s);
+  AddBool(&t, "tracking.check", &c->tracking.check);
+  AddDouble(&t, "tracking.stiffness_nm_per_rad", &c->tracking.stiffness_nm_per_rad);
+  AddDouble(&t, "tracking.damping_nm_s_per_rad", &c->tracking.damping_nm_s_per_rad);
+  AddDouble(&t, "tracking.armature_kg_m2", &c->tracking.armature_kg_m2);
+  AddDouble(&t, "tracking.pitch_torque_nm", &c->tracking.pitch_torque_nm);
+  AddDouble(&t, "tracking.roll_torque_nm", &c->tracking.roll_torque_nm);
+  AddDouble(&t, "tracking.delay_s", &c->tracking.delay_s);
+  AddDouble(&t, "tracking.settle_s", &c->tracking.settle_s);
+  AddDouble(&t, "tracking.min_gap_m", &c->tracking.min_gap_m);
   AddBool(&t, "aim.fixed", &c->aim.fixed);
   AddDouble(&t, "aim.fixed_offset_rad", &c->aim.fixed_offset_rad);
   AddBool(&t, "aim.correct_bias", &c->aim.correct_bias);
@@ -287,6 +296,18 @@ void AimConfig::Validate() const {
   Require(In(fixed_offset_rad, -0.5, 0.5), "aim.fixed_offset_rad", fixed_offset_rad, "[-0.5, 0.5] rad");
 }
 
+void FootTrackingConfig::Validate() const {
+  Require(In(stiffness_nm_per_rad, 0.0, 10000.0) && stiffness_nm_per_rad > 0.0, "tracking.stiffness_nm_per_rad",
+          stiffness_nm_per_rad, "(0, 10000] N m/rad");
+  Require(In(damping_nm_s_per_rad, 0.0, 100.0), "tracking.damping_nm_s_per_rad", damping_nm_s_per_rad, "[0, 100] N m s/rad");
+  Require(In(armature_kg_m2, 0.0, 1.0), "tracking.armature_kg_m2", armature_kg_m2, "[0, 1] kg m^2");
+  Require(In(pitch_torque_nm, 0.0, 100.0) && pitch_torque_nm > 0.0, "tracking.pitch_torque_nm", pitch_torque_nm, "(0, 100] N m");
+  Require(In(roll_torque_nm, 0.0, 100.0) && roll_torque_nm > 0.0, "tracking.roll_torque_nm", roll_torque_nm, "(0, 100] N m");
+  Require(In(delay_s, 0.0, 0.1), "tracking.delay_s", delay_s, "[0, 0.1] s");
+  Require(In(settle_s, 0.0, 0.5), "tracking.settle_s", settle_s, "[0, 0.5] s");
+  Require(In(min_gap_m, -0.01, 0.1), "tracking.min_gap_m", min_gap_m, "[-0.01, 0.1] m");
+}
+
 void KickEngineConfig::Validate() const {
   Require(In(dt_s, 1e-3, 0.1), "dt_s", dt_s, "[0.001, 0.1] s");
   Require(In(max_foot_yaw_rad, 0.0, 1.2), "max_foot_yaw_rad", max_foot_yaw_rad, "[0, 1.2] rad");
@@ -316,6 +337,7 @@ void KickEngineConfig::Validate() const {
   ValidateAtTick(stable, dt_s);
   ValidateAtTick(ball_filter, dt_s);
   distance.Validate();
+  tracking.Validate();
 }
 
 KickEngineConfig ParseKickEngineConfig(const std::string& yaml_text, const std::string& source) {

@@ -383,11 +383,29 @@ KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool s
   const KickRefusal why = CheckFace(request, face, swing_back_ball, plan);
   if (why != KickRefusal::kNone) return why;
   const double trim = BiasTrimFor(request, face, plan->choice);
-  if (trim == 0.0) return why;
-  const KickPlan untrimmed = *plan;
-  plan->aim_offset_rad = aim + trim;
-  if (CheckFace(request, face, swing_back_ball, plan) != KickRefusal::kNone) *plan = untrimmed;
-  return KickRefusal::kNone;
+  if (trim != 0.0) {
+    const KickPlan untrimmed = *plan;
+    plan->aim_offset_rad = aim + trim;
+    if (CheckFace(request, face, swing_back_ball, plan) != KickRefusal::kNone) *plan = untrimmed;
+  }
+  // a new plan: the real foot, lagging and overshooting its command, keeps clear of the support
+  // foot too. Not for a kick under way (Recheck), which keeps the prediction of its plan: its
+  // re-planned swing backs follow a ball that moved a few mm, and a prediction costs several
+  // times the rest of a plan (once, for the face as it will fly).
+  return swing_back_ball && !PredictionKeepsGap(plan) ? KickRefusal::kFeetTooClose : KickRefusal::kNone;
+}
+
+bool KickPlanner::PredictionKeepsGap(KickPlan* plan) const noexcept {
+  plan->predicted_gap_m = plan->commanded_gap_m = std::numeric_limits<double>::infinity();
+  if (!config_.tracking.check) return true;
+  // timed as the engine will time it from the stand pose
+  const Side support = Other(plan->choice.kick_side);
+  Time(TorsoOverSupport(support, plan->foot_yaw_rad), stance_.pose()[static_cast<std::size_t>(Index(JointId::kLHipYawPitch))],
+       plan);
+  const FootGaps gaps = PredictedFootGap(*plan, stance_.SoleCenter(support), stance_.pose());
+  plan->predicted_gap_m = gaps.predicted_m;
+  plan->commanded_gap_m = gaps.commanded_m;
+  return plan->predicted_gap_m >= config_.tracking.min_gap_m;  // false for NaN too
 }
 
 double KickPlanner::BiasTrimFor(const KickRequest& request, double face, const KickChoice& choice) const noexcept {

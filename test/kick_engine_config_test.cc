@@ -112,6 +112,7 @@ TEST(KickEngineConfigTest, EveryFieldOfEveryConfigStructHasAKey) {
       {"stable.", CountFields<MotionStabilityConfig>(), 1},
       {"ball_filter.", CountFields<BallFilterConfig>(), 1},
       {"distance.", CountFields<KickDistanceConfig>(), 0},
+      {"tracking.", CountFields<FootTrackingConfig>(), 0},
   };
   std::set<std::string> checked;
   for (const Row& r : rows) {

@@ -70,7 +70,9 @@ def main():
             rows = list(csv.DictReader(f))
         if state_ticks[-1] > len(rows) - 1 or state_ticks[-1] < len(rows) - 10 or state_ticks[0] > 5:
             sys.exit("CSV has %d rows, the log ticks %d..%d" % (len(rows), state_ticks[0], state_ticks[-1]))
-        names = list(rows[0].keys())[-26:]
+        # the 26 commanded angles, HeadYaw first (the plant's true angles, true_*, follow them)
+        keys = list(rows[0].keys())
+        names = keys[keys.index("HeadYaw"):keys.index("HeadYaw") + 26]
         worst = 0.0
         for tick in state_ticks:
             row = rows[tick]

@@ -288,3 +288,20 @@ add_test(NAME tool_calibrate_regions_aim_pass
                  --foot-speeds precise:0.45 --aim-modes precise --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/regions_aim_pass.yaml)
 set_tests_properties(tool_calibrate_regions_aim_pass PROPERTIES LABELS "sim;tools" TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "precise -60 deg: aim pass: 0 deg -> median \\+[0-9.]+ deg, -[0-9.]+ deg -> median [-+][0-9.]+ deg \\(a region\\)[^\n]*\nprecise 60 deg: aim pass: 0 deg -> median -[0-9.]+ deg, [0-9.]+ deg -> median [-+][0-9.]+ deg \\(a region\\)")
+# 8c. the predicted foot (config/predicted_foot_check.yaml; KickPlanner::PredictedFootGap): the heel
+#     kicks to +-150 deg from (-0.11, +-0.13) pass the planner's 1 cm margin between the commanded
+#     outlines, but the real foot overshoots its command and the feet touch (3 ticks, 1.8 mm deep);
+#     with the prediction (0.7 and 0.3 mm predicted, under the 4 mm kept) the planner refuses them,
+#     naming the feet. The default kick passes the check.
+set(_heel_150 --ball -0.11,0.13 --target -1.842051,1.13)
+naokick_experiment(tracking_unchecked_heel_kick_feet_touch CHECKS --status ok --min-leg-contact-ticks 1 ARGS ${_heel_150})
+foreach(_case "150;${_heel_150}" "m150;--ball;-0.11,-0.13;--target;-1.842051,-1.13")
+  list(GET _case 0 _name)
+  list(SUBLIST _case 1 -1 _args)
+  add_test(NAME experiment_tracking_check_refuses_heel_kick_${_name}
+           COMMAND $<TARGET_FILE:kick_sim> ${_args} --config ${PROJECT_SOURCE_DIR}/config/predicted_foot_check.yaml)
+  set_tests_properties(experiment_tracking_check_refuses_heel_kick_${_name} PROPERTIES LABELS "sim;experiments" TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "refused: the kicking foot would pass too close to the support foot")
+endforeach()
+naokick_experiment(tracking_check_default_kick CHECKS --status ok --max-error 5 --max-leg-contact-ticks 0
+                   ARGS --config ${PROJECT_SOURCE_DIR}/config/predicted_foot_check.yaml)

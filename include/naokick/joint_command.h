@@ -3,6 +3,7 @@
 /// What the engine outputs each tick: joint targets plus what it planned (for logs and plots).
 
 #include <cstdint>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -36,6 +37,9 @@ struct KickDiagnostics {
   double face_normal_rad = 0.0;    ///< striking face's outward normal in the sole frame (0 toe, π heel)
   double ball_along_kick_m = 0.0;  ///< the ball's offset along the kick from the geometric placement (KickPlan) [m]
   double aim_offset_rad = 0.0;     ///< the face's turn from the target direction (KickPlan::aim_offset_rad) [rad]
+  /// the plan's predicted smallest gap of the real kicking foot to the support foot
+  /// (KickPlan::predicted_gap_m) [m]; +∞ when not predicted
+  double predicted_feet_gap_m = std::numeric_limits<double>::infinity();
   double joint_error_rad = 0.0;  ///< largest joint tracking error this tick (JointFollowMonitor)
 };
 

@@ -152,6 +152,30 @@ struct RequestLimitsConfig {
   void Validate() const;
 };
 
+/// How the kicking leg's servos move it, for KickPlanner's check that the real foot, not only its
+/// command, keeps clear of the support foot (KickPlanner::PredictedFootGap). Each joint of the
+/// kicking leg: I q̈ = sat(k (q_c(t − τ) − q), ±τ_max) − b q̇ + τ_g, I = armature + the inertia of
+/// the links it moves (RobotModel::LoadOnJoint, point masses), τ_g their gravity torque, the command
+/// held over each tick. At kick speed the servos saturate: k × 0.1 rad asks 15 N·m of motors that
+/// give 8.5, so the joints accelerate at most about τ_max / I ≈ 150 rad/s² and the foot lags its
+/// command by up to 5 cm where a joint reverses. The defaults are kick_sim's plant (models/
+/// kick_scene.xml), the NAO V6's servos' stall torques (models/nao_facts.yaml); identify k, b and
+/// the armature on a real robot from a joint's step response.
+struct FootTrackingConfig {
+  bool check = false;  ///< refuse a kick whose predicted foot comes within min_gap_m of the support foot (off: not predicted)
+  double stiffness_nm_per_rad = 150.0;  ///< servo gain k [N·m/rad], (0, 10000]
+  double damping_nm_s_per_rad = 1.084;  ///< joint damping b [N·m·s/rad], [0, 100]
+  double armature_kg_m2 = 0.045;        ///< the motor and gears' inertia at the joint [kg·m²], [0, 1]
+  double pitch_torque_nm = 8.505;       ///< τ_max of the hip pitch, knee and ankle pitch [N·m], (0, 100]
+  double roll_torque_nm = 13.085;       ///< τ_max of the hip yaw-pitch, hip roll and ankle roll [N·m], (0, 100]
+  double delay_s = 0.01;                ///< from command to motion τ [s], [0, 0.1]
+  /// the curve's end is held this long past the kick phase for the overshoot [s], [0, 0.5]
+  double settle_s = 0.1;
+  /// gap the predicted foot outline keeps to the support foot's [m], [-0.01, 0.1]
+  double min_gap_m = 0.004;
+  void Validate() const;
+};
+
 struct KickEngineConfig {
   double dt_s = 0.01;  ///< tick period [s]; copied into the preview and state-machine configs
   /// Largest yaw of the kicking foot [rad], [0, 1.2]: the foot turns so that its toe, side or
@@ -206,6 +230,7 @@ struct KickEngineConfig {
   /// The ball the kick is planned for, from late and noisy positions (BallFilter).
   BallFilterConfig ball_filter;
   KickDistanceConfig distance;
+  FootTrackingConfig tracking;
   /// Throws std::invalid_argument naming the first bad field and the accepted range.
   void Validate() const;
 };

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -117,6 +118,14 @@ struct KickPlan {
   Eigen::Vector3d swing_back_cached = Eigen::Vector3d::Zero();  ///< P0 as planned for that ball
   double swing_back_share_cached = 1.0;                          ///< its position share
 
+  /// The smallest gap between the kicking foot's outline, as the servos are predicted to move it
+  /// through the kick phase, and the support foot's [m] (KickPlanner::PredictedFootGap; +∞ when
+  /// not predicted). Set by Plan().
+  double predicted_gap_m = std::numeric_limits<double>::infinity();
+  /// The same gap for the commanded joints the prediction drives the servos with (FK of the
+  /// engine's commands: the whole-body IK and the output limiter) [m].
+  double commanded_gap_m = std::numeric_limits<double>::infinity();
+
   bool accepted() const noexcept { return refusal == KickRefusal::kNone; }
 };
 
@@ -215,6 +224,29 @@ class KickPlanner {
   void TimeMove(Side kick_side, const Eigen::Vector2d& com_target, const JointArray& q, bool catch_up,
                 double nominal_s, FootMove* move) const noexcept;
   static constexpr double kMaxMoveS = 1.0;
+
+  /// The smallest gap [m] between the kicking foot's outline and the support foot's that the real
+  /// foot keeps through the kick phase of the timed `plan` (Time()) and tracking.settle_s after
+  /// it, as predicted: tick by tick, the engine's command (the whole-body IK, a copy of the
+  /// engine's, for the sole at the curve's time law with the CoM target `com_target`, through an
+  /// OutputLimiter from `start_q`), then each leg joint as the servo of FootTrackingConfig, the
+  /// command acting tracking.delay_s later and held over its tick (semi-implicit Euler at 1 ms),
+  /// and the sole where the predicted joints put it (WholeBodyIK::CommandedSole, the support
+  /// sole on the ground). The servos start at rest on the command at the curve's start. At a
+  /// sharp bend or stop the underdamped servos carry the foot past its path (in kick_sim 12 mm
+  /// past the commanded path in a heel kick to 150°, more than the planned 1 cm margin).
+  /// The smallest gaps over the same ticks of the predicted foot (`predicted_m`) and of the
+  /// commanded one (`commanded_m`, FK of the commands), +∞ for an untimed plan.
+  struct FootGaps {
+    double predicted_m = std::numeric_limits<double>::infinity();
+    double commanded_m = std::numeric_limits<double>::infinity();
+  };
+  FootGaps PredictedFootGap(const KickPlan& plan, const Eigen::Vector2d& com_target, const JointArray& start_q) const noexcept;
+  /// For a new plan (tracking.check): `plan` timed from the stand pose (Time()) and its
+  /// PredictedFootGap() from the stand pose with the CoM over the support sole, kept in
+  /// KickPlan::predicted_gap_m and commanded_gap_m; true if the predicted gap is at least
+  /// tracking.min_gap_m (or the check is off).
+  bool PredictionKeepsGap(KickPlan* plan) const noexcept;
   /// Whether the kicking foot's outline (bezier.foot_size_m about foot_center_m, mirrored for
   /// the left foot) keeps `clearance_m` [m] from the ball (a circle of ball_radius_m, in the
   /// plane) at the poses move.At(k / samples), k = 1..samples, the ball rolling on from `ball` at

@@ -55,6 +55,7 @@ class WholeBodyIK {
   const Eigen::Isometry3d& torso() const noexcept { return torso_; }
   double torso_yaw() const noexcept { return torso_yaw_; }
   const NaoLegIK& ik() const noexcept { return ik_; }
+  const RobotModel& model() const noexcept { return model_; }
 
  private:
   WholeBodyConfig config_;

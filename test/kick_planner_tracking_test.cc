@@ -1,0 +1,146 @@
+// KickPlanner's prediction of the real kicking foot (PredictedFootGap) and the refusal it drives
+// (tracking.check), over seeded random requests around the feet: with servos stiff, fast and
+// strong the prediction is the command; with the plant's servos a plan is accepted exactly when
+// its prediction keeps tracking.min_gap_m; planning with the check allocates nothing.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "counting_new.h"
+#include "kick_planner_world.h"
+
+namespace naokick {
+namespace {
+
+class KickPlannerTrackingTest : public KickPlannerWorld {
+ protected:
+  // seeded random kicks: balls around the feet, half of them within 3 cm of the placement
+  KickRequest Request(std::mt19937* rng, int i) {
+    std::uniform_real_distribution<double> bx(-0.25, 0.28), by(-0.26, 0.26), bearing(-M_PI, M_PI), jitter(-0.03, 0.03);
+    KickRequest r;
+    r.action = KickAction::kKick;
+    r.mode = i % 3 == 0 ? KickMode::kStrong : KickMode::kPrecise;
+    const double b = bearing(*rng);
+    r.ball_m = {bx(*rng), by(*rng)};
+    const Eigen::Vector2d j(jitter(*rng), jitter(*rng));
+    if (i % 2 == 1) r.ball_m = planner_.Placement(b, r.mode, KickLeg::kAuto, KickRegionTable{}).placement + j;
+    r.target_m = r.ball_m + 2.0 * Eigen::Vector2d(std::cos(b), std::sin(b));
+    return r;
+  }
+
+  // the prediction as Plan() makes it: the plan timed from the stand pose
+  double Predict(KickPlan plan) const {
+    const Side support = Other(plan.choice.kick_side);
+    Eigen::Isometry3d torso = stance_.torso();
+    torso.translation().head<2>() += stance_.SoleCenter(support) - stance_.Center();
+    torso.linear() = Eigen::AngleAxisd(0.5 * plan.foot_yaw_rad, Eigen::Vector3d::UnitZ()) * stance_.torso().linear();
+    planner_.Time(torso, stance_.pose()[static_cast<std::size_t>(Index(JointId::kLHipYawPitch))], &plan);
+    return planner_.PredictedFootGap(plan, stance_.SoleCenter(support), stance_.pose()).predicted_m;
+  }
+};
+
+// Servos 7000 times as stiff, critically damped, without delay or torque limit follow the command
+// within a fraction of a millimetre: the predicted foot's gap is the commanded foot's (to 1 mm).
+// The commanded foot is not the planned one: the whole-body IK turns the torso for the foot's
+// yaw over several ticks, relaxes the sole's roll, and the limiter holds the leg back, so some
+// commanded outlines come inside the margin the planned ones keep (printed).
+TEST_F(KickPlannerTrackingTest, WithIdealServosThePredictedFootIsTheCommandedOne) {
+  FootTrackingConfig& t = config_.tracking;
+  t.check = true;
+  // beyond the ranges a configuration accepts: ω = √(k / I) ≈ 4000 rad/s for I ≈ 0.06 kg·m²,
+  // critically damped (b = 2√(k I)), a lag 2/ω ≈ 0.5 ms; the torque never saturates
+  t.stiffness_nm_per_rad = 1e6;
+  t.damping_nm_s_per_rad = 490.0;
+  t.pitch_torque_nm = 1e9;
+  t.roll_torque_nm = 1e9;
+  t.delay_s = 0.0;
+  t.min_gap_m = -0.01;
+  std::mt19937 rng(31);
+  int accepted = 0, inside = 0;
+  double lowest = 1e9;
+  for (int i = 0; i < 300; ++i) {
+    const KickRequest r = Request(&rng, i);
+    const KickPlan plan = planner_.Plan(r, machine_.Choose(r));
+    if (!plan.accepted()) continue;
+    ++accepted;
+    ASSERT_TRUE(std::isfinite(plan.predicted_gap_m));
+    lowest = std::min(lowest, plan.commanded_gap_m);
+    if (plan.commanded_gap_m < config_.bezier.support_margin_m) ++inside;
+    ASSERT_NEAR(plan.predicted_gap_m, plan.commanded_gap_m, 0.001)
+        << "ball " << r.ball_m.transpose() << " target " << r.target_m.transpose();
+  }
+  std::printf("%d accepted plans; %d commanded feet inside the planned margin, to %.4f m\n", accepted, inside, lowest);
+  EXPECT_GT(accepted, 50);
+}
+
+// With the plant's servos: a plan is accepted with its best face exactly when that face's
+// prediction (check off) keeps min_gap_m, and every accepted plan's prediction keeps it; a
+// refused one names the feet (or tries the next face, which then keeps it).
+TEST_F(KickPlannerTrackingTest, APlanIsAcceptedExactlyWhenItsPredictedFootKeepsTheGap) {
+  config_.tracking.min_gap_m = 0.004;
+  std::mt19937 rng(32);
+  int compared = 0, refused = 0, other_face = 0;
+  double below_margin = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    const KickRequest r = Request(&rng, i);
+    const KickChoice choice = machine_.Choose(r);
+    config_.tracking.check = false;
+    const KickPlan free = planner_.Plan(r, choice);
+    config_.tracking.check = true;
+    const KickPlan checked = planner_.Plan(r, choice);
+    if (!free.accepted()) {
+      EXPECT_FALSE(checked.accepted()) << "the check only refuses";
+      continue;
+    }
+    ++compared;
+    const double g = Predict(free);
+    below_margin = std::max(below_margin, config_.bezier.support_margin_m - g);
+    if (checked.accepted()) {
+      EXPECT_GE(checked.predicted_gap_m, config_.tracking.min_gap_m);
+      if (checked.face_normal_rad == free.face_normal_rad) {
+        EXPECT_GE(g, config_.tracking.min_gap_m) << "ball " << r.ball_m.transpose();
+        EXPECT_NEAR(checked.predicted_gap_m, g, 1e-9);
+      } else {
+        ++other_face;
+        EXPECT_LT(g, config_.tracking.min_gap_m);
+      }
+    } else {
+      ++refused;
+      EXPECT_LT(g, config_.tracking.min_gap_m) << "ball " << r.ball_m.transpose();
+      EXPECT_EQ(checked.refusal, KickRefusal::kFeetTooClose);
+    }
+  }
+  std::printf("%d plans compared: %d refused for the predicted foot, %d with another face; the prediction came "
+              "up to %.4f m inside the planned margin\n",
+              compared, refused, other_face, below_margin);
+  EXPECT_GT(compared, 50);
+}
+
+// Plan() with the check runs in the tick that accepts a kick: the prediction copies the engine's
+// whole-body IK and an output limiter onto the stack, nothing on the heap.
+TEST_F(KickPlannerTrackingTest, PlanningWithThePredictionAllocatesNothing) {
+#ifndef NAOKICK_COUNT_ALLOCATIONS
+  GTEST_SKIP() << "allocation counting is disabled under AddressSanitizer";
+#else
+  config_.tracking.check = true;
+  std::mt19937 rng(33);
+  int predicted = 0;
+  for (int i = 0; i < 60; ++i) {
+    const KickRequest r = Request(&rng, i);
+    const KickChoice choice = machine_.Choose(r);
+    naokick_test::g_news = 0;
+    naokick_test::g_counting = true;
+    const KickPlan plan = planner_.Plan(r, choice);
+    naokick_test::g_counting = false;
+    EXPECT_EQ(naokick_test::g_news.load(), 0) << "ball " << r.ball_m.transpose();
+    if (std::isfinite(plan.predicted_gap_m)) ++predicted;
+  }
+  EXPECT_GT(predicted, 10);
+#endif
+}
+
+}  // namespace
+}  // namespace naokick
