@@ -305,3 +305,11 @@ foreach(_case "150;${_heel_150}" "m150;--ball;-0.11,-0.13;--target;-1.842051,-1.
 endforeach()
 naokick_experiment(tracking_check_default_kick CHECKS --status ok --max-error 5 --max-leg-contact-ticks 0
                    ARGS --config ${PROJECT_SOURCE_DIR}/config/predicted_foot_check.yaml)
+# 8d. the prediction against kick_sim over a seeded sample of the kick map shifted by 1 cm (1500 of
+#     its 8424 runs, about 70 accepted; the prediction on, refusing nothing): never more than 5 mm
+#     wider than the real gap between the soles' outlines (over the 773 accepted kicks of both
+#     whole maps at most 4.2 mm), median error within [-2.5, 0.5] mm (-1.0 mm on both maps), and no
+#     kick the check keeps at 4 mm has its feet touch (the sample holds one of the two that do).
+add_test(NAME experiment_tracking_prediction_sample
+         COMMAND sh -c "out=$(mktemp) && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweep.py --out \"$out\" --kick-sim $<TARGET_FILE:kick_sim> --jobs 2 --ball-x=-0.25:0.27:27 --ball-y=-0.25:0.25:26 --bearing=-180:150:12 --sample 1500 --seed 2 kick -- --config ${PROJECT_SOURCE_DIR}/test/config/predict_feet_only.yaml >/dev/null && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/feet_gaps.py \"$out\" --min-kicks 40 --max-wider 0.005 --median=-0.0025,0.0005 --no-touch-at 0.004; rc=$?; rm -f \"$out\"; exit $rc")
+set_tests_properties(experiment_tracking_prediction_sample PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
