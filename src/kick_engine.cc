@@ -62,17 +62,6 @@ PreviewControllerConfig PreviewConfig(const KickEngineConfig& c, const Stance& s
 // (the foot follows its command ~foot_lag_s late, a few cm at the end of a kick)
 constexpr double kReturnBallClearanceM = 0.03;
 
-// Ticks of the kick phase: the curve's ticks plus the foot's tracking lag. The servos follow
-// the commanded foot about distance.foot_lag_s late, so when the command reaches the curve's
-// end the real foot is still on its way through the ball (a heel kick strikes in the phase's
-// last ticks). The command holds the curve's end until the lagging foot has got there too, and
-// only then does the return start to reverse it: started at once, the return swept the foot
-// sideways while its heel was still on the slow ball and dragged it (the +-150 deg heel kicks
-// erred ~40 deg with every link mass +2 % or the faster phase split, instead of ~8 deg).
-int FootLagTicks(const KickEngineConfig& c) {
-  return std::max(0, static_cast<int>(std::ceil(c.distance.foot_lag_s / c.dt_s - 1e-6)));
-}
-int KickPhaseTicks(const KickPlan& plan, const KickEngineConfig& c) { return plan.choice.num_points + FootLagTicks(c); }
 
 }  // namespace
 
@@ -293,7 +282,7 @@ struct KickEngine::Impl {
     if (request.action == KickAction::kKick) {
       // the kick phase's length from the curve planned at acceptance (re-timed when it starts)
       planner.Time(body.torso(), limiter.last()[Index(JointId::kLHipYawPitch)], &plan);
-      machine.SetKickTicks(KickPhaseTicks(plan, config));
+      machine.SetKickTicks(planner.KickPhaseTicks(plan));
     }
     PlanZmpFrom(Phase::kLean, tick, stance.Center());
     foot_from = stance.ground_sole(kick_side);
@@ -326,7 +315,7 @@ struct KickEngine::Impl {
     (void)planner.StartCurve(request, foot_target, &plan);
     const int planned = machine.PhaseTicks(Phase::kKick);
     planner.Time(body.torso(), limiter.last()[Index(JointId::kLHipYawPitch)], &plan);
-    machine.SetKickTicks(KickPhaseTicks(plan, config));
+    machine.SetKickTicks(planner.KickPhaseTicks(plan));
     // the kick phase changed its length: the ZMP's way back to the middle moves with it.
     if (machine.PhaseTicks(Phase::kKick) != planned) PlanZmpFrom(Phase::kKick, tick + 1, stance.SoleCenter(Other(kick_side)));
   }
@@ -341,11 +330,7 @@ struct KickEngine::Impl {
     const int nominal = machine.PhaseTicks(p);
     // the return starts after the kick, whose end may lie beyond reach: the joints catch up first
     planner.TimeMove(kick_side, com_target, limiter.last(), p == Phase::kReturn, nominal * config.dt_s, &move);
-    // whole ticks (half a tick more than the nominal length is not worth one), the time law
-    // scaled to fill them
-    const int needed = std::max(nominal, static_cast<int>(std::ceil(move.duration_s() / config.dt_s - 0.5)));
-    const double scale = needed * config.dt_s / move.duration_s();
-    for (double& t : move.time_s) t *= scale;
+    const int needed = planner.FitToTicks(nominal, &move);
     if (needed == nominal) return;
     machine.StretchPhase(p, needed);
     PlanZmpFrom(p, tick + 1, balance.zmp().At(tick));
@@ -755,7 +740,7 @@ void KickEngine::SetRegionTable(const KickRegionTable& table) noexcept { impl_->
 
 KickPlacement KickEngine::Placement(double bearing_rad, KickMode mode, KickLeg leg) const noexcept {
   KickPlacement p = impl_->planner.Placement(bearing_rad, mode, leg, impl_->regions);
-  if (p.status == PlacementStatus::kOk) p.duration_s = impl_->machine.KickDuration(p.kick_ticks + FootLagTicks(impl_->config));
+  if (p.status == PlacementStatus::kOk) p.duration_s = impl_->machine.KickDuration(p.kick_ticks + impl_->planner.FootLagTicks());
   return p;
 }
 

@@ -182,6 +182,17 @@ void KickPlanner::TimeMove(Side kick_side, const Eigen::Vector2d& com_target, co
   }
 }
 
+int KickPlanner::FitToTicks(int nominal_ticks, FootMove* move) const noexcept {
+  const int ticks = std::max(nominal_ticks, static_cast<int>(std::ceil(move->duration_s() / config_.dt_s - 0.5)));
+  const double scale = move->duration_s() > 0.0 ? ticks * config_.dt_s / move->duration_s() : 1.0;
+  for (double& t : move->time_s) t *= scale;
+  return ticks;
+}
+
+int KickPlanner::FootLagTicks() const noexcept {
+  return std::max(0, static_cast<int>(std::ceil(config_.distance.foot_lag_s / config_.dt_s - 1e-6)));
+}
+
 int KickPlanner::TicksFor(double kick_time_s) const noexcept {
   const int n = static_cast<int>(std::ceil(kick_time_s / config_.dt_s - 1e-6));
   return std::clamp(n, 1, config_.max_kick_ticks);

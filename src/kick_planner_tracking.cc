@@ -124,9 +124,7 @@ KickPlanner::FootGaps KickPlanner::PredictedFootGap(const KickPlan& plan, const 
   auto fly = [&](Predicted* p, FootMove* move, double nominal_s, bool catch_up) noexcept {
     const int nominal = std::max(1, static_cast<int>(std::lround(nominal_s / dt)));
     TimeMove(side, com_target, p->q, catch_up, nominal * dt, move);
-    const int n = std::max(nominal, static_cast<int>(std::ceil(move->duration_s() / dt - 0.5)));
-    const double scale = move->duration_s() > 0.0 ? n * dt / move->duration_s() : 1.0;
-    for (double& t : move->time_s) t *= scale;
+    const int n = FitToTicks(nominal, move);
     for (int k = 1; k <= n; ++k) step(p, move->At(move->Progress(k * dt)));
   };
 
@@ -151,8 +149,7 @@ KickPlanner::FootGaps KickPlanner::PredictedFootGap(const KickPlan& plan, const 
   FootMove back = SwingBackMove(plan, plan.swing_back, plan.swing_back_position_share);
   fly(&p, &back, phases.swing_back_s, false);
   // the kick phase: the curve at its time law, its end held for the foot's lag (KickPhaseTicks)
-  const int kick_ticks = static_cast<int>(std::ceil(plan.kick_time_s / dt - 1e-6)) +
-                         std::max(0, static_cast<int>(std::ceil(config_.distance.foot_lag_s / dt - 1e-6)));
+  const int kick_ticks = KickPhaseTicks(plan);
   for (int k = 1; k <= kick_ticks; ++k) {
     const double f = std::min(1.0, k * dt / plan.kick_time_s);
     step(&p, SoleAtStrike(plan, StrikePoint(plan, CurveParameter(plan, f))));

@@ -224,6 +224,19 @@ class KickPlanner {
   void TimeMove(Side kick_side, const Eigen::Vector2d& com_target, const JointArray& q, bool catch_up,
                 double nominal_s, FootMove* move) const noexcept;
   static constexpr double kMaxMoveS = 1.0;
+  /// `move`, timed by TimeMove() for `nominal_ticks` ticks, in whole ticks: at least
+  /// nominal_ticks (half a tick more than that is not worth one), its time law scaled to fill
+  /// them. Returns the ticks (the engine stretches the phase to them).
+  int FitToTicks(int nominal_ticks, FootMove* move) const noexcept;
+  /// Ticks the kicking foot's command holds the curve's end for the servos' lag,
+  /// ⌈distance.foot_lag_s / Δt⌉: the servos follow the commanded foot about foot_lag_s late, so
+  /// when the command reaches the curve's end the real foot is still on its way through the ball
+  /// (a heel kick strikes in the phase's last ticks); started at once, the return swept the foot
+  /// sideways while its heel was still on the slow ball and dragged it (the ±150° heel kicks erred
+  /// ~40° with every link mass +2 % or the faster phase split, instead of ~8°).
+  int FootLagTicks() const noexcept;
+  /// Ticks of the kick phase of the timed `plan`: the curve's (choice.num_points) and the lag's.
+  int KickPhaseTicks(const KickPlan& plan) const noexcept { return plan.choice.num_points + FootLagTicks(); }
 
   /// The smallest gap [m] between the kicking foot's outline and the support foot's that the real
   /// foot keeps through the kick phase of the timed `plan` (Time()) and tracking.settle_s after
