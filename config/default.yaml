@@ -113,6 +113,6 @@ distance: {foot_speed_mps: 0.0, foot_lag_s: 0.035, cruise_before_contact_m: 0.01
 # how the kicking leg's servos move it (each joint I q'' = sat(k (q_c(t - delay) - q), +-tau_max) - b q'
 # + gravity, I = armature + the links it moves; kick_sim's plant and the V6 stall torques): the
 # planner refuses a kick whose predicted foot comes within min_gap_m [m] of the support foot
-# (check), following it through the kick phase and settle_s [s] after it
+# (check), following it from the swing back to settle_s [s] after the return
 tracking: {check: false, stiffness_nm_per_rad: 150.0, damping_nm_s_per_rad: 1.084, armature_kg_m2: 0.045,
            pitch_torque_nm: 8.505, roll_torque_nm: 13.085, delay_s: 0.01, settle_s: 0.1, min_gap_m: 0.004}

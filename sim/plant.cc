@@ -711,18 +711,15 @@ PlantTruth NaoPlant::Truth() const noexcept {
     outline[i].center_m = Eigen::Vector2d::Zero();
     outline[i].size_m = Eigen::Vector2d(2.0 * m->geom_size[3 * g], 2.0 * m->geom_size[3 * g + 1]);
   }
+  // the bottom faces' corners on the ground, as hulls (counter-clockwise for convex::Gap)
   std::array<std::array<Eigen::Vector2d, 4>, 2> footprint{};
   std::array<int, 2> footprint_n{};
-  for (int s = 0; s < 2; ++s) {
-    const std::size_t i = static_cast<std::size_t>(s);
-    const int g = foot_geom_[i];
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(d->geom_xmat + 9 * g);
-    const Eigen::Vector3d centre(d->geom_xpos + 3 * g);
+  for (std::size_t i = 0; i < 2; ++i) {
     std::array<Eigen::Vector2d, 4> corners{};
+    const Eigen::Vector2d half = 0.5 * outline[i].size_m;
     for (int k = 0; k < 4; ++k) {
-      const Eigen::Vector3d local((k & 1 ? 1.0 : -1.0) * m->geom_size[3 * g], (k & 2 ? 1.0 : -1.0) * m->geom_size[3 * g + 1],
-                                  -m->geom_size[3 * g + 2]);
-      corners[static_cast<std::size_t>(k)] = (centre + rot * local).head<2>();
+      const Eigen::Vector3d local((k & 1 ? 1.0 : -1.0) * half.x(), (k & 2 ? 1.0 : -1.0) * half.y(), 0.0);
+      corners[static_cast<std::size_t>(k)] = (face[i] * local).head<2>();
     }
     footprint_n[i] = convex::Hull(corners.data(), 4, footprint[i].data(), 4);
   }

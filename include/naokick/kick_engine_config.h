@@ -169,7 +169,7 @@ struct FootTrackingConfig {
   double pitch_torque_nm = 8.505;       ///< τ_max of the hip pitch, knee and ankle pitch [N·m], (0, 100]
   double roll_torque_nm = 13.085;       ///< τ_max of the hip yaw-pitch, hip roll and ankle roll [N·m], (0, 100]
   double delay_s = 0.01;                ///< from command to motion τ [s], [0, 0.1]
-  /// the curve's end is held this long past the kick phase for the overshoot [s], [0, 0.5]
+  /// the lifted pose is held this long after the return for the overshoot [s], [0, 0.5]
   double settle_s = 0.1;
   /// gap the predicted foot outline keeps to the support foot's [m], [-0.01, 0.1]
   double min_gap_m = 0.004;

@@ -119,8 +119,8 @@ struct KickPlan {
   double swing_back_share_cached = 1.0;                          ///< its position share
 
   /// The smallest gap between the kicking foot's outline, as the servos are predicted to move it
-  /// through the kick phase, and the support foot's [m] (KickPlanner::PredictedFootGap; +∞ when
-  /// not predicted). Set by Plan().
+  /// from the swing back to after the return, and the support foot's [m]
+  /// (KickPlanner::PredictedFootGap; +∞ when not predicted). Set by Plan() with tracking.check.
   double predicted_gap_m = std::numeric_limits<double>::infinity();
   /// The same gap for the commanded joints the prediction drives the servos with (FK of the
   /// engine's commands: the whole-body IK and the output limiter) [m].
@@ -238,18 +238,21 @@ class KickPlanner {
   /// Ticks of the kick phase of the timed `plan`: the curve's (choice.num_points) and the lag's.
   int KickPhaseTicks(const KickPlan& plan) const noexcept { return plan.choice.num_points + FootLagTicks(); }
 
-  /// The smallest gap [m] between the kicking foot's outline and the support foot's that the real
-  /// foot keeps through the kick phase of the timed `plan` (Time()) and tracking.settle_s after
-  /// it, as predicted: tick by tick, the engine's command (the whole-body IK, a copy of the
-  /// engine's, for the sole at the curve's time law with the CoM target `com_target`, through an
-  /// OutputLimiter from `start_q`), then each leg joint as the servo of FootTrackingConfig, the
-  /// command acting tracking.delay_s later and held over its tick (semi-implicit Euler at 1 ms),
-  /// and the sole where the predicted joints put it (WholeBodyIK::CommandedSole, the support
-  /// sole on the ground). The servos start at rest on the command at the curve's start. At a
-  /// sharp bend or stop the underdamped servos carry the foot past its path (in kick_sim 12 mm
-  /// past the commanded path in a heel kick to 150°, more than the planned 1 cm margin).
-  /// The smallest gaps over the same ticks of the predicted foot (`predicted_m`) and of the
-  /// commanded one (`commanded_m`, FK of the commands), +∞ for an untimed plan.
+  /// The smallest gaps [m] between the kicking foot's outline and the support foot's, for the real
+  /// foot as predicted (`predicted_m`) and for the commanded one (`commanded_m`), from the swing
+  /// back of the timed `plan` (Time()) to tracking.settle_s after the return; +∞ for an untimed
+  /// plan. Tick by tick: the engine's command (a copy of its whole-body IK with the CoM target
+  /// `com_target`, an OutputLimiter from `start_q`; the swing back and the return timed as the
+  /// engine times them, TimeMove() and FitToTicks(), the return both level and raised over the
+  /// ball; the curve at its time law, its end held for FootLagTicks()), acting tracking.delay_s
+  /// later and held over its tick; each joint of the kicking leg as the torque-limited servo of
+  /// FootTrackingConfig (implicit Euler in spring and damper at 1 ms; inertia and gravity torque
+  /// from RobotModel::LoadOnJoint every 5 ticks; the hip yaw-pitch also turning the body above
+  /// the support hip), the support leg following its command less its give (τ_all − τ)/k, all at
+  /// rest at the lifted neutral pose first; the sole where the joints put it
+  /// (WholeBodyIK::CommandedSole, the support sole on the ground). At a sharp bend or stop the
+  /// saturated servos carry the foot past its path (in kick_sim 12 mm inside the commanded path in
+  /// a heel kick to 150°, more than the planned 1 cm margin).
   struct FootGaps {
     double predicted_m = std::numeric_limits<double>::infinity();
     double commanded_m = std::numeric_limits<double>::infinity();
