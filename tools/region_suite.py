@@ -102,11 +102,8 @@ def main():
         for b in MAIN + others:
             q = query(region_bin, b, mode, a.regions)
             if q is None:
-                # the engine accepts this kick from no ball near the feet (naokick_region says so):
-                # no region is claimed, nothing to check; a main bearing must have a kick
-                print(f"{mode:7} {b:8.2f} deg: no placement (the engine refuses this kick from every ball near the feet)")
-                if b in MAIN:
-                    failed.append(f"{mode} {b}: no placement")
+                print(f"{mode:7} {b:8.2f} deg: no placement")
+                failed.append(f"{mode} {b}: no placement")
                 continue
             poly = [tuple(v) for v in q["region"]]
             if not poly:
