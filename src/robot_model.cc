@@ -294,6 +294,42 @@ RobotModel::AxisLoad RobotModel::LoadOnJoint(const LinkPoses& poses, int joint, 
   return load;
 }
 
+RobotModel::LegInertia RobotModel::ChainInertia(const LinkPoses& poses, const std::array<int, 6>& chain) const noexcept {
+  LegInertia m = LegInertia::Zero();
+  // each chain joint's link (the link it moves), axis and origin
+  std::array<int, 6> at{};
+  std::array<Eigen::Vector3d, 6> axis{}, origin{};
+  for (std::size_t j = 0; j < chain.size(); ++j) {
+    at[j] = -1;
+    for (int i = 0; i < num_links_ && at[j] < 0; ++i) {
+      if (links_[static_cast<std::size_t>(i)].joint == chain[j]) at[j] = i;
+    }
+    if (at[j] < 0) return m;
+    const Eigen::Isometry3d& frame = poses[static_cast<std::size_t>(at[j])];
+    axis[j] = frame.linear() * links_[static_cast<std::size_t>(at[j])].axis.normalized();
+    origin[j] = frame.translation();
+  }
+  // moved[i][j]: link i lies below chain joint j (links are stored parents first)
+  std::array<std::array<bool, 6>, kMaxLinks> moved{};
+  for (int i = 0; i < num_links_; ++i) {
+    const Link& link = links_[static_cast<std::size_t>(i)];
+    for (std::size_t j = 0; j < chain.size(); ++j) {
+      moved[static_cast<std::size_t>(i)][j] = i == at[j] || (link.parent >= 0 && moved[static_cast<std::size_t>(link.parent)][j]);
+    }
+  }
+  for (int i = 0; i < num_links_; ++i) {
+    const Link& link = links_[static_cast<std::size_t>(i)];
+    if (link.mass_kg <= 0.0 || !moved[static_cast<std::size_t>(i)][0]) continue;
+    const Eigen::Vector3d c = poses[static_cast<std::size_t>(i)] * link.com_m;
+    Eigen::Matrix<double, 3, 6> jac = Eigen::Matrix<double, 3, 6>::Zero();
+    for (std::size_t j = 0; j < chain.size(); ++j) {
+      if (moved[static_cast<std::size_t>(i)][j]) jac.col(static_cast<Eigen::Index>(j)) = axis[j].cross(c - origin[j]);
+    }
+    m.noalias() += link.mass_kg * jac.transpose() * jac;
+  }
+  return m;
+}
+
 Eigen::Vector3d RobotModel::CenterOfMass(const LinkPoses& poses) const noexcept {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i = 0; i < num_links_; ++i) {

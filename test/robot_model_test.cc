@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include "naokick/support_polygon.h"
 
 namespace naokick {
@@ -122,6 +124,52 @@ TEST_F(RobotModelTest, LoadOnJointMatchesFiniteDifferencesOfTheLinks) {
   EXPECT_NEAR(model_.LoadOnJoint(at, ankle, g).all_gravity_torque_nm, expected, 1e-6);
   // a joint the model does not have
   EXPECT_EQ(model_.LoadOnJoint(at, -1, g).inertia_kg_m2, 0.0);
+}
+
+// ChainInertia against finite differences of the links' CoMs: with the torso still, the kinetic
+// energy of the point masses for joint rates v is ½ Σ m |Σ_j ∂c/∂q_j v_j|², so M_ij = Σ m
+// ∂c/∂q_i · ∂c/∂q_j over every link (a link a joint does not move has ∂c/∂q = 0); its diagonal
+// is LoadOnJoint's inertia, and a bent knee couples the hip pitch and the knee.
+TEST_F(RobotModelTest, ChainInertiaMatchesFiniteDifferencesOfTheLinks) {
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    JointArray q{};
+    const double s = side == Side::kLeft ? 1.0 : -1.0;
+    const std::array<double, 6> pose = {-0.3, 0.2 * s, -0.6, 1.1, -0.5, 0.1 * s};
+    std::array<int, 6> chain{};
+    for (int j = 0; j < 6; ++j) {
+      chain[static_cast<std::size_t>(j)] = LegJoint(side, j);
+      q[static_cast<std::size_t>(LegJoint(side, j))] = pose[static_cast<std::size_t>(j)];
+    }
+    RobotModel::LinkPoses at{}, moved{};
+    model_.ForwardKinematics(q, &at);
+    const double h = 1e-6;
+    // ∂c_l/∂q_j for every link l and chain joint j
+    std::array<std::array<Eigen::Vector3d, 6>, RobotModel::kMaxLinks> d{};
+    for (int j = 0; j < 6; ++j) {
+      JointArray q2 = q;
+      q2[static_cast<std::size_t>(chain[static_cast<std::size_t>(j)])] += h;
+      model_.ForwardKinematics(q2, &moved);
+      for (int l = 0; l < model_.num_links(); ++l) {
+        d[static_cast<std::size_t>(l)][static_cast<std::size_t>(j)] = (moved[l] * model_.link_com_m(l) - at[l] * model_.link_com_m(l)) / h;
+      }
+    }
+    const RobotModel::LegInertia m = model_.ChainInertia(at, chain);
+    const Eigen::Vector3d g(0.0, 0.0, -9.81);
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        double expected = 0.0;
+        for (int l = 0; l < model_.num_links(); ++l) {
+          expected += model_.link_mass_kg(l) * d[static_cast<std::size_t>(l)][static_cast<std::size_t>(i)].dot(d[static_cast<std::size_t>(l)][static_cast<std::size_t>(j)]);
+        }
+        EXPECT_NEAR(m(i, j), expected, 1e-6) << i << "," << j;
+      }
+      EXPECT_NEAR(m(i, i), model_.LoadOnJoint(at, chain[static_cast<std::size_t>(i)], g).inertia_kg_m2, 1e-12);
+    }
+    // hip pitch and knee: coupled (the shank and foot swing with both)
+    EXPECT_GT(std::abs(m(2, 3)), 0.1 * std::sqrt(m(2, 2) * m(3, 3)));
+    EXPECT_TRUE(m.isApprox(m.transpose(), 1e-12));
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<RobotModel::LegInertia>(m).eigenvalues().minCoeff(), 0.0);
+  }
 }
 
 // The whole-body CoM over random poses is checked against MuJoCo's subtree CoM of the scene in

@@ -102,6 +102,15 @@ class RobotModel {
   };
   AxisLoad LoadOnJoint(const LinkPoses& poses, int joint, const Eigen::Vector3d& gravity) const noexcept;
 
+  /// The joint-space inertia of the leg chain `chain` (kNumLegJoints JointId indices, hip to
+  /// ankle, each the child of the one before) with the torso held still, at the link poses
+  /// `poses`: M = Σ_l m_l J_lᵀ J_l over the links below the first joint as point masses at their
+  /// CoMs c_l, J_l's column j = a_j × (c_l − p_j) for each chain joint j above link l (zero
+  /// otherwise) [kg·m²]. Its diagonal is LoadOnJoint()'s inertia; the off-diagonal terms couple
+  /// the joints (a bent knee's shank swings with the hip pitch).
+  using LegInertia = Eigen::Matrix<double, 6, 6>;
+  LegInertia ChainInertia(const LinkPoses& poses, const std::array<int, 6>& chain) const noexcept;
+
  private:
   RobotModel() = default;
   void Load(const std::string& urdf_xml, const std::string& source_name);
