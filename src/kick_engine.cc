@@ -330,7 +330,11 @@ struct KickEngine::Impl {
     const int nominal = machine.PhaseTicks(p);
     // the return starts after the kick, whose end may lie beyond reach: the joints catch up first
     planner.TimeMove(kick_side, com_target, limiter.last(), p == Phase::kReturn, nominal * config.dt_s, &move);
-    const int needed = planner.FitToTicks(nominal, &move);
+    // at least as long as the prediction the plan passed flew it (KickPlan::predicted_*_ticks)
+    const int predicted = p != Phase::kReturn ? 0
+                          : move.rise_m > 0.0 ? plan.predicted_raised_return_ticks
+                                              : plan.predicted_return_ticks;
+    const int needed = planner.FitToTicks(std::max(nominal, predicted), &move);
     if (needed == nominal) return;
     machine.StretchPhase(p, needed);
     PlanZmpFrom(p, tick + 1, balance.zmp().At(tick));

@@ -397,6 +397,7 @@ KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool s
 
 bool KickPlanner::PredictionKeepsGap(KickPlan* plan) const noexcept {
   plan->predicted_gap_m = plan->commanded_gap_m = std::numeric_limits<double>::infinity();
+  plan->predicted_return_ticks = plan->predicted_raised_return_ticks = 0;
   if (!config_.tracking.check) return true;
   // timed as the engine will time it from the stand pose
   const Side support = Other(plan->choice.kick_side);
@@ -405,6 +406,8 @@ bool KickPlanner::PredictionKeepsGap(KickPlan* plan) const noexcept {
   const FootGaps gaps = PredictedFootGap(*plan, stance_.SoleCenter(support), stance_.pose());
   plan->predicted_gap_m = gaps.predicted_m;
   plan->commanded_gap_m = gaps.commanded_m;
+  plan->predicted_return_ticks = gaps.return_ticks;
+  plan->predicted_raised_return_ticks = gaps.raised_return_ticks;
   return plan->predicted_gap_m >= config_.tracking.min_gap_m;  // false for NaN too
 }
 

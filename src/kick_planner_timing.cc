@@ -144,9 +144,9 @@ Eigen::Vector3d KickPlanner::StrikePoint(const KickPlan& plan, double t) noexcep
 }
 
 void KickPlanner::TimeMove(Side kick_side, const Eigen::Vector2d& com_target, const JointArray& q, bool catch_up,
-                           double nominal_s, FootMove* move) const noexcept {
+                           double nominal_s, FootMove* move, const WholeBodyIK* from_body) const noexcept {
   constexpr int kSamples = FootMove::kSamples;
-  WholeBodyIK probe = body_;
+  WholeBodyIK probe = from_body != nullptr ? *from_body : body_;
   JointArray now = q, before = q;
   // need[i]: [s] the joints' way over sample interval i at f v_j; with catch_up the first
   // interval's way also takes each joint from its command q_j to the start

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Cholesky>
+
 #include "naokick/convex_polygon.h"
 #include "naokick/kick_engine_config.h"
 #include "naokick/kick_planner.h"
@@ -33,9 +35,12 @@ struct Predicted {
   JointArray command{};  // the last command
   JointArray actual{};   // where the joints are
   std::array<JointArray, kMaxDelayTicks + 1> in_flight{};
-  // per joint of the kicking leg (its order: hip yaw-pitch, hip roll, hip pitch, knee, ankle
-  // pitch, ankle roll): velocity, inertia and gravity torque; how far each support-leg joint gives
-  std::array<double, kNumLegJoints> rate{}, inertia{}, gravity{}, sag{};
+  // the kicking leg's joints (in their order: hip yaw-pitch, hip roll, hip pitch, knee, ankle
+  // pitch, ankle roll): gravity torque, velocity and joint-space inertia (the links they move,
+  // RobotModel::ChainInertia, plus the armature); how far each support-leg joint gives
+  std::array<double, kNumLegJoints> gravity{}, sag{};
+  Eigen::Matrix<double, kNumLegJoints, 1> rate = Eigen::Matrix<double, kNumLegJoints, 1>::Zero();
+  RobotModel::LegInertia inertia = RobotModel::LegInertia::Identity();
   int tick = 0;
 };
 
@@ -61,32 +66,35 @@ KickPlanner::FootGaps KickPlanner::PredictedFootGap(const KickPlan& plan, const 
   const Corners& support_outline = ground_outline_[static_cast<std::size_t>(support)];
   auto at = [](Side s, int j) { return static_cast<std::size_t>(LegJoint(s, j)); };
 
-  // the loads at the predicted pose: the kicking leg's inertia (armature + the links it moves)
-  // and gravity torque per joint, and how far each support-leg joint gives under the weight
+  // the loads at the predicted pose: the kicking leg's joint-space inertia (the links it moves,
+  // their couplings, the armature) and gravity torque per joint, and how far each support-leg joint gives under the weight
   // above it, −(τ_all − τ) / k
   RobotModel::LinkPoses poses;
   auto loads = [&](Predicted* p) noexcept {
     model.ForwardKinematics(p->actual, &poses);
     const Eigen::Isometry3d ground_to_torso = stance_.ground_sole(support) * model.SolePose(support, p->actual).inverse();
     const Eigen::Vector3d g = ground_to_torso.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -9.81);
+    std::array<int, kNumLegJoints> chain{};
     for (int j = 0; j < kNumLegJoints; ++j) {
       const std::size_t u = static_cast<std::size_t>(j);
+      chain[u] = LegJoint(side, j);
       const RobotModel::AxisLoad kick = model.LoadOnJoint(poses, LegJoint(side, j), g);
       const RobotModel::AxisLoad held = model.LoadOnJoint(poses, LegJoint(support, j), g);
-      p->inertia[u] = c.armature_kg_m2 + kick.inertia_kg_m2;
       p->gravity[u] = kick.gravity_torque_nm;
       p->sag[u] = -(held.all_gravity_torque_nm - held.gravity_torque_nm) / c.stiffness_nm_per_rad;
     }
+    p->inertia = model.ChainInertia(poses, chain);
+    p->inertia.diagonal().array() += c.armature_kg_m2;
     // the hip yaw-pitch motor turns both hips: with the support foot on the ground it also turns
     // the body above the support leg's hip about that leg's axis
     const RobotModel::AxisLoad held = model.LoadOnJoint(poses, LegJoint(support, 0), g);
-    p->inertia[0] += held.all_inertia_kg_m2 - held.inertia_kg_m2;
+    p->inertia(0, 0) += held.all_inertia_kg_m2 - held.inertia_kg_m2;
     p->gravity[0] -= held.all_gravity_torque_nm - held.gravity_torque_nm;
   };
 
   // one tick: the engine's command for the kicking sole at `sole` (the whole-body IK, the
   // limiter's leg in the air), acting `delay` ticks later; the support leg follows it, giving
-  // under its load, the kicking leg's joints as servos I q̈ = sat(k (q_c − q)) − b q̇ + τ_g
+  // under its load, the kicking leg's joints as servos M q̈ = sat(k (q_c − q)) − b q̇ + τ_g
   auto step = [&](Predicted* p, const Eigen::Isometry3d& sole) noexcept {
     (void)p->probe.Solve(com_target, side, true, sole, &p->q);
     p->limiter.Limit(p->q, &p->command, side);
@@ -97,20 +105,22 @@ KickPlanner::FootGaps KickPlanner::PredictedFootGap(const KickPlan& plan, const 
     if (p->tick++ % kLoadTicks == 0) loads(p);
     for (int j = 1; j < kNumLegJoints; ++j) p->actual[at(support, j)] = drive[at(support, j)] + p->sag[static_cast<std::size_t>(j)];
     for (int s = 0; s < substeps; ++s) {
+      // implicit Euler in the springs and the dampers (stable for any gains), the saturated
+      // torques and gravity explicit: (M + h B + h² K) v⁺ = M v + h (f + τ_g), K the springs of
+      // the joints not saturated, f their spring force or the saturated torque
+      RobotModel::LegInertia a = p->inertia;
+      Eigen::Matrix<double, kNumLegJoints, 1> rhs = p->inertia * p->rate;
       for (int j = 0; j < kNumLegJoints; ++j) {
         const std::size_t u = static_cast<std::size_t>(j);
         const std::size_t n = at(side, j);
-        // implicit Euler in the spring and the damper (stable for any gains), the saturated
-        // torque and gravity explicit
-        const double inertia = std::max(p->inertia[u], 1e-6);
         const double spring = c.stiffness_nm_per_rad * (drive[n] - p->actual[n]);
         const bool saturated = std::abs(spring) > torque_max[u];
         const double push = saturated ? std::copysign(torque_max[u], spring) : spring;
-        const double stiff = saturated ? 0.0 : c.stiffness_nm_per_rad;
-        p->rate[u] = (p->rate[u] + h / inertia * (push + p->gravity[u])) /
-                     (1.0 + h * c.damping_nm_s_per_rad / inertia + h * h * stiff / inertia);
-        p->actual[n] += h * p->rate[u];
+        a(j, j) += h * c.damping_nm_s_per_rad + (saturated ? 0.0 : h * h * c.stiffness_nm_per_rad);
+        rhs(j) += h * (push + p->gravity[u]);
       }
+      p->rate = a.llt().solve(rhs);
+      for (int j = 0; j < kNumLegJoints; ++j) p->actual[at(side, j)] += h * p->rate(j);
       p->actual[at(support, 0)] = p->actual[at(side, 0)];
     }
     const Corners real = OutlineCorners(side, p->probe.CommandedSole(side, p->actual));
@@ -123,8 +133,9 @@ KickPlanner::FootGaps KickPlanner::PredictedFootGap(const KickPlan& plan, const 
   // nominal phase, whole ticks)
   auto fly = [&](Predicted* p, FootMove* move, double nominal_s, bool catch_up) noexcept {
     const int nominal = std::max(1, static_cast<int>(std::lround(nominal_s / dt)));
-    TimeMove(side, com_target, p->q, catch_up, nominal * dt, move);
+    TimeMove(side, com_target, p->q, catch_up, nominal * dt, move, &p->probe);
     const int n = FitToTicks(nominal, move);
+    if (catch_up) (move->rise_m > 0.0 ? gaps.raised_return_ticks : gaps.return_ticks) = n;
     for (int k = 1; k <= n; ++k) step(p, move->At(move->Progress(k * dt)));
   };
 
@@ -148,11 +159,16 @@ KickPlanner::FootGaps KickPlanner::PredictedFootGap(const KickPlan& plan, const 
   const PhaseDurations& phases = config_.phases.durations;
   FootMove back = SwingBackMove(plan, plan.swing_back, plan.swing_back_position_share);
   fly(&p, &back, phases.swing_back_s, false);
-  // the kick phase: the curve at its time law, its end held for the foot's lag (KickPhaseTicks)
-  const int kick_ticks = KickPhaseTicks(plan);
+  // the kick phase: the curve at its time law, its end held for the foot's lag (KickPhaseTicks);
+  // timed, as the engine times it when the phase begins, for the torso and the hip yaw-pitch the
+  // swing back left (the leg's IK, and so the joints' way and the raised path's reach, depend on
+  // them: at the foot's yaw limit the hip yaw-pitch is −0.5 rad there, 0 at the stand pose)
+  KickPlan kick = plan;
+  Time(p.probe.torso(), p.command[static_cast<std::size_t>(Index(JointId::kLHipYawPitch))], &kick);
+  const int kick_ticks = KickPhaseTicks(kick);
   for (int k = 1; k <= kick_ticks; ++k) {
-    const double f = std::min(1.0, k * dt / plan.kick_time_s);
-    step(&p, SoleAtStrike(plan, StrikePoint(plan, CurveParameter(plan, f))));
+    const double f = std::min(1.0, k * dt / kick.kick_time_s);
+    step(&p, SoleAtStrike(kick, StrikePoint(kick, CurveParameter(kick, f))));
   }
   // the return to the lifted neutral pose from where the command is, level (the ball kicked
   // away) and raised over the ball (the engine decides when the kick is done), then the lifted
@@ -160,7 +176,7 @@ KickPlanner::FootGaps KickPlanner::PredictedFootGap(const KickPlan& plan, const 
   const int hold = static_cast<int>(std::ceil(c.settle_s / dt - 1e-6));
   Predicted raised = p;
   for (Predicted* r : {&p, &raised}) {
-    FootMove home = ReturnMove(plan, plan.return_rotation_share);
+    FootMove home = ReturnMove(kick, kick.return_rotation_share);
     home.from = r->probe.CommandedSole(side, r->q);
     home.rise_m = r == &raised ? config_.bezier.ball_radius_m : 0.0;
     fly(r, &home, phases.return_s, true);

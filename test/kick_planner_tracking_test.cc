@@ -119,6 +119,33 @@ TEST_F(KickPlannerTrackingTest, APlanIsAcceptedExactlyWhenItsPredictedFootKeepsT
   EXPECT_GT(compared, 50);
 }
 
+// The engine's return lasts at least the ticks the check flew it for (KickPlan::predicted_*_ticks):
+// a plan keeps its prediction's return ticks, at least the nominal return, the raised one (over the
+// ball) at least as long as the level one.
+TEST_F(KickPlannerTrackingTest, APlanKeepsTheReturnTicksItsPredictionFlew) {
+  config_.tracking.check = true;
+  config_.tracking.min_gap_m = -0.01;
+  std::mt19937 rng(34);
+  const int nominal_return = static_cast<int>(std::lround(config_.phases.durations.return_s / config_.dt_s));
+  int accepted = 0, longer = 0;
+  for (int i = 0; i < 200; ++i) {
+    const KickRequest r = Request(&rng, i);
+    const KickPlan plan = planner_.Plan(r, machine_.Choose(r));
+    if (!plan.accepted()) continue;
+    ++accepted;
+    EXPECT_GE(plan.predicted_return_ticks, nominal_return);
+    EXPECT_GE(plan.predicted_raised_return_ticks, plan.predicted_return_ticks);
+    if (plan.predicted_raised_return_ticks > nominal_return) ++longer;
+    const Side support = Other(plan.choice.kick_side);
+    const KickPlanner::FootGaps gaps = planner_.PredictedFootGap(plan, stance_.SoleCenter(support), stance_.pose());
+    EXPECT_EQ(gaps.return_ticks, plan.predicted_return_ticks);
+    EXPECT_EQ(gaps.raised_return_ticks, plan.predicted_raised_return_ticks);
+  }
+  std::printf("%d accepted plans, %d with a raised return longer than the nominal\n", accepted, longer);
+  EXPECT_GT(accepted, 40);
+  EXPECT_GT(longer, 0);
+}
+
 // Plan() with the check runs in the tick that accepts a kick: the prediction copies the engine's
 // whole-body IK and an output limiter onto the stack, nothing on the heap.
 TEST_F(KickPlannerTrackingTest, PlanningWithThePredictionAllocatesNothing) {

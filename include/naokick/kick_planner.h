@@ -125,6 +125,13 @@ struct KickPlan {
   /// The same gap for the commanded joints the prediction drives the servos with (FK of the
   /// engine's commands: the whole-body IK and the output limiter) [m].
   double commanded_gap_m = std::numeric_limits<double>::infinity();
+  /// The ticks the prediction timed the level and the raised return for (FootGaps; 0: not
+  /// predicted). The engine's return takes at least as long: timed again when it starts, from
+  /// the joints of then, it came out up to 3 ticks shorter, and the foot swung in ahead of the
+  /// flight the check had passed (a heel kick to −150° from (−0.15, 0.05): 5.5 mm from the
+  /// support foot instead of 11.3 mm).
+  int predicted_return_ticks = 0;
+  int predicted_raised_return_ticks = 0;
 
   bool accepted() const noexcept { return refusal == KickRefusal::kNone; }
 };
@@ -220,9 +227,12 @@ class KickPlanner {
   /// (a neighbour's rate too: between two samples the rate may peak at a kink of q(s), e.g. where
   /// the torso yaw reaches its bound; n_1 on its own). With `catch_up`, n_1 also takes each joint
   /// from q_j to q_j(s_0): after a kick whose end lay beyond reach, the IK's answer at the move's
-  /// start is not the command. In all at most kMaxMoveS (then scaled down uniformly).
+  /// start is not the command. In all at most kMaxMoveS (then scaled down uniformly). The IK is a
+  /// copy of `from_body` (the planner's, the engine's own, when null): PredictedFootGap passes its
+  /// predicted one, whose torso has turned and shifted for the kick by then.
   void TimeMove(Side kick_side, const Eigen::Vector2d& com_target, const JointArray& q, bool catch_up,
-                double nominal_s, FootMove* move) const noexcept;
+                double nominal_s, FootMove* move,
+                const WholeBodyIK* from_body = nullptr) const noexcept;
   static constexpr double kMaxMoveS = 1.0;
   /// `move`, timed by TimeMove() for `nominal_ticks` ticks, in whole ticks: at least
   /// nominal_ticks (half a tick more than that is not worth one), its time law scaled to fill
@@ -246,16 +256,23 @@ class KickPlanner {
   /// engine times them, TimeMove() and FitToTicks(), the return both level and raised over the
   /// ball; the curve at its time law, its end held for FootLagTicks()), acting tracking.delay_s
   /// later and held over its tick; each joint of the kicking leg as the torque-limited servo of
-  /// FootTrackingConfig (implicit Euler in spring and damper at 1 ms; inertia and gravity torque
-  /// from RobotModel::LoadOnJoint every 5 ticks; the hip yaw-pitch also turning the body above
-  /// the support hip), the support leg following its command less its give (τ_all − τ)/k, all at
-  /// rest at the lifted neutral pose first; the sole where the joints put it
-  /// (WholeBodyIK::CommandedSole, the support sole on the ground). At a sharp bend or stop the
-  /// saturated servos carry the foot past its path (in kick_sim 12 mm inside the commanded path in
-  /// a heel kick to 150°, more than the planned 1 cm margin).
+  /// FootTrackingConfig, the leg's joints moving as one body, M q̈ = sat(k (q_c − q)) − b q̇ + τ_g
+  /// (implicit Euler in springs and dampers at 1 ms; M the joint-space inertia of the links the
+  /// leg moves, RobotModel::ChainInertia, plus the armature, and τ_g from
+  /// RobotModel::LoadOnJoint, every 5 ticks: the shank and foot swing with the hip pitch and the
+  /// knee together; the hip yaw-pitch also turning the body above the support hip), the support
+  /// leg following its command less its give (τ_all − τ)/k, all at rest at the lifted neutral
+  /// pose first; the sole where the joints put it (WholeBodyIK::CommandedSole, the support sole on
+  /// the ground). The kick phase is timed again where it begins, from the predicted torso and hip
+  /// yaw-pitch, as the engine times it (Time()), and the moves from the predicted whole-body IK. At a sharp bend or stop the saturated servos carry the foot past its path (in
+  /// kick_sim 12 mm inside the commanded path in a heel kick to 150°, more than the planned 1 cm
+  /// margin).
   struct FootGaps {
     double predicted_m = std::numeric_limits<double>::infinity();
     double commanded_m = std::numeric_limits<double>::infinity();
+    /// the ticks the level and the raised return took (FitToTicks)
+    int return_ticks = 0;
+    int raised_return_ticks = 0;
   };
   FootGaps PredictedFootGap(const KickPlan& plan, const Eigen::Vector2d& com_target, const JointArray& start_q) const noexcept;
   /// For a new plan (tracking.check): `plan` timed from the stand pose (Time()) and its
