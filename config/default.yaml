@@ -110,9 +110,12 @@ ball_filter: {enabled: true, window_s: 0.2, replan_sigmas: 3.0, move_sigmas: 5.0
 # speed the model gives for the requested distance; > 0 fixes it (calibration sweeps)
 distance: {foot_speed_mps: 0.0, foot_lag_s: 0.035, cruise_before_contact_m: 0.01, lift_slope: 1.2,
            strong_lift_slope: 0.0}
-# how the kicking leg's servos move it (each joint I q'' = sat(k (q_c(t - delay) - q), +-tau_max) - b q'
-# + gravity, I = armature + the links it moves; kick_sim's plant and the V6 stall torques): the
+# how the kicking leg's servos move it (M q'' = sat(k (q_c(t - delay) - q), +-tau_max) - b q' + gravity,
+# M the leg's joint-space inertia plus the armature; kick_sim's plant and the V6 stall torques): the
 # planner refuses a kick whose predicted foot comes within min_gap_m [m] of the support foot
-# (check), following it from the swing back to settle_s [s] after the return
-tracking: {check: false, stiffness_nm_per_rad: 150.0, damping_nm_s_per_rad: 1.084, armature_kg_m2: 0.045,
-           pitch_torque_nm: 8.505, roll_torque_nm: 13.085, delay_s: 0.01, settle_s: 0.1, min_gap_m: 0.004}
+# (check), following it from the swing back to settle_s [s] after the return. 2 mm: of the 773
+# accepted kicks of the two kick maps none kept at 2 mm came within 1.7 mm of the support foot (at
+# 0 mm two +-30 deg toe kicks from between the feet, predicted 0.2 mm, overlapped by 2.2 mm), and
+# the heel kicks whose feet touch are predicted -5 mm (README, "Results")
+tracking: {check: true, stiffness_nm_per_rad: 150.0, damping_nm_s_per_rad: 1.084, armature_kg_m2: 0.045,
+           pitch_torque_nm: 8.505, roll_torque_nm: 13.085, delay_s: 0.01, settle_s: 0.1, min_gap_m: 0.002}

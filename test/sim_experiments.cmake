@@ -288,28 +288,28 @@ add_test(NAME tool_calibrate_regions_aim_pass
                  --foot-speeds precise:0.45 --aim-modes precise --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/regions_aim_pass.yaml)
 set_tests_properties(tool_calibrate_regions_aim_pass PROPERTIES LABELS "sim;tools" TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "precise -60 deg: aim pass: 0 deg -> median \\+[0-9.]+ deg, -[0-9.]+ deg -> median [-+][0-9.]+ deg \\(a region\\)[^\n]*\nprecise 60 deg: aim pass: 0 deg -> median -[0-9.]+ deg, [0-9.]+ deg -> median [-+][0-9.]+ deg \\(a region\\)")
-# 8c. the predicted foot (config/predicted_foot_check.yaml; KickPlanner::PredictedFootGap): the heel
+# 8c. the predicted foot (tracking.check, on by default; KickPlanner::PredictedFootGap): the heel
 #     kicks to +-150 deg from (-0.11, +-0.13) pass the planner's 1 cm margin between the commanded
-#     outlines, but the real foot overshoots its command and the feet touch (3 ticks, 1.8 mm deep);
-#     with the prediction (0.7 and 0.3 mm predicted, under the 4 mm kept) the planner refuses them,
-#     naming the feet. The default kick passes the check.
+#     outlines, but the real foot overshoots its command and the feet touch (3 ticks, 1.8 mm deep)
+#     when the check is off; with it (-5.0 mm predicted, under the 2 mm kept) the planner refuses
+#     them, naming the feet. The default kick passes the check.
 set(_heel_150 --ball -0.11,0.13 --target -1.842051,1.13)
-naokick_experiment(tracking_unchecked_heel_kick_feet_touch CHECKS --status ok --min-leg-contact-ticks 1 ARGS ${_heel_150})
+naokick_experiment(tracking_unchecked_heel_kick_feet_touch CHECKS --status ok --min-leg-contact-ticks 1
+                   ARGS ${_heel_150} --config ${PROJECT_SOURCE_DIR}/test/config/tracking_check_off.yaml)
 foreach(_case "150;${_heel_150}" "m150;--ball;-0.11,-0.13;--target;-1.842051,-1.13")
   list(GET _case 0 _name)
   list(SUBLIST _case 1 -1 _args)
-  add_test(NAME experiment_tracking_check_refuses_heel_kick_${_name}
-           COMMAND $<TARGET_FILE:kick_sim> ${_args} --config ${PROJECT_SOURCE_DIR}/config/predicted_foot_check.yaml)
+  add_test(NAME experiment_tracking_check_refuses_heel_kick_${_name} COMMAND $<TARGET_FILE:kick_sim> ${_args})
   set_tests_properties(experiment_tracking_check_refuses_heel_kick_${_name} PROPERTIES LABELS "sim;experiments" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "refused: the kicking foot would pass too close to the support foot")
 endforeach()
-naokick_experiment(tracking_check_default_kick CHECKS --status ok --max-error 5 --max-leg-contact-ticks 0
-                   ARGS --config ${PROJECT_SOURCE_DIR}/config/predicted_foot_check.yaml)
+naokick_experiment(tracking_check_default_kick CHECKS --status ok --max-error 5 --max-leg-contact-ticks 0)
 # 8d. the prediction against kick_sim over a seeded sample of the kick map shifted by 1 cm (1500 of
 #     its 8424 runs, about 70 accepted; the prediction on, refusing nothing): never more than 5 mm
 #     wider than the real gap between the soles' outlines (over the 773 accepted kicks of both
-#     whole maps at most 4.2 mm), median error within [-2.5, 0.5] mm (-1.0 mm on both maps), and no
-#     kick the check keeps at 4 mm has its feet touch (the sample holds one of the two that do).
+#     whole maps at most 5.0 mm), median error within [-2.5, 0.5] mm (-0.9 mm on both
+#     maps), and no kick the check keeps at its 2 mm has its feet touch (the sample holds one of
+#     the two that do).
 add_test(NAME experiment_tracking_prediction_sample
-         COMMAND sh -c "out=$(mktemp) && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweep.py --out \"$out\" --kick-sim $<TARGET_FILE:kick_sim> --jobs 2 --ball-x=-0.25:0.27:27 --ball-y=-0.25:0.25:26 --bearing=-180:150:12 --sample 1500 --seed 2 kick -- --config ${PROJECT_SOURCE_DIR}/test/config/predict_feet_only.yaml >/dev/null && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/feet_gaps.py \"$out\" --min-kicks 40 --max-wider 0.005 --median=-0.0025,0.0005 --no-touch-at 0.004; rc=$?; rm -f \"$out\"; exit $rc")
+         COMMAND sh -c "out=$(mktemp) && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweep.py --out \"$out\" --kick-sim $<TARGET_FILE:kick_sim> --jobs 2 --ball-x=-0.25:0.27:27 --ball-y=-0.25:0.25:26 --bearing=-180:150:12 --sample 1500 --seed 2 kick -- --config ${PROJECT_SOURCE_DIR}/test/config/predict_feet_only.yaml >/dev/null && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/feet_gaps.py \"$out\" --min-kicks 40 --max-wider 0.005 --median=-0.0025,0.0005 --no-touch-at 0.002; rc=$?; rm -f \"$out\"; exit $rc")
 set_tests_properties(experiment_tracking_prediction_sample PROPERTIES LABELS "sim;experiments" TIMEOUT 300)

@@ -162,7 +162,7 @@ struct RequestLimitsConfig {
 /// kick_scene.xml), the NAO V6's servos' stall torques (models/nao_facts.yaml); identify k, b and
 /// the armature on a real robot from a joint's step response.
 struct FootTrackingConfig {
-  bool check = false;  ///< refuse a kick whose predicted foot comes within min_gap_m of the support foot (off: not predicted)
+  bool check = true;  ///< refuse a kick whose predicted foot comes within min_gap_m of the support foot (off: not predicted)
   double stiffness_nm_per_rad = 150.0;  ///< servo gain k [N·m/rad], (0, 10000]
   double damping_nm_s_per_rad = 1.084;  ///< joint damping b [N·m·s/rad], [0, 100]
   double armature_kg_m2 = 0.045;        ///< the motor and gears' inertia at the joint [kg·m²], [0, 1]
@@ -172,7 +172,7 @@ struct FootTrackingConfig {
   /// the lifted pose is held this long after the return for the overshoot [s], [0, 0.5]
   double settle_s = 0.1;
   /// gap the predicted foot outline keeps to the support foot's [m], [-0.01, 0.1]
-  double min_gap_m = 0.004;
+  double min_gap_m = 0.002;
   void Validate() const;
 };
 
