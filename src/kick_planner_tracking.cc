@@ -67,8 +67,8 @@ KickPlanner::FootGaps KickPlanner::PredictedFootGap(const KickPlan& plan, const 
   auto at = [](Side s, int j) { return static_cast<std::size_t>(LegJoint(s, j)); };
 
   // the loads at the predicted pose: the kicking leg's joint-space inertia (the links it moves,
-  // their couplings, the armature) and gravity torque per joint, and how far each support-leg joint gives under the weight
-  // above it, −(τ_all − τ) / k
+  // their couplings, the armature) and gravity torque per joint, and how far each support-leg
+  // joint gives under the weight above it, −(τ_all − τ) / k
   RobotModel::LinkPoses poses;
   auto loads = [&](Predicted* p) noexcept {
     model.ForwardKinematics(p->actual, &poses);
