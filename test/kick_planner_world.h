@@ -19,8 +19,13 @@ namespace naokick {
 
 class KickPlannerWorld : public ::testing::Test {
  protected:
+  // without the foot prediction (tracking.check, on by default): it only refuses plans, so each
+  // property of the accepted plans checked here holds with it too; kick_planner_tracking_test.cc
+  // turns it on and tests it, kick_sim runs it end to end. With it every accepted plan costs
+  // about 2 ms more (ten times that under the sanitizers).
   KickEngineConfig config_ = [] {
     KickEngineConfig c;
+    c.tracking.check = false;
     c.Validate();
     return c;
   }();

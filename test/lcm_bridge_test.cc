@@ -667,7 +667,10 @@ TEST(RemoteEngineTest, LockStepThroughTheBridgeEqualsTheEngine) {
   RemoteEngineConfig rc;
   rc.url = "memq://";
   rc.timeout_s = 0.5;
-  rc.resend_s = 0.05;
+  // no resend on a lossless link as long as each answer comes within resend_s: the tick that
+  // accepts the kick plans it and predicts its foot (about 2 ms; under the sanitizers, which
+  // run this test too, over 50 ms)
+  rc.resend_s = 0.5;
   RemoteEngine remote(rc, &lcm);
   KickRequest request;
   request.action = KickAction::kKick;
