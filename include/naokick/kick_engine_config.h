@@ -153,10 +153,11 @@ struct RequestLimitsConfig {
 };
 
 /// How the kicking leg's servos move it, for KickPlanner's check that the real foot, not only its
-/// command, keeps clear of the support foot (KickPlanner::PredictedFootGap). Each joint of the
-/// kicking leg: I q̈ = sat(k (q_c(t − τ) − q), ±τ_max) − b q̇ + τ_g, I = armature + the inertia of
-/// the links it moves (RobotModel::LoadOnJoint, point masses), τ_g their gravity torque, the command
-/// held over each tick. At kick speed the servos saturate: k × 0.1 rad asks 15 N·m of motors that
+/// command, keeps clear of the support foot (KickPlanner::PredictedFootGap). The kicking leg's
+/// joints together: M q̈ = sat(k (q_c(t − τ) − q), ±τ_max) − b q̇ + τ_g, M the armature on the
+/// diagonal plus the joint-space inertia of the links the leg moves (RobotModel::ChainInertia,
+/// point masses), τ_g their gravity torque (RobotModel::LoadOnJoint), the command held over each
+/// tick. At kick speed the servos saturate: k × 0.1 rad asks 15 N·m of motors that
 /// give 8.5, so the joints accelerate at most about τ_max / I ≈ 150 rad/s² and the foot lags its
 /// command by up to 5 cm where a joint reverses. The defaults are kick_sim's plant (models/
 /// kick_scene.xml), the NAO V6's servos' stall torques (models/nao_facts.yaml); identify k, b and
