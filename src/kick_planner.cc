@@ -7,6 +7,7 @@
 
 #include "kick_planner_internal.h"
 #include "naokick/convex_polygon.h"
+#include "naokick/foot_prediction.h"
 #include "naokick/kick_engine_config.h"
 
 namespace naokick {
@@ -371,8 +372,8 @@ bool KickPlanner::FaceTurnsAlong(double face, double bearing) const noexcept {
   return std::abs(std::remainder(bearing - face, 2.0 * M_PI)) - config_.max_foot_yaw_rad <= face_miss_bound_rad_;
 }
 
-KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool swing_back_ball,
-                                 KickPlan* plan) const noexcept {
+KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool swing_back_ball, KickPlan* plan,
+                                 bool predict) const noexcept {
   const Eigen::Vector2d d = request.target_m - request.ball_m;
   const double aim = AimOffsetFor(std::atan2(d.y(), d.x()), plan->choice);
   // the trim refines an accepted kick and never decides which are: the face as the table aims it
@@ -392,18 +393,38 @@ KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool s
   // foot too. Not for a kick under way (Recheck), which keeps the prediction of its plan: its
   // re-planned swing backs follow a ball that moved a few mm, and a prediction costs several
   // times the rest of a plan (once, for the face as it will fly).
+  if (!predict) {
+    plan->predicted_gap_m = plan->commanded_gap_m = std::numeric_limits<double>::infinity();
+    plan->predicted_return_ticks = plan->predicted_raised_return_ticks = 0;
+    return KickRefusal::kNone;
+  }
   return swing_back_ball && !PredictionKeepsGap(plan) ? KickRefusal::kFeetTooClose : KickRefusal::kNone;
 }
 
 bool KickPlanner::PredictionKeepsGap(KickPlan* plan) const noexcept {
+  FootPrediction prediction(*this);
+  StartPrediction(plan, &prediction);
+  if (!config_.tracking.check) return true;
+  while (!prediction.Advance(std::numeric_limits<int>::max())) {
+  }
+  return FinishPrediction(prediction, plan);
+}
+
+bool KickPlanner::Predicts(const KickPlan& plan) const noexcept { return config_.tracking.check && plan.accepted(); }
+
+void KickPlanner::StartPrediction(KickPlan* plan, FootPrediction* prediction) const noexcept {
   plan->predicted_gap_m = plan->commanded_gap_m = std::numeric_limits<double>::infinity();
   plan->predicted_return_ticks = plan->predicted_raised_return_ticks = 0;
-  if (!config_.tracking.check) return true;
+  if (!config_.tracking.check) return;
   // timed as the engine will time it from the stand pose
   const Side support = Other(plan->choice.kick_side);
   Time(TorsoOverSupport(support, plan->foot_yaw_rad), stance_.pose()[static_cast<std::size_t>(Index(JointId::kLHipYawPitch))],
        plan);
-  const FootGaps gaps = PredictedFootGap(*plan, stance_.SoleCenter(support), stance_.pose());
+  prediction->Start(*plan, stance_.SoleCenter(support), stance_.pose());
+}
+
+bool KickPlanner::FinishPrediction(const FootPrediction& prediction, KickPlan* plan) const noexcept {
+  const FootGaps& gaps = prediction.gaps();
   plan->predicted_gap_m = gaps.predicted_m;
   plan->commanded_gap_m = gaps.commanded_m;
   plan->predicted_return_ticks = gaps.return_ticks;
@@ -511,6 +532,12 @@ bool KickPlanner::BallOnFoot(const Eigen::Vector2d& ball) const noexcept {
 }
 
 KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice) const noexcept {
+  KickRefusal first_reason = KickRefusal::kNone;
+  return PlanFaces(request, choice, 0, true, &first_reason);
+}
+
+KickPlan KickPlanner::PlanFaces(const KickRequest& request, const KickChoice& choice, int first_face, bool predict,
+                                KickRefusal* first_reason) const noexcept {
   KickPlan plan;
   plan.choice = choice;
   // a ball touching a standing foot cannot be kicked (and is not where a ball can lie).
@@ -524,14 +551,17 @@ KickPlan KickPlanner::Plan(const KickRequest& request, const KickChoice& choice)
   RankFaces(choice.kick_side, d, &faces);
   const double bearing = std::atan2(d.y(), d.x());
   // the refusal reports why the best-ranked face fails
-  KickRefusal first_reason = KickRefusal::kNone;
-  for (const double face : faces) {
+  for (int rank = std::max(0, first_face); rank < static_cast<int>(faces.size()); ++rank) {
+    const double face = faces[static_cast<std::size_t>(rank)];
     if (!FaceTurnsAlong(face, bearing)) continue;
-    const KickRefusal why = TryFace(request, face, true, &plan);
-    if (why == KickRefusal::kNone) return plan;
-    if (first_reason == KickRefusal::kNone) first_reason = why;
+    const KickRefusal why = TryFace(request, face, true, &plan, predict);
+    if (why == KickRefusal::kNone) {
+      plan.face_rank = rank;
+      return plan;
+    }
+    if (*first_reason == KickRefusal::kNone) *first_reason = why;
   }
-  plan.refusal = first_reason == KickRefusal::kNone ? KickRefusal::kOutOfReach : first_reason;
+  plan.refusal = *first_reason == KickRefusal::kNone ? KickRefusal::kOutOfReach : *first_reason;
   return plan;
 }
 

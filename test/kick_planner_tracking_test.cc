@@ -11,6 +11,7 @@
 
 #include "counting_new.h"
 #include "kick_planner_world.h"
+#include "naokick/foot_prediction.h"
 
 namespace naokick {
 namespace {
@@ -144,6 +145,71 @@ TEST_F(KickPlannerTrackingTest, APlanKeepsTheReturnTicksItsPredictionFlew) {
   std::printf("%d accepted plans, %d with a raised return longer than the nominal\n", accepted, longer);
   EXPECT_GT(accepted, 40);
   EXPECT_GT(longer, 0);
+}
+
+// The engine predicts a new kick in slices (tracking.slice_ticks) while the kick waits to start:
+// FootPrediction run in slices of any size gives the gaps and return ticks of the prediction in
+// one go, bit for bit, in ⌈units / slice⌉ calls; and planning as the engine does it (PlanFaces
+// without the prediction, the prediction of the face it took, the next rank where it refuses)
+// ends in Plan()'s plan: the same face, refusal, predicted gap and return ticks (half the requests
+// with a 15 mm gap, so that some plans take a face after one the prediction refused).
+TEST_F(KickPlannerTrackingTest, APredictionInSlicesIsThePredictionInOneGo) {
+  config_.tracking.check = true;
+  std::mt19937 rng(35);
+  int compared = 0, next_face = 0, refused_late = 0;
+  for (int i = 0; i < 360; ++i) {
+    config_.tracking.min_gap_m = 0.002;
+    const KickRequest r = Request(&rng, i / 2);
+    // every other request with a wide gap: the prediction refuses more faces, and the next is tried
+    if (i % 2 == 1) config_.tracking.min_gap_m = 0.015;
+    const KickChoice choice = machine_.Choose(r);
+    const KickPlan whole = planner_.Plan(r, choice);
+    // the engine's way
+    KickRefusal first = KickRefusal::kNone;
+    KickPlan sliced = planner_.PlanFaces(r, choice, 0, false, &first);
+    const int slice = 1 + i % 30;
+    FootPrediction prediction(planner_);
+    int calls = 0, faces = 0;
+    while (sliced.accepted()) {
+      planner_.StartPrediction(&sliced, &prediction);
+      ++faces;
+      int units = 0;
+      while (!prediction.Advance(slice)) {
+        ++calls;
+        ++units;
+        ASSERT_LT(units, 1000) << "a prediction ends";
+      }
+      ++calls;
+      if (planner_.FinishPrediction(prediction, &sliced)) break;
+      if (first == KickRefusal::kNone) first = KickRefusal::kFeetTooClose;
+      sliced = planner_.PlanFaces(r, choice, sliced.face_rank + 1, false, &first);
+    }
+    EXPECT_EQ(sliced.refusal, whole.refusal) << "ball " << r.ball_m.transpose();
+    if (!whole.accepted()) {
+      if (whole.refusal == KickRefusal::kFeetTooClose) ++refused_late;
+      continue;
+    }
+    ++compared;
+    EXPECT_EQ(sliced.face_rank, whole.face_rank);
+    EXPECT_EQ(sliced.face_normal_rad, whole.face_normal_rad);
+    if (faces > 1) ++next_face;
+    EXPECT_EQ(sliced.predicted_gap_m, whole.predicted_gap_m);
+    EXPECT_EQ(sliced.commanded_gap_m, whole.commanded_gap_m);
+    EXPECT_EQ(sliced.predicted_return_ticks, whole.predicted_return_ticks);
+    EXPECT_EQ(sliced.predicted_raised_return_ticks, whole.predicted_raised_return_ticks);
+    EXPECT_EQ(sliced.kick_time_s, whole.kick_time_s);
+    // one go: the same gaps from the same start
+    const Side support = Other(sliced.choice.kick_side);
+    const KickPlanner::FootGaps once = planner_.PredictedFootGap(sliced, stance_.SoleCenter(support), stance_.pose());
+    EXPECT_EQ(once.predicted_m, sliced.predicted_gap_m);
+    EXPECT_EQ(once.return_ticks, sliced.predicted_return_ticks);
+    // the slices bound the work per call: a prediction is ~130 ticks and 6 move timings
+    EXPECT_LE(calls, faces * (300 / slice + 2));
+  }
+  std::printf("%d accepted plans compared (%d after a face the prediction refused), %d refused for the foot\n",
+              compared, next_face, refused_late);
+  EXPECT_GT(compared, 60);
+  EXPECT_GT(next_face, 0);
 }
 
 // Plan() with the check runs in the tick that accepts a kick: the prediction copies the engine's

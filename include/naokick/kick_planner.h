@@ -26,6 +26,7 @@
 namespace naokick {
 
 struct KickEngineConfig;
+class FootPrediction;
 
 /// One kick's plan, in the kick's ground frame [m, rad, s].
 struct KickPlan {
@@ -132,6 +133,8 @@ struct KickPlan {
   /// support foot instead of 11.3 mm).
   int predicted_return_ticks = 0;
   int predicted_raised_return_ticks = 0;
+  /// The rank of the face Plan() took among the faces it tries, best first (−1: none).
+  int face_rank = -1;
 
   bool accepted() const noexcept { return refusal == KickRefusal::kNone; }
 };
@@ -154,6 +157,24 @@ class KickPlanner {
   /// turned by half the foot yaw) is taken. Faces, yaw, contact and curve are planned along the
   /// kick direction turned by AimOffsetFor() (KickPlan::aim_offset_rad; 0 without an aimed table).
   KickPlan Plan(const KickRequest& request, const KickChoice& choice) const noexcept;
+
+  /// Plan() from the face of rank `first_face` on (KickPlan::face_rank), with the foot
+  /// prediction (`predict`) or without it: then the first face that passes every other check is
+  /// taken, and the caller predicts it (StartPrediction) and goes on from the next rank where the
+  /// prediction refuses it. `first_reason` (in and out) is the reason the best-ranked face so far
+  /// failed for (kNone: none failed yet); a refused plan's refusal is it (kOutOfReach if kNone).
+  /// Plan(r, c) is PlanFaces(r, c, 0, true) from kNone.
+  KickPlan PlanFaces(const KickRequest& request, const KickChoice& choice, int first_face, bool predict,
+                     KickRefusal* first_reason) const noexcept;
+  /// Whether the plan's prediction is to be run (tracking.check, an accepted plan).
+  bool Predicts(const KickPlan& plan) const noexcept;
+  /// Starts the foot prediction of a new plan, as PredictionKeepsGap() runs it: `plan` timed from
+  /// the stand pose (Time()) and `prediction` started from there with the CoM over the support
+  /// sole; the plan's predicted fields reset. Run it with FootPrediction::Advance().
+  void StartPrediction(KickPlan* plan, FootPrediction* prediction) const noexcept;
+  /// The done `prediction`'s gaps and return ticks into `plan`; true if the predicted gap is at
+  /// least tracking.min_gap_m.
+  bool FinishPrediction(const FootPrediction& prediction, KickPlan* plan) const noexcept;
 
   /// Whether the kick `current` can still be done for `request` (its ball or target moved since
   /// the plan): Plan()'s checks for the kept leg, strength and face alone, worked out in
@@ -371,6 +392,7 @@ class KickPlanner {
   static constexpr double kRegionGapRad = 0.27;  // 15.5°: calibrations every 15° or finer
 
  private:
+  friend class FootPrediction;  // the prediction's slices read the planner's model and stance
   bool Geometry(const KickRequest& request, bool with_curve, KickPlan* plan) const noexcept;
   /// Rings of kPlacementStepM around request->ball_m up to kPlacementSearchM, nearest first, the
   /// target moved with the ball: the first position Plan() accepts (request and plan set to it).
@@ -396,7 +418,8 @@ class KickPlanner {
   bool FaceTurnsAlong(double face, double bearing) const noexcept;
   /// Plan()'s checks for one face (leg and strength of plan->choice; the swing back's ball
   /// clearance only with `swing_back_ball`): kNone and the plan filled in, or the first check it fails.
-  KickRefusal TryFace(const KickRequest& request, double face, bool swing_back_ball, KickPlan* plan) const noexcept;
+  KickRefusal TryFace(const KickRequest& request, double face, bool swing_back_ball, KickPlan* plan,
+                      bool predict = true) const noexcept;
   /// TryFace()'s checks at the plan's aim_offset_rad as it is.
   KickRefusal CheckFace(const KickRequest& request, double face, bool swing_back_ball, KickPlan* plan) const noexcept;
   /// Whether the kick's speed is controlled (a distance model, or a fixed distance.foot_speed_mps):
