@@ -156,7 +156,7 @@ bool FromLcm(const naokick_lcm::joint_command_t& in, JointCommand* out) noexcept
   if (in.abort_reason < C::ABORT_NONE || in.abort_reason > C::ABORT_BALL_MOVED) return false;
   if (in.refusal < C::REFUSAL_NONE || in.refusal > C::REFUSAL_BALL_IN_SWING_PATH) return false;
   if (in.fault_joint < -1 || in.fault_joint >= kNumJoints) return false;
-  if (in.wait_reason < C::WAIT_NONE || in.wait_reason > C::WAIT_SWAYING_AND_ROLLING) return false;
+  if (in.wait_reason < C::WAIT_NONE || in.wait_reason > C::WAIT_PLANNING) return false;
   if (in.outcome < C::OUTCOME_NONE || in.outcome > C::OUTCOME_GAVE_UP) return false;
   if (in.kick_id < 0 || in.kick_id > static_cast<std::int64_t>(UINT32_MAX)) return false;
   if (in.end_tick < -1) return false;

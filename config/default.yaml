@@ -116,6 +116,9 @@ distance: {foot_speed_mps: 0.0, foot_lag_s: 0.035, cruise_before_contact_m: 0.01
 # (check), following it from the swing back to settle_s [s] after the return. 2 mm: of the 773
 # accepted kicks of the two kick maps none kept at 2 mm came within 1.7 mm of the support foot (at
 # 0 mm two +-30 deg toe kicks from between the feet, predicted 0.2 mm, overlapped by 2.2 mm), and
-# the heel kicks whose feet touch are predicted -5 mm (README, "Results")
+# the heel kicks whose feet touch are predicted -5 mm (README, "Results"). The engine predicts a
+# new kick slice_ticks predicted ticks per tick while the kick waits to start (status waiting,
+# reason planning: 5-6 ticks; 0: all in the accepting tick, ~2 ms)
 tracking: {check: true, stiffness_nm_per_rad: 150.0, damping_nm_s_per_rad: 1.084, armature_kg_m2: 0.045,
-           pitch_torque_nm: 8.505, roll_torque_nm: 13.085, delay_s: 0.01, settle_s: 0.1, min_gap_m: 0.002}
+           pitch_torque_nm: 8.505, roll_torque_nm: 13.085, delay_s: 0.01, settle_s: 0.1, min_gap_m: 0.002,
+           slice_ticks: 25}

@@ -57,7 +57,7 @@ inline void CheckCommand(const RobotModel& model, double dt_s, const JointComman
     Fail("status out of range", -1, status, static_cast<int>(KickStatus::kGaveUp));
   }
   const int wait = static_cast<int>(c.wait_reason), outcome = static_cast<int>(c.outcome);
-  if (wait < 0 || wait > static_cast<int>(WaitReason::kSwayingAndRolling)) Fail("wait_reason out of range", -1, wait, 3);
+  if (wait < 0 || wait > static_cast<int>(WaitReason::kPlanning)) Fail("wait_reason out of range", -1, wait, 4);
   if (outcome < 0 || outcome > static_cast<int>(KickOutcome::kGaveUp)) Fail("outcome out of range", -1, outcome, 6);
   if (c.end_tick < -1) Fail("end_tick below -1", -1, static_cast<double>(c.end_tick), -1.0);
   if (!std::isfinite(c.end_time_s)) Fail("end_time_s not finite", -1, c.end_time_s, 0.0);

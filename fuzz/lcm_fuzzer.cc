@@ -50,8 +50,8 @@ struct Checker {
     if (msg.status < C::STATUS_IDLE || msg.status > C::STATUS_GAVE_UP) {
       naokick::fuzz::Fail("status.status out of range", -1, msg.status, C::STATUS_GAVE_UP);
     }
-    if (msg.wait_reason < C::WAIT_NONE || msg.wait_reason > C::WAIT_SWAYING_AND_ROLLING) {
-      naokick::fuzz::Fail("status.wait_reason out of range", -1, msg.wait_reason, C::WAIT_SWAYING_AND_ROLLING);
+    if (msg.wait_reason < C::WAIT_NONE || msg.wait_reason > C::WAIT_PLANNING) {
+      naokick::fuzz::Fail("status.wait_reason out of range", -1, msg.wait_reason, C::WAIT_PLANNING);
     }
     if (msg.outcome < C::OUTCOME_NONE || msg.outcome > C::OUTCOME_GAVE_UP) {
       naokick::fuzz::Fail("status.outcome out of range", -1, msg.outcome, C::OUTCOME_GAVE_UP);

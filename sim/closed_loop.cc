@@ -233,7 +233,9 @@ ClosedLoopResult RunClosedLoop(const ClosedLoopConfig& config, NaoPlant* plant, 
     if (log != nullptr) log->Row(t, cmd, truth);
     if (observer) observer(*plant, cmd, t);
     // the start gate and the done signal (issue 13)
-    if (cmd.status == KickStatus::kWaiting) {
+    if (cmd.status == KickStatus::kWaiting && cmd.wait_reason == WaitReason::kPlanning) {
+      summary.gate.planning_s += tick_s;
+    } else if (cmd.status == KickStatus::kWaiting) {
       summary.gate.waited_s += tick_s;
       const int why = static_cast<int>(cmd.wait_reason);
       if (why & static_cast<int>(WaitReason::kRobotSwaying)) summary.gate.robot_swaying = true;

@@ -260,7 +260,7 @@ std::string SummaryToJson(const RunSummary& s) {
   Json reasons = Json::array();
   if (s.gate.robot_swaying) reasons.push_back("robot_swaying");
   if (s.gate.ball_rolling) reasons.push_back("ball_rolling");
-  j["gate"] = Json{{"waited_s", s.gate.waited_s}, {"reasons", reasons}, {"gave_up", s.gate.gave_up}};
+  j["gate"] = Json{{"waited_s", s.gate.waited_s}, {"planning_s", s.gate.planning_s}, {"reasons", reasons}, {"gave_up", s.gate.gave_up}};
   j["done"] = Json{{"kick_id", s.done.kick_id}, {"outcome", s.done.outcome}, {"end_time_s", Optional(s.done.end_time_s)}};
   j["motion_stable_at_end"] = s.motion_stable_at_end;
   j["motion_stable_after_end_s"] = Optional(s.motion_stable_after_end_s);

@@ -99,7 +99,8 @@ struct BallSummary {
 
 /// The start gate as the run saw it (JointCommand::status kWaiting / kGaveUp, wait_reason).
 struct GateSummary {
-  double waited_s = 0.0;       ///< ticks with status waiting × tick [s]
+  double waited_s = 0.0;       ///< ticks with status waiting at the gate × tick [s]
+  double planning_s = 0.0;     ///< ticks waiting for the foot prediction (WaitReason::kPlanning) × tick [s]
   bool robot_swaying = false;  ///< a waiting tick named the robot's sway
   bool ball_rolling = false;   ///< a waiting tick named the rolling ball
   bool gave_up = false;        ///< the engine gave the kick up at the gate

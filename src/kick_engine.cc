@@ -10,6 +10,7 @@
 #include "naokick/ball_filter.h"
 #include "naokick/easing.h"
 #include "naokick/estimator.h"
+#include "naokick/foot_prediction.h"
 #include "naokick/joint_follow_monitor.h"
 #include "naokick/kick_outcome.h"
 #include "naokick/kick_planner.h"
@@ -95,6 +96,14 @@ struct KickEngine::Impl {
   KickRequest checked;  // the ball and target the plan was last checked for
   KickRequest accepted_for;  // the ball and target the kick was accepted for
   KickRefusal moved_refusal = KickRefusal::kNone;  // their check's verdict (kNone: kickable)
+  // a new kick's foot prediction, a slice per tick while the kick waits to start
+  // (tracking.slice_ticks): the request and the leg and strength it plans for, and the reason the
+  // best-ranked face so far failed for (KickPlanner::PlanFaces)
+  FootPrediction prediction{planner};
+  bool predicting = false;
+  KickRequest predicted_for;
+  KickChoice predicted_choice;
+  KickRefusal predicted_first_reason = KickRefusal::kNone;
   int moved_out_ticks = 0;  // ticks in a row with a verdict other than kNone
   double put_down_share = 1.0;  // FootMove::rotation_share of an aborted kick's put-down
   std::int64_t tick = 0;  // the plan's clock
@@ -143,6 +152,7 @@ struct KickEngine::Impl {
   void ResetState(bool keep_last_command = false) noexcept {
     StandStill();
     plan = KickPlan{};
+    predicting = false;
     if (!keep_last_command) limiter.Restart(stance.pose());
     estimator.Reset();
     falling = false;
@@ -471,20 +481,60 @@ struct KickEngine::Impl {
     return machine.Choose(request, strong ? 0.0 : kNever);
   }
 
+  // Plans the kick for `request` a slice at a time (tracking.slice_ticks): on the first tick its
+  // geometry without the foot prediction (KickPlanner::PlanFaces), on the next ones the prediction
+  // of that face; where the prediction refuses it, the next face, as Plan() goes on. The plan is
+  // for the first tick's ball, leg and strength: a ball that moves meanwhile is followed (or the
+  // kick aborted) once the kick is under way, as if it had moved just after the start (starting
+  // over on a moved ball, a noisy one 1 cm unfiltered never got planned); a new request id, and
+  // the start gate holding the kick (Start: the ball rolls, the robot sways), start over. True
+  // once `plan` is final (accepted or refused, for predicted_for and predicted_choice); false
+  // while the kick waits for it.
+  bool PlanSlice(const KickRequest& request, const KickChoice& choice) noexcept {
+    if (!predicting || request.id != predicted_for.id) {
+      predicted_for = request;
+      predicted_choice = choice;
+      predicted_first_reason = KickRefusal::kNone;
+      plan = planner.PlanFaces(request, choice, 0, false, &predicted_first_reason);
+    } else if (!prediction.Advance(config.tracking.slice_ticks)) {
+      return false;
+    } else if (planner.FinishPrediction(prediction, &plan)) {
+      predicting = false;
+      return true;
+    } else {
+      if (predicted_first_reason == KickRefusal::kNone) predicted_first_reason = KickRefusal::kFeetTooClose;
+      plan = planner.PlanFaces(predicted_for, predicted_choice, plan.face_rank + 1, false, &predicted_first_reason);
+    }
+    predicting = plan.accepted();
+    if (predicting) planner.StartPrediction(&plan, &prediction);
+    return !predicting;
+  }
+
   KickStatus Accept(const KickRequest& request) noexcept {
-    last_request_id = request.id;
-    request_done = true;
-    put_down_share = 1.0;
-    checked = request;
-    accepted_for = request;
-    moved_refusal = KickRefusal::kNone;
-    moved_out_ticks = 0;
     KickChoice choice = Choose(request);
     // balance scenarios: the support foot is given, the other one is the "kicking" leg.
     if (request.action != KickAction::kKick) choice.kick_side = request.support_left ? Side::kRight : Side::kLeft;
+    // the ball and target the plan is for
+    KickRequest planned = request;
+    if (request.action == KickAction::kKick && config.tracking.check && config.tracking.slice_ticks > 0) {
+      if (!PlanSlice(request, choice)) {
+        outcome.Waiting(request.id, WaitReason::kPlanning);
+        return KickStatus::kWaiting;
+      }
+      planned = predicted_for;
+      choice = predicted_choice;
+    } else if (request.action == KickAction::kKick) {
+      plan = planner.Plan(request, choice);
+    }
+    last_request_id = request.id;
+    request_done = true;
+    put_down_share = 1.0;
+    checked = planned;
+    accepted_for = planned;
+    moved_refusal = KickRefusal::kNone;
+    moved_out_ticks = 0;
     kick_side = choice.kick_side;
     if (request.action == KickAction::kKick) {
-      plan = planner.Plan(request, choice);
       refusal = plan.refusal;
       if (!plan.accepted()) {
         final_status = KickStatus::kUnreachable;
@@ -492,7 +542,7 @@ struct KickEngine::Impl {
         return KickStatus::kIdle;
       }
     }
-    StartAction(request, choice);
+    StartAction(planned, choice);
     final_status = KickStatus::kDone;
     outcome.Started(request.id);
     return KickStatus::kRunning;
@@ -504,9 +554,11 @@ struct KickEngine::Impl {
     if (request.action == KickAction::kKick) {
       switch (gate.Check(request.id)) {
         case StartGate::Verdict::kWait:
+          predicting = false;  // the world moves: plan again once it is still
           outcome.Waiting(request.id, gate.blocking());
           return KickStatus::kWaiting;
         case StartGate::Verdict::kGiveUp:
+          predicting = false;
           last_request_id = request.id;
           request_done = true;
           refusal = KickRefusal::kNone;

@@ -58,6 +58,7 @@ FieldTable Fields(KickEngineConfig* c) {
   AddDouble(&t, "tracking.delay_s", &c->tracking.delay_s);
   AddDouble(&t, "tracking.settle_s", &c->tracking.settle_s);
   AddDouble(&t, "tracking.min_gap_m", &c->tracking.min_gap_m);
+  AddInt(&t, "tracking.slice_ticks", &c->tracking.slice_ticks);
   AddBool(&t, "aim.fixed", &c->aim.fixed);
   AddDouble(&t, "aim.fixed_offset_rad", &c->aim.fixed_offset_rad);
   AddBool(&t, "aim.correct_bias", &c->aim.correct_bias);
@@ -306,6 +307,7 @@ void FootTrackingConfig::Validate() const {
   Require(In(delay_s, 0.0, 0.1), "tracking.delay_s", delay_s, "[0, 0.1] s");
   Require(In(settle_s, 0.0, 0.5), "tracking.settle_s", settle_s, "[0, 0.5] s");
   Require(In(min_gap_m, -0.01, 0.1), "tracking.min_gap_m", min_gap_m, "[-0.01, 0.1] m");
+  Require(slice_ticks >= 0 && slice_ticks <= 1000, "tracking.slice_ticks", slice_ticks, "[0, 1000] ticks");
 }
 
 void KickEngineConfig::Validate() const {

@@ -20,7 +20,7 @@ namespace {
 
 struct TickCounts {
   long allocations = 0;
-  int kicks = 0, waiting = 0, gave_up = 0, ball_moved = 0;
+  int kicks = 0, waiting = 0, planning = 0, gave_up = 0, ball_moved = 0;
 };
 
 // 10000 ticks of kicks in alternating directions, a lift, stands, NaN input, a ball that moves out
@@ -68,7 +68,7 @@ TickCounts CountTicks(KickEngine& engine) {
     }
     const JointCommand cmd = engine.Tick(state, seen);
     state.joint_angles_rad = cmd.angles_rad;
-    if (cmd.status == KickStatus::kWaiting) ++n.waiting;
+    if (cmd.status == KickStatus::kWaiting) ++(cmd.wait_reason == WaitReason::kPlanning ? n.planning : n.waiting);
     if (cmd.status == KickStatus::kGaveUp) ++n.gave_up;
     if (cmd.status == KickStatus::kAborted && cmd.abort_reason == AbortReason::kBallMoved) ++n.ball_moved;
   }
@@ -115,6 +115,7 @@ TEST(KickEngineAllocation, TenThousandTicksAllocateNothing) {
   EXPECT_TRUE(accepted_ok);
   EXPECT_EQ(g_allocations.load(), 0) << "heap allocations in Accepts";
   EXPECT_GT(n.waiting, 0) << "the start gate's wait was exercised";
+  EXPECT_GT(n.planning, 0) << "the foot prediction in slices was exercised";
   EXPECT_GT(n.gave_up, 0) << "the start gate's give-up was exercised";
 }
 
@@ -132,6 +133,7 @@ TEST(KickEngineAllocation, WithDistanceControlTicksAllocateNothing) {
       "test"));
   const TickCounts n = CountTicks(engine);
   EXPECT_EQ(n.allocations, 0) << "heap allocations during " << n.kicks << " actions";
+  EXPECT_GT(n.planning, 0) << "the foot prediction in slices was exercised";
 }
 
 // and as the hosts ship it: the calibrated distance model, whose direction bias the planner trims the
@@ -148,6 +150,7 @@ TEST(KickEngineAllocation, AsShippedTicksAllocateNothing) {
   ASSERT_GT(std::abs(engine.distance_model().DirectionBias(0.6, false, StrikeFace::kToe, 0.0)), 0.1);
   const TickCounts n = CountTicks(engine);
   EXPECT_EQ(n.allocations, 0) << "heap allocations during " << n.kicks << " actions";
+  EXPECT_GT(n.planning, 0) << "the foot prediction in slices was exercised";
 }
 
 }  // namespace

@@ -55,6 +55,10 @@ class KickEngineTest : public ::testing::Test {
     std::vector<JointCommand> commands;
   };
 
+  // Ticks within which a new kick is started or refused: its foot is predicted a slice per tick
+  // (tracking.slice_ticks, status waiting for planning), for up to three faces.
+  static constexpr int kDecideTicks = 20;
+
   Run RunKick(const KickRequest& request, int max_ticks = 600) {
     Run run;
     JointArray q = engine_.StandPose();
@@ -64,7 +68,7 @@ class KickEngineTest : public ::testing::Test {
           request);
       run.commands.push_back(cmd);
       q = cmd.angles_rad;
-      if (k > 5 && cmd.phase == Phase::kStand && cmd.status != KickStatus::kRunning) break;
+      if (k > 5 && cmd.phase == Phase::kStand && cmd.status != KickStatus::kRunning && cmd.status != KickStatus::kWaiting) break;
     }
     return run;
   }
@@ -132,9 +136,18 @@ TEST_F(KickEngineTest, DefaultKickRunsAllPhasesAndTouchesTheBall) {
   for (const auto& c : run.commands) {
     if (phases.empty() || phases.back() != c.phase) phases.push_back(c.phase);
   }
-  const std::vector<Phase> expected = {Phase::kLean, Phase::kLift, Phase::kSwingBack, Phase::kKick,
+  // standing while the foot is predicted (waiting for planning), then the kick's phases
+  const std::vector<Phase> expected = {Phase::kStand, Phase::kLean, Phase::kLift, Phase::kSwingBack, Phase::kKick,
                                        Phase::kReturn, Phase::kPutDown, Phase::kCenter, Phase::kStand};
   EXPECT_EQ(phases, expected);
+  int planning = 0;
+  while (run.commands[static_cast<std::size_t>(planning)].phase == Phase::kStand) {
+    EXPECT_EQ(run.commands[static_cast<std::size_t>(planning)].status, KickStatus::kWaiting);
+    EXPECT_EQ(run.commands[static_cast<std::size_t>(planning)].wait_reason, WaitReason::kPlanning);
+    ++planning;
+  }
+  EXPECT_GE(planning, 2) << "the geometry on the first tick, the prediction on the next";
+  EXPECT_LE(planning, kDecideTicks);
   EXPECT_EQ(run.commands.back().status, KickStatus::kDone);
   EXPECT_FALSE(run.commands.back().kick_left);
   EXPECT_FALSE(run.commands.back().strong);
@@ -268,7 +281,7 @@ TEST_F(KickEngineTest, TheReturnRisesOverTheBallOnlyWhenTheBallIsInItsWay) {
       commands.push_back(cmd);
       q = cmd.angles_rad;
       if (kicked_away && cmd.phase == Phase::kKick) r.ball_m.x() = 0.17 + 1.5 * 0.01 * ++kick_ticks;
-      if (k > 5 && cmd.phase == Phase::kStand && cmd.status != KickStatus::kRunning) break;
+      if (k > 5 && cmd.phase == Phase::kStand && cmd.status != KickStatus::kRunning && cmd.status != KickStatus::kWaiting) break;
     }
     double highest = 0.0;
     int return_ticks = 0;
@@ -412,7 +425,7 @@ TEST_F(KickEngineTest, BallMovedOutOfTheKickAbortsIt) {
       q = cmd.angles_rad;
       kicked = kicked || cmd.phase == Phase::kKick;
       if (cmd.status == KickStatus::kAborted) ++aborted_ticks;
-      if (cmd.phase == Phase::kStand && k > 10 && cmd.status != KickStatus::kRunning) break;
+      if (cmd.phase == Phase::kStand && k > 10 && cmd.status != KickStatus::kRunning && cmd.status != KickStatus::kWaiting) break;
       // which request the next tick gets
       in_phase = cmd.phase == c.at ? in_phase + 1 : 0;
       if (cmd.phase == Phase::kSwingBack && in_phase >= 2) progress_step = cmd.phase_progress - last_progress;
@@ -570,7 +583,7 @@ TEST_F(KickEngineTest, RefusedKicksNameTheNearestAcceptedBall) {
                         Case{0.07, 0.17, 2.07, 0.17}}) {
     engine_.Reset(false);
     const KickRequest asked = Kick(c.bx, c.by, c.tx, c.ty);
-    ASSERT_EQ(RunKick(asked, 5).commands.back().status, KickStatus::kUnreachable) << c.bx << "," << c.by;
+    ASSERT_EQ(RunKick(asked, kDecideTicks).commands.back().status, KickStatus::kUnreachable) << c.bx << "," << c.by;
     const KickPlacement p = engine_.NearestPlacement(asked);
     ASSERT_EQ(p.status, PlacementStatus::kOk) << c.bx << "," << c.by;
     const Eigen::Vector2d moved = p.placement - asked.ball_m;
@@ -578,7 +591,7 @@ TEST_F(KickEngineTest, RefusedKicksNameTheNearestAcceptedBall) {
     EXPECT_LE(moved.norm(), 0.08 + 1e-9);
     engine_.Reset(false);
     const JointCommand there =
-        RunKick(Kick(p.placement.x(), p.placement.y(), c.tx + moved.x(), c.ty + moved.y()), 5).commands.back();
+        RunKick(Kick(p.placement.x(), p.placement.y(), c.tx + moved.x(), c.ty + moved.y()), kDecideTicks).commands.back();
     EXPECT_NE(there.status, KickStatus::kUnreachable) << "from " << p.placement.transpose();
     EXPECT_EQ(there.phase, Phase::kLean);
   }
@@ -589,8 +602,83 @@ TEST_F(KickEngineTest, RefusedKicksNameTheNearestAcceptedBall) {
   EXPECT_EQ(engine_.NearestPlacement(Kick(std::nan(""), -0.05, 3.0, 0.0)).status, PlacementStatus::kNoKick);
 }
 
-// Accepts() is the verdict the first tick gives, without the search: true where the engine starts
-// the lean, false where it answers kUnreachable, and false for what Tick() calls kInvalidInput.
+// The foot prediction in slices (tracking.slice_ticks 25, the default) decides as the one-tick
+// prediction (0) does: over seeded random kicks near their placements, half of them moved up to
+// 4 cm, and a heel kick the prediction refuses, the same verdict and refusal, and an accepted kick
+// the same plan (face, predicted gap, curve) and the same commands (to 1e-5 rad), started the
+// planning ticks later; the engine stands meanwhile (status waiting, reason planning) within kDecideTicks.
+TEST_F(KickEngineTest, TheSlicedPredictionDecidesAsTheOneTickPrediction) {
+  KickEngineConfig at_once = config_;
+  at_once.tracking.slice_ticks = 0;
+  KickEngine sliced(config_, kUrdf), whole(at_once, kUrdf);
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> bearing(-M_PI, M_PI), off(-0.04, 0.04);
+  std::vector<KickRequest> requests;
+  for (int i = 0; i < 16; ++i) {
+    const double b = bearing(rng);
+    KickRequest r = Kick(0.0, 0.0, 0.0, 0.0);
+    r.ball_m = engine_.Placement(b).placement;
+    if (i % 2 == 1) r.ball_m += Eigen::Vector2d(off(rng), off(rng));
+    r.target_m = r.ball_m + 2.0 * Eigen::Vector2d(std::cos(b), std::sin(b));
+    requests.push_back(r);
+  }
+  const double heel = 150.0 * M_PI / 180.0;  // the heel kick whose feet would touch (README)
+  requests.push_back(Kick(-0.11, 0.13, -0.11 + 2.0 * std::cos(heel), 0.13 + 2.0 * std::sin(heel)));
+  int accepted = 0, refused_for_feet = 0, most_planning = 0;
+  for (const KickRequest& r : requests) {
+    sliced.Reset(false);
+    whole.Reset(false);
+    const auto run = [&](KickEngine* e, std::vector<JointCommand>* out) {
+      JointArray q = e->StandPose();
+      for (int k = 0; k < 260; ++k) {
+        const JointCommand c = e->Tick(StateFrom(q, static_cast<std::uint64_t>(k), out->empty() ? nullptr : &out->back()), r);
+        out->push_back(c);
+        q = c.angles_rad;
+        if (c.status == KickStatus::kUnreachable) break;
+      }
+    };
+    std::vector<JointCommand> a, b;
+    run(&sliced, &a);
+    run(&whole, &b);
+    int planning = 0;
+    while (planning < static_cast<int>(a.size()) && a[static_cast<std::size_t>(planning)].status == KickStatus::kWaiting) {
+      EXPECT_EQ(a[static_cast<std::size_t>(planning)].wait_reason, WaitReason::kPlanning);
+      EXPECT_EQ(a[static_cast<std::size_t>(planning)].phase, Phase::kStand);
+      ++planning;
+    }
+    ASSERT_LT(planning, kDecideTicks) << "ball " << r.ball_m.transpose();
+    most_planning = std::max(most_planning, planning);
+    const JointCommand& first = a[static_cast<std::size_t>(planning)];
+    EXPECT_NE(b.front().status, KickStatus::kWaiting);
+    EXPECT_EQ(first.status, b.front().status) << "ball " << r.ball_m.transpose();
+    EXPECT_EQ(first.refusal, b.front().refusal);
+    if (first.status != KickStatus::kRunning) {
+      if (first.refusal == KickRefusal::kFeetTooClose) ++refused_for_feet;
+      continue;
+    }
+    ++accepted;
+    EXPECT_EQ(first.diag.face_normal_rad, b.front().diag.face_normal_rad);
+    EXPECT_EQ(first.diag.predicted_feet_gap_m, b.front().diag.predicted_feet_gap_m);
+    EXPECT_EQ(first.diag.control_points_m[1], b.front().diag.control_points_m[1]);
+    // the kick itself: the same commands, shifted by the planning ticks (the robot stood still)
+    double worst = 0.0;
+    for (std::size_t k = 0; k + static_cast<std::size_t>(planning) < a.size() && k < b.size(); ++k) {
+      for (int j = 0; j < kNumJoints; ++j) {
+        const std::size_t u = static_cast<std::size_t>(j);
+        worst = std::max(worst, std::abs(a[k + static_cast<std::size_t>(planning)].angles_rad[u] - b[k].angles_rad[u]));
+      }
+    }
+    // to a few µrad (3.8e-6 rad measured): the stand command still settles over the planning ticks
+    EXPECT_LT(worst, 1e-5) << "ball " << r.ball_m.transpose();
+  }
+  std::printf("%d accepted, %d refused for the feet; the plan took at most %d ticks\n", accepted, refused_for_feet,
+              most_planning);
+  EXPECT_GT(accepted, 8);
+  EXPECT_GE(refused_for_feet, 1);
+}
+
+// Accepts() is the verdict the engine's tick gives once the kick is planned (kDecideTicks), without
+// the search: true where the engine starts the lean, false where it answers kUnreachable, and false for what Tick() calls kInvalidInput.
 TEST_F(KickEngineTest, AcceptsAgreesWithTheFirstTickAndRefusesInvalidRequests) {
   struct Case {
     double bx, by, tx, ty;
@@ -600,7 +688,7 @@ TEST_F(KickEngineTest, AcceptsAgreesWithTheFirstTickAndRefusesInvalidRequests) {
     engine_.Reset(false);
     const KickRequest asked = Kick(c.bx, c.by, c.tx, c.ty);
     const bool accepts = engine_.Accepts(asked);
-    const JointCommand first = RunKick(asked, 5).commands.back();
+    const JointCommand first = RunKick(asked, kDecideTicks).commands.back();
     EXPECT_EQ(accepts, first.status != KickStatus::kUnreachable) << c.bx << "," << c.by << " status " << static_cast<int>(first.status);
   }
   EXPECT_FALSE(engine_.Accepts(Kick(std::nan(""), -0.05, 2.0, 0.0)));
@@ -621,11 +709,17 @@ TEST_F(KickEngineTest, DoneSignalAndMotionStableOfADefaultKick) {
     const JointCommand c = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), request);
     q = c.angles_rad;
     EXPECT_EQ(c.kick_id, 1U);
-    EXPECT_EQ(c.wait_reason, WaitReason::kNone);
-    EXPECT_NE(c.status, KickStatus::kWaiting) << "a calm robot and a resting ball pass the gate at once";
-    if (k == 0) {
-      EXPECT_EQ(c.phase, Phase::kLean) << "the kick starts on the first tick";
+    if (c.status == KickStatus::kWaiting) {
+      // a calm robot and a resting ball pass the gate at once: the kick waits for its plan only
+      EXPECT_EQ(c.wait_reason, WaitReason::kPlanning) << k;
+      EXPECT_EQ(c.phase, Phase::kStand);
+      EXPECT_EQ(c.outcome, KickOutcome::kWaiting);
+      EXPECT_LT(k, kDecideTicks);
+      EXPECT_EQ(c.end_tick, -1);
+      EXPECT_FALSE(c.motion_stable);
+      continue;
     }
+    EXPECT_EQ(c.wait_reason, WaitReason::kNone);
     if (stand_again < 0) {
       EXPECT_FALSE(c.motion_stable) << "tick " << k << " phase " << PhaseName(c.phase);
       if (c.outcome == KickOutcome::kFinished) {
@@ -654,7 +748,8 @@ TEST_F(KickEngineTest, DoneSignalAndMotionStableOfADefaultKick) {
 }
 
 // The start gate in the engine: a swaying robot holds the kick (status waiting, reason swaying,
-// standing), and after gate.max_wait_s it is given up; a new request on a calm robot kicks.
+// standing), and after gate.max_wait_s it is given up; a new request on a calm robot kicks (once
+// planned).
 TEST_F(KickEngineTest, StartGateHoldsAKickWhileTheRobotSwaysThenGivesUp) {
   const KickRequest request = Kick(0.17, -0.05, 2.0, 0.0);
   JointArray q = engine_.StandPose();
@@ -690,7 +785,12 @@ TEST_F(KickEngineTest, StartGateHoldsAKickWhileTheRobotSwaysThenGivesUp) {
   }
   KickRequest again = request;
   again.id = 2;
-  const JointCommand c = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), again);
+  JointCommand c = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), again);
+  for (int planned = 0; c.status == KickStatus::kWaiting && planned < kDecideTicks; ++planned) {
+    EXPECT_EQ(c.wait_reason, WaitReason::kPlanning);
+    q = c.angles_rad;
+    c = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(++k)), again);
+  }
   EXPECT_EQ(c.status, KickStatus::kRunning);
   EXPECT_EQ(c.outcome, KickOutcome::kRunning);
   EXPECT_EQ(c.kick_id, 2U);
@@ -705,7 +805,7 @@ TEST_F(KickEngineTest, StartGateWaitsForARollingBallAndKicksItWhereItStopped) {
   request.id = 0;
   JointArray q = engine_.StandPose();
   double v = 0.2;  // towards the robot, decelerating at 0.13 m/s^2: stops at x = 0.246
-  int first_wait = -1, start = -1;
+  int first_wait = -1, start = -1, planning = 0;
   for (int k = 0; k < 400 && start < 0; ++k) {
     if (k == 10) {
       request.action = KickAction::kKick;
@@ -713,9 +813,12 @@ TEST_F(KickEngineTest, StartGateWaitsForARollingBallAndKicksItWhereItStopped) {
     }
     const JointCommand c = engine_.Tick(StateFrom(q, static_cast<std::uint64_t>(k)), request);
     q = c.angles_rad;
-    if (c.status == KickStatus::kWaiting) {
+    if (c.status == KickStatus::kWaiting && c.wait_reason == WaitReason::kPlanning) {
+      ++planning;  // the gate has passed: the foot is predicted
+    } else if (c.status == KickStatus::kWaiting) {
       if (first_wait < 0) first_wait = k;
       EXPECT_EQ(c.wait_reason, WaitReason::kBallRolling) << k;
+      EXPECT_EQ(planning, 0) << "planned only once the ball lies still";
     }
     if (c.status == KickStatus::kRunning) start = k;
     request.ball_m.x() -= std::max(v, 0.0) * config_.dt_s;
@@ -726,7 +829,8 @@ TEST_F(KickEngineTest, StartGateWaitsForARollingBallAndKicksItWhereItStopped) {
   // the ball stopped at tick 164 (0.2 / 0.13 / 0.01): the kick starts within the window after
   const int stopped = static_cast<int>(std::ceil(0.2 / 0.13 / config_.dt_s));
   EXPECT_GE(start, stopped - 30);
-  EXPECT_LE(start, stopped + std::lround(config_.gate.ball_window_s / config_.dt_s));
+  EXPECT_LE(planning, kDecideTicks);
+  EXPECT_LE(start, stopped + std::lround(config_.gate.ball_window_s / config_.dt_s) + planning);
   std::printf("rolling ball: waiting from tick %d, the kick starts at tick %d (the ball stopped at %d)\n", first_wait,
               start, stopped);
 }

@@ -239,8 +239,11 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
   msg.fault_joint = -1;
   EXPECT_TRUE(FromLcm(msg, &out));
   // the start gate and the done signal: the same ranges as the enums
-  msg.wait_reason = 4;
+  msg.wait_reason = 5;
   EXPECT_FALSE(FromLcm(msg, &out));
+  msg.wait_reason = naokick_lcm::joint_command_t::WAIT_PLANNING;
+  EXPECT_TRUE(FromLcm(msg, &out));
+  EXPECT_EQ(out.wait_reason, WaitReason::kPlanning);
   msg.wait_reason = -1;
   EXPECT_FALSE(FromLcm(msg, &out));
   msg.wait_reason = naokick_lcm::joint_command_t::WAIT_SWAYING_AND_ROLLING;
@@ -266,6 +269,7 @@ TEST(LcmConvertTest, JointCommandRoundTripWithDiagnosticsFitsOneDatagram) {
   EXPECT_EQ(static_cast<int>(KickStatus::kGaveUp), +naokick_lcm::joint_command_t::STATUS_GAVE_UP);
   EXPECT_EQ(static_cast<int>(KickStatus::kWaiting), +naokick_lcm::joint_command_t::STATUS_WAITING);
   EXPECT_EQ(static_cast<int>(WaitReason::kSwayingAndRolling), +naokick_lcm::joint_command_t::WAIT_SWAYING_AND_ROLLING);
+  EXPECT_EQ(static_cast<int>(WaitReason::kPlanning), +naokick_lcm::joint_command_t::WAIT_PLANNING);
   EXPECT_EQ(static_cast<int>(KickOutcome::kGaveUp), +naokick_lcm::joint_command_t::OUTCOME_GAVE_UP);
   EXPECT_EQ(static_cast<int>(KickOutcome::kFinished), +naokick_lcm::joint_command_t::OUTCOME_FINISHED);
 }
@@ -428,7 +432,7 @@ TEST_F(LcmBridgeTest, EachStateGivesOneCommandEqualToTheEngineTickedDirectly) {
 TEST_F(LcmBridgeTest, StatusCarriesTheStartGateAndTheDoneSignal) {
   SendRequest(request_);
   JointArray q = engine_.StandPose();
-  bool saw_waiting = false, saw_running = false;
+  bool saw_waiting = false, saw_planning = false, saw_running = false;
   std::uint64_t k = 0;
   for (; k < 800; ++k) {
     RobotState s = Standing(k);
@@ -452,8 +456,14 @@ TEST_F(LcmBridgeTest, StatusCarriesTheStartGateAndTheDoneSignal) {
     EXPECT_EQ(st.end_time_s, want.end_time_s);
     EXPECT_EQ(st.motion_stable != 0, want.motion_stable);
     if (st.status == +naokick_lcm::joint_command_t::STATUS_WAITING) {
-      saw_waiting = true;
-      EXPECT_EQ(st.wait_reason, +naokick_lcm::joint_command_t::WAIT_ROBOT_SWAYING);
+      // swaying for the first 0.2 s, then the kick's plan (its foot predicted, a slice a tick)
+      if (st.wait_reason == +naokick_lcm::joint_command_t::WAIT_PLANNING) {
+        saw_planning = true;
+      } else {
+        saw_waiting = true;
+        EXPECT_EQ(st.wait_reason, +naokick_lcm::joint_command_t::WAIT_ROBOT_SWAYING) << k;
+        EXPECT_FALSE(saw_planning) << "planned once the robot is calm: " << k;
+      }
       EXPECT_EQ(st.outcome, +naokick_lcm::joint_command_t::OUTCOME_WAITING);
     }
     if (st.outcome == +naokick_lcm::joint_command_t::OUTCOME_RUNNING) saw_running = true;
@@ -461,6 +471,7 @@ TEST_F(LcmBridgeTest, StatusCarriesTheStartGateAndTheDoneSignal) {
     if (st.outcome == +naokick_lcm::joint_command_t::OUTCOME_FINISHED && st.motion_stable) break;
   }
   EXPECT_TRUE(saw_waiting);
+  EXPECT_TRUE(saw_planning);
   EXPECT_TRUE(saw_running);
   const naokick_lcm::kick_status_t& last = out_.statuses.back();
   EXPECT_EQ(last.kick_id, 3);

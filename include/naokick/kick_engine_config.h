@@ -174,6 +174,11 @@ struct FootTrackingConfig {
   double settle_s = 0.1;
   /// gap the predicted foot outline keeps to the support foot's [m], [-0.01, 0.1]
   double min_gap_m = 0.002;
+  /// The engine predicts a new kick's foot at most this many predicted ticks per engine tick
+  /// while the kick waits to start (KickStatus::kWaiting, WaitReason::kPlanning), [0, 1000]; 0:
+  /// all in the tick that accepts the kick. A prediction is about 130 predicted ticks (~2 ms on a
+  /// desktop core, several times that on the NAO's Atom).
+  int slice_ticks = 25;
   void Validate() const;
 };
 

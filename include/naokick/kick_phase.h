@@ -58,6 +58,9 @@ enum class WaitReason : int {
   kRobotSwaying = 1,        ///< the gyro magnitude was above gate.calm_gyro_rad_s within gate.calm_s
   kBallRolling = 2,         ///< the ball's speed over gate.ball_window_s is above gate.ball_still_m_s
   kSwayingAndRolling = 3,   ///< both
+  /// the gate passed; the engine is predicting the kick's foot, a slice per tick
+  /// (tracking.slice_ticks), before it starts or refuses the kick
+  kPlanning = 4,
 };
 
 constexpr std::string_view WaitReasonName(WaitReason r) noexcept {
@@ -66,6 +69,7 @@ constexpr std::string_view WaitReasonName(WaitReason r) noexcept {
     case WaitReason::kRobotSwaying: return "robot_swaying";
     case WaitReason::kBallRolling: return "ball_rolling";
     case WaitReason::kSwayingAndRolling: return "robot_swaying_and_ball_rolling";
+    case WaitReason::kPlanning: return "planning";
   }
   return "unknown";
 }
