@@ -275,6 +275,13 @@ add_test(NAME tool_calibrate_regions_mirror_step
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/calibrate_regions_mirror_test.py ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calibrate_regions_mirror)
 set_tests_properties(tool_calibrate_regions_mirror_step PROPERTIES LABELS "sim;tools" TIMEOUT 120)
+# centre_placements.py on a table whose only precise bearing without a region is 150 deg: that
+# placement moves towards its room's centre, has more room there, kicks within 8 deg at the speeds
+# it was checked at, and no other entry changes
+add_test(NAME tool_centre_placements
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/centre_placements_test.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/centre_placements)
+set_tests_properties(tool_centre_placements PROPERTIES LABELS "sim;tools" TIMEOUT 120)
 # the polygon claim on prepared results (an ellipse of passing samples with a hole): convex, its
 # vertices passing samples, no failing sample within 5 mm, larger than the rectangle, the same
 # placement, and the library reads it (no kick_sim runs)
