@@ -24,13 +24,15 @@ regions were checked at, tools/calibrations_agree.py). With --regions REGIONS th
 region table instead: at a bearing whose tables a kick inside a claimed region uses
 (tools/region_claims.py; with its mirror's), the strength's speeds (--mode-speeds and --speeds)
 within the band every such claim was checked at; at the others all of them. --keep copies one
-strength's tables unmeasured from an earlier model. Each run's ball is drawn from its own seed
+strength's tables unmeasured from an earlier model; --merge FILE measures --bearings only (with
+their mirrors, as always) and takes every other bearing's tables from FILE, e.g. after the
+placements at some bearings moved (tools/centre_placements.py). Each run's ball is drawn from its own seed
 (--seed, strength, bearing, speed), so a run does not depend on which others are planned, and
 --runs FILE reuses the runs of FILE that match a planned run and runs only the rest.
 
 Usage: tools/calibrate_distance.py BUILD_DIR [--out models/kick_distance.yaml] [--jobs N]
                                    [--mode-speeds MODE:V1/V2/...] [--regions REGIONS]
-                                   [--keep MODE:FILE] [--runs FILE]
+                                   [--keep MODE:FILE] [--merge FILE] [--runs FILE]
 """
 import argparse
 import datetime
@@ -233,6 +235,39 @@ def table(runs, speeds, a, max_error, min_share, with_gain=True):
     }
 
 
+def table_lines(b, t):
+    """The YAML lines of table t at bearing b (one entry of a face's list)."""
+    lines = [f"    - bearing_deg: {b}  # {t['runs']} runs"]
+    for k in ("foot_speed_mps", "launch_speed_mps", "direction_bias_deg", "bias_gradient_deg_per_m", "bias_reference_uv_m"):
+        lines.append(f"      {k}: [{', '.join(f'{x:g}' for x in t[k])}]")
+    for k in ("bias_radius_m", "roll_fraction", "direction_spread_deg", "distance_spread", "launch_gain_per_m", "reference_u_m"):
+        lines.append(f"      {k}: {t[k]:g}")
+    return lines
+
+
+def merged_tables(path):
+    """A model this tool wrote, as {"tables": {strength: {face: [(bearing, its YAML lines)]}}, "origin": text}."""
+    with open(path) as f:
+        text = f.read().splitlines()
+    tables, mode, face = {}, None, None
+    for line in text:
+        if line and not line[0].isspace():
+            mode = line[:-1] if line in ("precise:", "strong:") else None
+            face = None
+        elif mode and line.startswith("  ") and not line.startswith("   ") and line.strip().endswith(":"):
+            face = line.strip()[:-1]
+            tables.setdefault(mode, {}).setdefault(face, [])
+        elif mode and face and line.startswith("    - bearing_deg: "):
+            b = int(line.split(":", 1)[1].split("#")[0].strip())
+            tables[mode][face].append((b, [line]))
+        elif mode and face and line.startswith("      ") and tables[mode][face]:
+            tables[mode][face][-1][1].append(line)
+    meta = {k: next((line.split(":", 1)[1].strip() for line in text if line.startswith(f"  {k}:")), "?") for k in ("commit", "date")}
+    origin = next((line.split("copied from ", 1)[1] for line in text if line.startswith("  merged: ")),
+                  f"{os.path.relpath(os.path.abspath(path), ROOT)} (commit {meta['commit']}, {meta['date']})")
+    return {"tables": tables, "origin": origin}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("build_dir")
@@ -251,6 +286,9 @@ def main():
                          "band the claims were checked at; elsewhere all of them")
     ap.add_argument("--keep", metavar="MODE:FILE", help="do not measure this strength: copy its tables verbatim from FILE "
                     "(a model this tool wrote), e.g. strong:models/kick_distance.yaml to re-measure the precise tables only")
+    ap.add_argument("--merge", metavar="FILE", help="measure --bearings only and copy the tables of every other bearing "
+                    "verbatim from FILE (a model this tool wrote): the measured strengths' tables at |b| for each "
+                    "measured b replace FILE's")
     ap.add_argument("--max-error", type=float, default=10.0, help="largest direction error of a good run [deg]")
     ap.add_argument("--jitter", type=float, default=0.02, help="balls drawn within this radius of the placement [m]")
     ap.add_argument("--samples", type=int, default=2, help="random balls per bearing, strength and speed")
@@ -313,6 +351,7 @@ def main():
                 for k in ("commit", "date")}
         kept_from = next((line[len(origin):] for line in text if line.startswith(origin)),
                          f"{os.path.relpath(os.path.abspath(kept_file), ROOT)} (commit {meta['commit']}, {meta['date']})")
+    merged = merged_tables(a.merge) if a.merge else None
     decel = rolling_deceleration()
     jobs = []
     geometric = {}  # per (strength, bearing): the query's geometric placement (the bias's frame)
@@ -371,14 +410,16 @@ def main():
         "# [deg/m], within the runs' largest offset from (u0, v0) (the planner turns the face against it), and the launch's",
         "# gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).",
         "provenance:",
-        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds}{f' --mode-speeds {a.mode_speeds}' if a.mode_speeds else ''}{f' --regions {os.path.relpath(os.path.abspath(a.regions), ROOT)}' if a.regions else ''}{f' --keep {a.keep}' if a.keep else ''} --max-error {a.max_error:g}"
+        f"  tool: tools/calibrate_distance.py --bearings {a.bearings} --speeds {a.speeds}{f' --mode-speeds {a.mode_speeds}' if a.mode_speeds else ''}{f' --regions {os.path.relpath(os.path.abspath(a.regions), ROOT)}' if a.regions else ''}{f' --keep {a.keep}' if a.keep else ''}{f' --merge {os.path.relpath(os.path.abspath(a.merge), ROOT)}' if a.merge else ''} --max-error {a.max_error:g}"
         f"{'' if a.mirror else ' --no-mirror'} "
         f"--min-share {a.min_share:g} --jitter {a.jitter:g}{' --in-region' if a.in_region else ''}{'' if a.launch_gain else ' --no-launch-gain'} --samples {a.samples} --seed {a.seed} --duration {a.duration:g}",
         f"  date: {datetime.date.today().isoformat()}",
         f"  commit: {commit}",
         f"  scene_sha256_16: {scene_sha}",
         f"  runs: {len(runs)}",
-    ] + ([f"  kept: {kept_mode} tables copied unmeasured from {kept_from}"] if kept_mode else []) + [
+    ] + ([f"  kept: {kept_mode} tables copied unmeasured from {kept_from}"] if kept_mode else []) + (
+        [f"  merged: the tables at bearings other than +-({', '.join(str(abs(b)) for b in sorted({abs(b) for b in bearings}))}) "
+         f"copied from {merged['origin']}"] if merged else []) + [
         "ball:",
         f"  rolling_deceleration_m_s2: {decel}  # models/nao_facts.yaml spl_ball; the scene's carpet (sim_ball_roll_test)",
     ]
@@ -397,20 +438,20 @@ def main():
                            for r in runs if r["mode"] == mode and r["face"] == face and same(r)],
                           grid_for[(mode, b)], decel, a.max_error, a.min_share, a.launch_gain)
                 if t is not None:
-                    faces.setdefault(face, []).append((b, t))
+                    faces.setdefault(face, []).append((b, table_lines(b, t)))
+        if merged:
+            # FILE's tables at the bearings not measured here, in bearing order with the new ones
+            measured = {abs(b) for b in bearings}
+            for face, entries in merged["tables"].get(mode, {}).items():
+                kept = [(b, block) for b, block in entries if abs(b) not in measured]
+                faces[face] = sorted(kept + faces.get(face, []), key=lambda e: e[0])
         if not faces:
             continue
         lines.append(f"{mode}:")
-        for face, entries in faces.items():
+        for face in [f for f in FACES if f in faces] + [f for f in faces if f not in FACES]:
             lines.append(f"  {face}:")
-            for b, t in entries:
-                lines.append(f"    - bearing_deg: {b}  # {t['runs']} runs")
-                for k in ("foot_speed_mps", "launch_speed_mps", "direction_bias_deg", "bias_gradient_deg_per_m",
-                          "bias_reference_uv_m"):
-                    lines.append(f"      {k}: [{', '.join(f'{x:g}' for x in t[k])}]")
-                for k in ("bias_radius_m", "roll_fraction", "direction_spread_deg", "distance_spread", "launch_gain_per_m",
-                          "reference_u_m"):
-                    lines.append(f"      {k}: {t[k]:g}")
+            for _, block in faces[face]:
+                lines.extend(block)
     with open(a.out, "w") as f:
         f.write("\n".join(lines) + "\n")
     print(f"wrote {a.out} from {len(runs)} runs")
