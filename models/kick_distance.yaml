@@ -9,28 +9,29 @@
 # [deg/m], within the runs' largest offset from (u0, v0) (the planner turns the face against it), and the launch's
 # gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).
 provenance:
-  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-120,-105,-90,-75,-60,-45,-30,-15,0,15,30,45,60,75,90,105,120,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --regions models/kick_regions.yaml --keep strong:models/kick_distance.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 4 --seed 1 --duration 15
-  date: 2026-12-24
-  commit: 9d33d53
+  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-105,-45,45,105,135,150,165 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --regions models/kick_regions.yaml --keep strong:models/kick_distance.yaml --merge models/kick_distance.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 4 --seed 1 --duration 15
+  date: 2026-12-25
+  commit: 26905ce
   scene_sha256_16: f6e384ce678a3ed5
-  runs: 1021
+  runs: 465
   kept: strong tables copied unmeasured from models/kick_distance.yaml (commit 4c50b3f, 2026-12-22)
+  merged: the tables at bearings other than +-(45, 105, 135, 150, 165) copied from models/kick_distance.yaml (commit 9d33d53, 2026-12-24)
 ball:
   rolling_deceleration_m_s2: 0.13  # models/nao_facts.yaml spl_ball; the scene's carpet (sim_ball_roll_test)
 precise:
   toe:
-    - bearing_deg: -45  # 70 runs
-      foot_speed_mps: [0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9]
-      launch_speed_mps: [0.3128, 0.3734, 0.4566, 0.4771, 0.5607, 0.5849, 0.6024, 0.6704, 0.7372, 0.8328]
-      direction_bias_deg: [3.91, 3.96, 6.72, 5.48, 3.98, 3.56, 3.28, 2.67, 2.82, 1.33]
-      bias_gradient_deg_per_m: [-76.9, 1.7]
-      bias_reference_uv_m: [0.0005, -0.0023]
+    - bearing_deg: -45  # 88 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.65, 0.7]
+      launch_speed_mps: [0.3619, 0.424, 0.5198, 0.6416, 0.6548, 0.7103, 0.7478, 0.7761, 0.812]
+      direction_bias_deg: [-5.15, -2.98, -2.35, -0.43, 2.28, 0.43, 1.63, 1.54, 3.31]
+      bias_gradient_deg_per_m: [-65.2, -67.3]
+      bias_reference_uv_m: [-0.0216, -0.0551]
       bias_radius_m: 0.0215
       roll_fraction: 1.0165
-      direction_spread_deg: 3.06
-      distance_spread: 0.11
+      direction_spread_deg: 2.12
+      distance_spread: 0.095
       launch_gain_per_m: 0
-      reference_u_m: 0.0005
+      reference_u_m: -0.0216
     - bearing_deg: -30  # 96 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.65, 0.7, 0.8, 0.9]
       launch_speed_mps: [0.3526, 0.4177, 0.4552, 0.4873, 0.5296, 0.5942, 0.7181, 0.7822, 0.8345, 0.8699]
@@ -91,31 +92,31 @@ precise:
       distance_spread: 0.109
       launch_gain_per_m: 0
       reference_u_m: -0.0016
-    - bearing_deg: 45  # 70 runs
-      foot_speed_mps: [0.3, 0.35, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9]
-      launch_speed_mps: [0.3128, 0.3734, 0.4566, 0.4771, 0.5607, 0.5849, 0.6024, 0.6704, 0.7372, 0.8328]
-      direction_bias_deg: [-3.91, -3.96, -6.72, -5.48, -3.98, -3.56, -3.28, -2.67, -2.82, -1.33]
-      bias_gradient_deg_per_m: [76.9, 1.7]
-      bias_reference_uv_m: [0.0005, 0.0023]
+    - bearing_deg: 45  # 88 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.65, 0.7]
+      launch_speed_mps: [0.3619, 0.424, 0.5198, 0.6416, 0.6548, 0.7103, 0.7478, 0.7761, 0.812]
+      direction_bias_deg: [5.15, 2.98, 2.35, 0.43, -2.28, -0.43, -1.63, -1.54, -3.31]
+      bias_gradient_deg_per_m: [65.2, -67.3]
+      bias_reference_uv_m: [-0.0216, 0.0551]
       bias_radius_m: 0.0215
       roll_fraction: 1.0165
-      direction_spread_deg: 3.06
-      distance_spread: 0.11
+      direction_spread_deg: 2.12
+      distance_spread: 0.095
       launch_gain_per_m: 0
-      reference_u_m: 0.0005
+      reference_u_m: -0.0216
   outside:
-    - bearing_deg: -135  # 41 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.8]
-      launch_speed_mps: [0.4302, 0.4611, 0.519, 0.6049, 0.6339, 0.6722, 0.7065]
-      direction_bias_deg: [-1.73, -1.73, 0.45, -0.9, -3.44, -3.96, -5.01]
-      bias_gradient_deg_per_m: [161.5, 125.4]
-      bias_reference_uv_m: [0.0067, 0.0031]
-      bias_radius_m: 0.0193
-      roll_fraction: 1.0242
-      direction_spread_deg: 3.03
-      distance_spread: 0.064
+    - bearing_deg: -135  # 85 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.55, 0.8]
+      launch_speed_mps: [0.3044, 0.4291, 0.4523, 0.468, 0.5634, 0.6737]
+      direction_bias_deg: [-1.5, -0.74, 0.2, 0.06, -3.82, -5.1]
+      bias_gradient_deg_per_m: [54.9, 96.1]
+      bias_reference_uv_m: [0.0243, -0.008]
+      bias_radius_m: 0.0203
+      roll_fraction: 1.0249
+      direction_spread_deg: 2.39
+      distance_spread: 0.224
       launch_gain_per_m: 0
-      reference_u_m: 0.0067
+      reference_u_m: 0.0243
     - bearing_deg: -120  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6]
       launch_speed_mps: [0.3351, 0.4182, 0.483, 0.5385, 0.6126, 0.6762, 0.7378]
@@ -128,18 +129,18 @@ precise:
       distance_spread: 0.171
       launch_gain_per_m: 0
       reference_u_m: 0.0094
-    - bearing_deg: -105  # 96 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.7, 0.8]
-      launch_speed_mps: [0.3534, 0.4341, 0.4801, 0.5965, 0.6656, 0.7367, 0.7536, 0.8257]
-      direction_bias_deg: [0.55, 0.93, 0.64, 1.07, 0.78, 0.18, -0.28, -0.01]
-      bias_gradient_deg_per_m: [14.4, 125.3]
-      bias_reference_uv_m: [0.0005, 0.0152]
-      bias_radius_m: 0.0338
-      roll_fraction: 1.0177
-      direction_spread_deg: 1.94
-      distance_spread: 0.166
+    - bearing_deg: -105  # 88 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.8]
+      launch_speed_mps: [0.3358, 0.4022, 0.433, 0.5292, 0.5669, 0.5784, 0.6951, 0.714]
+      direction_bias_deg: [2.11, 1.58, 1.43, 1.79, 1.07, 0.54, 0.1, -0.21]
+      bias_gradient_deg_per_m: [9.5, 72.5]
+      bias_reference_uv_m: [0.0088, 0.0093]
+      bias_radius_m: 0.0414
+      roll_fraction: 1.0199
+      direction_spread_deg: 1.55
+      distance_spread: 0.192
       launch_gain_per_m: 0
-      reference_u_m: 0.0001
+      reference_u_m: 0.0083
     - bearing_deg: -90  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.55, 0.6, 0.7, 0.9]
       launch_speed_mps: [0.287, 0.3448, 0.4085, 0.4687, 0.5803, 0.6033, 0.6398, 0.6826, 0.7551]
@@ -212,18 +213,18 @@ precise:
       distance_spread: 0.166
       launch_gain_per_m: 0
       reference_u_m: 0.0096
-    - bearing_deg: 105  # 96 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.7, 0.8]
-      launch_speed_mps: [0.3534, 0.4341, 0.4801, 0.5965, 0.6656, 0.7367, 0.7536, 0.8257]
-      direction_bias_deg: [-0.55, -0.93, -0.64, -1.07, -0.78, -0.18, 0.28, 0.01]
-      bias_gradient_deg_per_m: [-14.4, 125.3]
-      bias_reference_uv_m: [0.0005, -0.0152]
-      bias_radius_m: 0.0338
-      roll_fraction: 1.0177
-      direction_spread_deg: 1.94
-      distance_spread: 0.166
+    - bearing_deg: 105  # 88 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.8]
+      launch_speed_mps: [0.3358, 0.4022, 0.433, 0.5292, 0.5669, 0.5784, 0.6951, 0.714]
+      direction_bias_deg: [-2.11, -1.58, -1.43, -1.79, -1.07, -0.54, -0.1, 0.21]
+      bias_gradient_deg_per_m: [-9.5, 72.5]
+      bias_reference_uv_m: [0.0088, -0.0093]
+      bias_radius_m: 0.0414
+      roll_fraction: 1.0199
+      direction_spread_deg: 1.55
+      distance_spread: 0.192
       launch_gain_per_m: 0
-      reference_u_m: 0.0001
+      reference_u_m: 0.0083
     - bearing_deg: 120  # 88 runs
       foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.6]
       launch_speed_mps: [0.3351, 0.4182, 0.483, 0.5385, 0.6126, 0.6762, 0.7378]
@@ -236,91 +237,91 @@ precise:
       distance_spread: 0.171
       launch_gain_per_m: 0
       reference_u_m: 0.0094
-    - bearing_deg: 135  # 41 runs
-      foot_speed_mps: [0.25, 0.3, 0.35, 0.45, 0.5, 0.6, 0.8]
-      launch_speed_mps: [0.4302, 0.4611, 0.519, 0.6049, 0.6339, 0.6722, 0.7065]
-      direction_bias_deg: [1.73, 1.73, -0.45, 0.9, 3.44, 3.96, 5.01]
-      bias_gradient_deg_per_m: [-161.5, 125.4]
-      bias_reference_uv_m: [0.0067, -0.0031]
-      bias_radius_m: 0.0193
-      roll_fraction: 1.0242
-      direction_spread_deg: 3.03
-      distance_spread: 0.064
+    - bearing_deg: 135  # 85 runs
+      foot_speed_mps: [0.25, 0.3, 0.35, 0.4, 0.55, 0.8]
+      launch_speed_mps: [0.3044, 0.4291, 0.4523, 0.468, 0.5634, 0.6737]
+      direction_bias_deg: [1.5, 0.74, -0.2, -0.06, 3.82, 5.1]
+      bias_gradient_deg_per_m: [-54.9, 96.1]
+      bias_reference_uv_m: [0.0243, 0.008]
+      bias_radius_m: 0.0203
+      roll_fraction: 1.0249
+      direction_spread_deg: 2.39
+      distance_spread: 0.224
       launch_gain_per_m: 0
-      reference_u_m: 0.0067
+      reference_u_m: 0.0243
   heel:
-    - bearing_deg: -165  # 18 runs
-      foot_speed_mps: [0.9, 1, 1.1, 1.2]
-      launch_speed_mps: [0.6102, 0.7417, 0.7591, 0.7748]
-      direction_bias_deg: [-1.7, -1.71, -1.39, -1.21]
-      bias_gradient_deg_per_m: [-19.2, 159.3]
-      bias_reference_uv_m: [0.0042, 0.0052]
-      bias_radius_m: 0.016
-      roll_fraction: 1.0154
-      direction_spread_deg: 0.93
-      distance_spread: 0.041
+    - bearing_deg: -165  # 40 runs
+      foot_speed_mps: [0.9, 1, 1.2]
+      launch_speed_mps: [0.6301, 0.7133, 0.7607]
+      direction_bias_deg: [0.16, -0.28, -0.75]
+      bias_gradient_deg_per_m: [-16.1, 80.6]
+      bias_reference_uv_m: [0.0226, 0.0139]
+      bias_radius_m: 0.0187
+      roll_fraction: 0.9919
+      direction_spread_deg: 0.63
+      distance_spread: 0.082
       launch_gain_per_m: 0
-      reference_u_m: 0.0042
-    - bearing_deg: -150  # 87 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.2, 1.3]
-      launch_speed_mps: [0.2613, 0.316, 0.3732, 0.4043, 0.4949, 0.5264, 0.5728, 0.6394, 0.7407, 0.8136, 0.9496, 1.1168, 1.1513]
-      direction_bias_deg: [-5.14, -4.6, -3.06, -0.6, -0.05, -0.37, -0.98, -1.56, 0.15, 0.67, 0.08, -0.13, -0.59]
-      bias_gradient_deg_per_m: [83.6, 97.6]
-      bias_reference_uv_m: [0.0137, 0.0155]
-      bias_radius_m: 0.019
-      roll_fraction: 1.0172
-      direction_spread_deg: 1.08
-      distance_spread: 0.17
+      reference_u_m: 0.0226
+    - bearing_deg: -150  # 130 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.65, 0.7, 0.8, 0.9, 1, 1.1, 1.2, 1.3, 1.8, 2]
+      launch_speed_mps: [0.2581, 0.2752, 0.3008, 0.3427, 0.3831, 0.3945, 0.4261, 0.4644, 0.4745, 0.5143, 0.6383, 0.7315, 0.7836, 0.8866, 1.033, 1.0844, 1.1479]
+      direction_bias_deg: [-1.3, 0, 2.41, 3.62, 6.5, 3.61, 2.38, 0.43, 0.44, 1.83, 1.19, -0.5, -1.01, -0.54, -0.33, -0.66, -2.16]
+      bias_gradient_deg_per_m: [119.8, 191.6]
+      bias_reference_uv_m: [0.0086, 0.034]
+      bias_radius_m: 0.0229
+      roll_fraction: 1.0153
+      direction_spread_deg: 1.2
+      distance_spread: 0.132
       launch_gain_per_m: 0
-      reference_u_m: 0.0137
-    - bearing_deg: -135  # 4 runs
-      foot_speed_mps: [0.3, 0.35, 0.65]
-      launch_speed_mps: [0.5946, 0.7207, 0.7496]
-      direction_bias_deg: [-5.21, 2.47, 0.97]
+      reference_u_m: 0.0086
+    - bearing_deg: -135  # 2 runs
+      foot_speed_mps: [0.3, 0.35]
+      launch_speed_mps: [0.4265, 0.5687]
+      direction_bias_deg: [-1.66, -1.04]
       bias_gradient_deg_per_m: [0, 0]
-      bias_reference_uv_m: [0.0092, 0.0095]
-      bias_radius_m: 0.0062
-      roll_fraction: 1.0234
-      direction_spread_deg: 2.14
-      distance_spread: 0.065
+      bias_reference_uv_m: [0.0259, 0.0035]
+      bias_radius_m: 0.0026
+      roll_fraction: 1.023
+      direction_spread_deg: 1.35
+      distance_spread: 0.006
       launch_gain_per_m: 0
-      reference_u_m: 0.0044
-    - bearing_deg: 135  # 4 runs
-      foot_speed_mps: [0.3, 0.35, 0.65]
-      launch_speed_mps: [0.5946, 0.7207, 0.7496]
-      direction_bias_deg: [5.21, -2.47, -0.97]
+      reference_u_m: 0.0209
+    - bearing_deg: 135  # 2 runs
+      foot_speed_mps: [0.3, 0.35]
+      launch_speed_mps: [0.4265, 0.5687]
+      direction_bias_deg: [1.66, 1.04]
       bias_gradient_deg_per_m: [0, 0]
-      bias_reference_uv_m: [0.0092, -0.0095]
-      bias_radius_m: 0.0062
-      roll_fraction: 1.0234
-      direction_spread_deg: 2.14
-      distance_spread: 0.065
+      bias_reference_uv_m: [0.0259, -0.0035]
+      bias_radius_m: 0.0026
+      roll_fraction: 1.023
+      direction_spread_deg: 1.35
+      distance_spread: 0.006
       launch_gain_per_m: 0
-      reference_u_m: 0.0044
-    - bearing_deg: 150  # 87 runs
-      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.6, 0.7, 0.8, 0.9, 1, 1.05, 1.2, 1.3]
-      launch_speed_mps: [0.2613, 0.316, 0.3732, 0.4043, 0.4949, 0.5264, 0.5728, 0.6394, 0.7407, 0.8136, 0.9496, 1.1168, 1.1513]
-      direction_bias_deg: [5.14, 4.6, 3.06, 0.6, 0.05, 0.37, 0.98, 1.56, -0.15, -0.67, -0.08, 0.13, 0.59]
-      bias_gradient_deg_per_m: [-83.6, 97.6]
-      bias_reference_uv_m: [0.0137, -0.0155]
-      bias_radius_m: 0.019
-      roll_fraction: 1.0172
-      direction_spread_deg: 1.08
-      distance_spread: 0.17
+      reference_u_m: 0.0209
+    - bearing_deg: 150  # 130 runs
+      foot_speed_mps: [0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.55, 0.65, 0.7, 0.8, 0.9, 1, 1.1, 1.2, 1.3, 1.8, 2]
+      launch_speed_mps: [0.2581, 0.2752, 0.3008, 0.3427, 0.3831, 0.3945, 0.4261, 0.4644, 0.4745, 0.5143, 0.6383, 0.7315, 0.7836, 0.8866, 1.033, 1.0844, 1.1479]
+      direction_bias_deg: [1.3, -0, -2.41, -3.62, -6.5, -3.61, -2.38, -0.43, -0.44, -1.83, -1.19, 0.5, 1.01, 0.54, 0.33, 0.66, 2.16]
+      bias_gradient_deg_per_m: [-119.8, 191.6]
+      bias_reference_uv_m: [0.0086, -0.034]
+      bias_radius_m: 0.0229
+      roll_fraction: 1.0153
+      direction_spread_deg: 1.2
+      distance_spread: 0.132
       launch_gain_per_m: 0
-      reference_u_m: 0.0137
-    - bearing_deg: 165  # 18 runs
-      foot_speed_mps: [0.9, 1, 1.1, 1.2]
-      launch_speed_mps: [0.6102, 0.7417, 0.7591, 0.7748]
-      direction_bias_deg: [1.7, 1.71, 1.39, 1.21]
-      bias_gradient_deg_per_m: [19.2, 159.3]
-      bias_reference_uv_m: [0.0042, -0.0052]
-      bias_radius_m: 0.016
-      roll_fraction: 1.0154
-      direction_spread_deg: 0.93
-      distance_spread: 0.041
+      reference_u_m: 0.0086
+    - bearing_deg: 165  # 40 runs
+      foot_speed_mps: [0.9, 1, 1.2]
+      launch_speed_mps: [0.6301, 0.7133, 0.7607]
+      direction_bias_deg: [-0.16, 0.28, 0.75]
+      bias_gradient_deg_per_m: [16.1, 80.6]
+      bias_reference_uv_m: [0.0226, -0.0139]
+      bias_radius_m: 0.0187
+      roll_fraction: 0.9919
+      direction_spread_deg: 0.63
+      distance_spread: 0.082
       launch_gain_per_m: 0
-      reference_u_m: 0.0042
+      reference_u_m: 0.0226
     - bearing_deg: 180  # 16 runs
       foot_speed_mps: [0.9, 1.1]
       launch_speed_mps: [0.7046, 0.7766]

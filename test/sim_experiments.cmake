@@ -173,13 +173,20 @@ foreach(_speed slow fast)
 endforeach()
 # 8a. the output limiter's coordinated leg limit (docs/method.md, "Where the timing falls short"):
 #     beside the right foot's toe towards -40 deg the knee meets its velocity limit in the kick.
-#     Slowing the lifted leg as a whole keeps the sole off the floor and the robot up; clamping
-#     each joint alone (the ablation) pitches the sole toe-down, it scuffs the floor (5 ticks) and
-#     the robot tips over the support foot's outer edge. The 5 mm grid around it: README results.
+#     Slowing the lifted leg as a whole keeps the sole off the floor; clamping each joint alone
+#     (the ablation) pitches the sole toe-down and it scuffs the floor (5 ticks; with the distance
+#     tables at +-45 deg measured before the placements there moved, 2026-12-25, it also fell).
+#     Towards -20 deg from (0.07, -0.17), one of the 4 balls of the 5 mm grid beside the toe where
+#     the ablation falls (README results), the coordinated limit kicks within 10 deg. The grid:
+#     README results.
 set(_toe_40 --ball 0.015,-0.195 --target 1.547089,-1.480575)
 naokick_experiment(limiter_coordinated_kick_beside_toe CHECKS --status ok --max-kick-foot-floor-ticks 0 ARGS ${_toe_40})
-naokick_experiment(limiter_per_joint_kick_beside_toe_scuffs_and_falls CHECKS --status fell --min-kick-foot-floor-ticks 1
+naokick_experiment(limiter_per_joint_kick_beside_toe_scuffs CHECKS --min-kick-foot-floor-ticks 1
                    ARGS ${_toe_40} --config ${PROJECT_SOURCE_DIR}/test/config/per_joint_limit.yaml)
+set(_toe_20 --ball 0.07,-0.17 --target 1.949385,-0.854040)
+naokick_experiment(limiter_coordinated_kick_beside_toe_m20 CHECKS --status ok --max-error 10 ARGS ${_toe_20})
+naokick_experiment(limiter_per_joint_kick_beside_toe_m20_falls CHECKS --status fell
+                   ARGS ${_toe_20} --config ${PROJECT_SOURCE_DIR}/test/config/per_joint_limit.yaml)
 # 8b. the whole full-speed kick (no distance control: a slower foot takes longer) at most 1.6 s
 #     (the default timing), precise and strong, with the default and
 #     strong kicks' aim, and the robot calm after the put-down (true ZMP near a toe/heel edge in at
