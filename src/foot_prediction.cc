@@ -194,7 +194,6 @@ bool FootPrediction::Advance(int ticks) noexcept {
     if (!begun_) {
       Begin(stage_);
       --budget;  // timing a move solves the whole-body IK along it: about a tick's worth
-      if (budget == 0) break;
     }
     while (k_ < stage_ticks_ && budget > 0) {
       const int k = ++k_;

@@ -393,12 +393,8 @@ KickRefusal KickPlanner::TryFace(const KickRequest& request, double face, bool s
   // foot too. Not for a kick under way (Recheck), which keeps the prediction of its plan: its
   // re-planned swing backs follow a ball that moved a few mm, and a prediction costs several
   // times the rest of a plan (once, for the face as it will fly).
-  if (!predict) {
-    plan->predicted_gap_m = plan->commanded_gap_m = std::numeric_limits<double>::infinity();
-    plan->predicted_return_ticks = plan->predicted_raised_return_ticks = 0;
-    return KickRefusal::kNone;
-  }
-  return swing_back_ball && !PredictionKeepsGap(plan) ? KickRefusal::kFeetTooClose : KickRefusal::kNone;
+  // Without `predict` the caller predicts the face it takes (StartPrediction).
+  return predict && swing_back_ball && !PredictionKeepsGap(plan) ? KickRefusal::kFeetTooClose : KickRefusal::kNone;
 }
 
 bool KickPlanner::PredictionKeepsGap(KickPlan* plan) const noexcept {
@@ -409,8 +405,6 @@ bool KickPlanner::PredictionKeepsGap(KickPlan* plan) const noexcept {
   }
   return FinishPrediction(prediction, plan);
 }
-
-bool KickPlanner::Predicts(const KickPlan& plan) const noexcept { return config_.tracking.check && plan.accepted(); }
 
 void KickPlanner::StartPrediction(KickPlan* plan, FootPrediction* prediction) const noexcept {
   plan->predicted_gap_m = plan->commanded_gap_m = std::numeric_limits<double>::infinity();

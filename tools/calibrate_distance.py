@@ -263,9 +263,10 @@ def merged_tables(path):
         elif mode and face and line.startswith("      ") and tables[mode][face]:
             tables[mode][face][-1][1].append(line)
     meta = {k: next((line.split(":", 1)[1].strip() for line in text if line.startswith(f"  {k}:")), "?") for k in ("commit", "date")}
-    origin = next((line.split("copied from ", 1)[1] for line in text if line.startswith("  merged: ")),
-                  f"{os.path.relpath(os.path.abspath(path), ROOT)} (commit {meta['commit']}, {meta['date']})")
-    return {"tables": tables, "origin": origin}
+    origin = f"{os.path.relpath(os.path.abspath(path), ROOT)} (commit {meta['commit']}, {meta['date']}"
+    # a FILE that was itself merged: its own provenance names where its other tables came from
+    earlier = next((line.split(": ", 1)[1] for line in text if line.startswith("  merged: ")), None)
+    return {"tables": tables, "origin": origin + (f"; there {earlier})" if earlier else ")")}
 
 
 def main():

@@ -2,8 +2,8 @@
 /// @file foot_prediction.h
 /// KickPlanner::PredictedFootGap() run a slice at a time: the engine predicts where the real
 /// kicking foot goes over a few ticks of standing instead of in the one tick that accepts the
-/// kick (a prediction is about 150 predicted ticks, ~2 ms on a desktop core; in slices of 25 the
-/// tick pays ~0.4 ms). Allocation-free; the state of a prediction lives in the object.
+/// kick (a prediction is 130–175 predicted ticks, ~2 ms on a desktop core; in slices of 25 the
+/// tick pays ~0.32 ms). Allocation-free; the state of a prediction lives in the object.
 
 #include <optional>
 
@@ -65,7 +65,7 @@ class FootPrediction {
   void Step(Robot* r, const Eigen::Isometry3d& sole) noexcept;
   // times the point-to-point move as the engine's StretchMove does; its ticks
   int TimeMove(Robot* r, double nominal_s, bool catch_up) noexcept;
-  // the stage's first step: time its move or the kick phase (false: a stage without steps)
+  // the stage's first step: time its move or the kick phase, and set its ticks
   void Begin(Stage stage) noexcept;
 
   const KickPlanner& planner_;

@@ -176,7 +176,7 @@ struct FootTrackingConfig {
   double min_gap_m = 0.002;
   /// The engine predicts a new kick's foot at most this many predicted ticks per engine tick
   /// while the kick waits to start (KickStatus::kWaiting, WaitReason::kPlanning), [0, 1000]; 0:
-  /// all in the tick that accepts the kick. A prediction is about 130 predicted ticks (~2 ms on a
+  /// all in the tick that accepts the kick. A prediction is 130–175 predicted ticks (~2 ms on a
   /// desktop core, several times that on the NAO's Atom).
   int slice_ticks = 25;
   void Validate() const;

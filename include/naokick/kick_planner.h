@@ -166,8 +166,6 @@ class KickPlanner {
   /// Plan(r, c) is PlanFaces(r, c, 0, true) from kNone.
   KickPlan PlanFaces(const KickRequest& request, const KickChoice& choice, int first_face, bool predict,
                      KickRefusal* first_reason) const noexcept;
-  /// Whether the plan's prediction is to be run (tracking.check, an accepted plan).
-  bool Predicts(const KickPlan& plan) const noexcept;
   /// Starts the foot prediction of a new plan, as PredictionKeepsGap() runs it: `plan` timed from
   /// the stand pose (Time()) and `prediction` started from there with the CoM over the support
   /// sole; the plan's predicted fields reset. Run it with FootPrediction::Advance().
