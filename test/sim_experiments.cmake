@@ -234,7 +234,9 @@ add_test(NAME experiment_distance_control
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/distance_suite.py ${CMAKE_BINARY_DIR}
                  --jitter 0.01 --seed 1 --repeats 3 --min-share 0.7 --min-share-straight 0.9 --jobs 2)
 set_tests_properties(experiment_distance_control PROPERTIES LABELS "sim;experiments" TIMEOUT 300)
-# (towards -45 deg the longest kick is the precise toe's, about 2.0 m; 9.9 m asked)
+# (towards -45 deg the strong toe reaches further, but from this ball, the precise kick's placement,
+#  the strong kick's foot would pass too close to the support foot: kAuto falls back to the precise
+#  toe's longest kick; 9.9 m asked)
 naokick_experiment(distance_beyond_longest_kick CHECKS --status ok --mode precise --distance-limit longest --max-error 10
                    ARGS --kick auto --ball 0.117,-0.177 --target 7.1,-7.16)
 naokick_experiment(distance_below_shortest_kick CHECKS --status ok --mode precise --distance-limit shortest
@@ -289,6 +291,12 @@ add_test(NAME tool_centre_placements
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/centre_placements_test.py ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/centre_placements)
 set_tests_properties(tool_centre_placements PROPERTIES LABELS "sim;tools" TIMEOUT 120)
+# the same for a strong bearing (30 deg, the toe kick): the strong kick errs 5-13 deg at its slower
+# commands from most placements, so a candidate also passes a kick at most 1 deg worse than before
+add_test(NAME tool_centre_placements_strong
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/centre_placements_test.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/centre_placements_strong strong 30 0.7/1.4 6 10 1)
+set_tests_properties(tool_centre_placements_strong PROPERTIES LABELS "sim;tools" TIMEOUT 120)
 # the polygon claim on prepared results (an ellipse of passing samples with a hole): convex, its
 # vertices passing samples, no failing sample within 5 mm, larger than the rectangle, the same
 # placement, and the library reads it (no kick_sim runs)
