@@ -104,6 +104,11 @@ struct KickEngine::Impl {
   KickRequest predicted_for;
   KickChoice predicted_choice;
   KickRefusal predicted_first_reason = KickRefusal::kNone;
+  // kAuto's fallback (FallBack): the strong kick it chose was refused from this ball, so the
+  // precise one is planned; the strong kick's choice and refusal, reported where that fails too
+  bool fell_back = false;
+  KickChoice preferred_choice;
+  KickRefusal preferred_refusal = KickRefusal::kNone;
   int moved_out_ticks = 0;  // ticks in a row with a verdict other than kNone
   double put_down_share = 1.0;  // FootMove::rotation_share of an aborted kick's put-down
   std::int64_t tick = 0;  // the plan's clock
@@ -495,6 +500,7 @@ struct KickEngine::Impl {
       predicted_for = request;
       predicted_choice = choice;
       predicted_first_reason = KickRefusal::kNone;
+      fell_back = false;
       plan = planner.PlanFaces(request, choice, 0, false, &predicted_first_reason);
     } else if (!prediction.Advance(config.tracking.slice_ticks)) {
       return false;
@@ -505,9 +511,33 @@ struct KickEngine::Impl {
       if (predicted_first_reason == KickRefusal::kNone) predicted_first_reason = KickRefusal::kFeetTooClose;
       plan = planner.PlanFaces(predicted_for, predicted_choice, plan.face_rank + 1, false, &predicted_first_reason);
     }
+    if (!plan.accepted() && !fell_back && FallsBack(predicted_for, predicted_choice)) {
+      fell_back = true;
+      preferred_choice = predicted_choice;
+      preferred_refusal = plan.refusal;
+      predicted_choice = machine.Choose(predicted_for, std::numeric_limits<double>::infinity());
+      predicted_first_reason = KickRefusal::kNone;
+      plan = planner.PlanFaces(predicted_for, predicted_choice, 0, false, &predicted_first_reason);
+    }
+    if (!plan.accepted() && fell_back) ReportPreferred(&predicted_choice);
     predicting = plan.accepted();
     if (predicting) planner.StartPrediction(&plan, &prediction);
     return !predicting;
+  }
+
+  // kAuto falls back to the precise kick where the strong kick it chose (the target beyond the
+  // precise kick's longest) is refused from the ball: the precise kick's longest is kicked instead
+  // (distance_limit kLongest) rather than none. Not the other way round: a strong kick instead of
+  // a refused precise one would go several times as far as asked.
+  static bool FallsBack(const KickRequest& request, const KickChoice& choice) noexcept {
+    return request.action == KickAction::kKick && request.mode == KickMode::kAuto && choice.strong;
+  }
+  // where the precise kick is refused too: the strong kick's choice and refusal (the kick the
+  // request asked for; the behaviour walks to its placement)
+  void ReportPreferred(KickChoice* choice) noexcept {
+    plan.refusal = preferred_refusal;
+    plan.choice = preferred_choice;
+    *choice = preferred_choice;
   }
 
   KickStatus Accept(const KickRequest& request) noexcept {
@@ -525,6 +555,13 @@ struct KickEngine::Impl {
       choice = predicted_choice;
     } else if (request.action == KickAction::kKick) {
       plan = planner.Plan(request, choice);
+      if (!plan.accepted() && FallsBack(request, choice)) {
+        preferred_choice = choice;
+        preferred_refusal = plan.refusal;
+        choice = machine.Choose(request, std::numeric_limits<double>::infinity());
+        plan = planner.Plan(request, choice);
+        if (!plan.accepted()) ReportPreferred(&choice);
+      }
     }
     last_request_id = request.id;
     request_done = true;

@@ -41,13 +41,18 @@ TickCounts CountTicks(KickEngine& engine) {
     state.tick = static_cast<std::uint64_t>(k);
     state.time_s = 0.01 * k;
     // every 400 ticks a new request: kicks in alternating directions, a lift, a stand, NaN input,
-    // a kick whose ball moves out of reach in the lift (variant 5).
-    const int variant = (k / 400) % 6;
+    // a kick whose ball moves out of reach in the lift (variant 5), a far kick whose strong kick is
+    // refused from its ball, kicked precise instead (variant 6, kAuto's fallback).
+    const int variant = (k / 400) % 7;
     if (k % 400 == 0) {
       request.id = static_cast<std::uint32_t>(k / 400 + 1);
       request.action = variant == 3 ? KickAction::kLift : KickAction::kKick;
       request.ball_m = variant == 1 ? Eigen::Vector2d(0.17, 0.05) : Eigen::Vector2d(0.17, -0.05);
       request.target_m = variant == 2 ? Eigen::Vector2d(0.5, -2.0) : Eigen::Vector2d(2.0, 0.0);
+      if (variant == 6) {
+        request.ball_m = {0.117, -0.177};
+        request.target_m = {7.1, -7.16};
+      }
       request.mode = variant == 4 ? KickMode::kStrong : KickMode::kAuto;
       ++n.kicks;
     }

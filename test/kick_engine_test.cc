@@ -536,6 +536,51 @@ TEST_F(KickEngineTest, SwingBackKeepsOffTheBall) {
                                                    << " m of the ball centre";
 }
 
+// kAuto picks the strong kick for a target beyond the precise kick's reach; from a ball the strong
+// kick cannot be done from (its foot would pass the support foot), it kicks the precise kick instead
+// of refusing, with the prediction in slices and in one tick alike. Asked for the strong kick, the
+// same request is refused; from a ball neither can be done from, kAuto gives the strong kick's
+// refusal (the kick asked for: the behaviour walks to its placement).
+TEST_F(KickEngineTest, AutoFallsBackToThePreciseKickWhereTheStrongOneIsRefused) {
+  KickRequest far = Kick(0.117, -0.177, 7.1, -7.16);  // -45 deg, 9.9 m away
+  far.mode = KickMode::kStrong;
+  const JointCommand strong = RunKick(far, kDecideTicks).commands.back();
+  ASSERT_EQ(strong.status, KickStatus::kUnreachable) << "the strong kick is refused from this ball";
+  KickEngineConfig one_tick = config_;
+  one_tick.tracking.slice_ticks = 0;
+  KickEngine unsliced(one_tick, kUrdf);
+  for (KickEngine* e : {&engine_, &unsliced}) {
+    e->Reset(/*keep_last_command=*/false);
+    far.mode = KickMode::kAuto;
+    ++far.id;
+    Run run;
+    JointArray q = e->StandPose();
+    for (int k = 0; k < 600; ++k) {
+      const JointCommand cmd =
+          e->Tick(StateFrom(q, static_cast<std::uint64_t>(k), run.commands.empty() ? nullptr : &run.commands.back()), far);
+      run.commands.push_back(cmd);
+      q = cmd.angles_rad;
+      if (k > 5 && cmd.phase == Phase::kStand && cmd.status != KickStatus::kRunning && cmd.status != KickStatus::kWaiting) break;
+    }
+    ExpectSafe(run);
+    EXPECT_EQ(run.commands.back().status, KickStatus::kDone) << (e == &unsliced ? "one tick" : "sliced");
+    EXPECT_FALSE(run.commands.back().strong);
+    EXPECT_TRUE(std::any_of(run.commands.begin(), run.commands.end(), [](const JointCommand& c) { return c.phase == Phase::kKick; }));
+  }
+  // a ball between the feet: neither kick exists, and the refusal is the strong kick's
+  engine_.Reset(/*keep_last_command=*/false);
+  KickRequest between = Kick(0.17, -0.04, 9.17, -0.04);
+  between.mode = KickMode::kStrong;
+  const JointCommand asked = RunKick(between, kDecideTicks).commands.back();
+  ASSERT_EQ(asked.status, KickStatus::kUnreachable);
+  engine_.Reset(/*keep_last_command=*/false);
+  between.mode = KickMode::kAuto;
+  ++between.id;
+  const JointCommand automatic = RunKick(between, 2 * kDecideTicks).commands.back();
+  EXPECT_EQ(automatic.status, KickStatus::kUnreachable);
+  EXPECT_EQ(automatic.refusal, asked.refusal);
+}
+
 TEST_F(KickEngineTest, BallOutOfReachIsRefusedWithItsReason) {
   const Run run = RunKick(Kick(0.6, -0.05, 2.0, 0.0), 50);
   EXPECT_EQ(run.commands.back().status, KickStatus::kUnreachable);

@@ -8,7 +8,8 @@
 
 namespace naokick {
 
-/// Kick strength. kAuto picks by target distance (far → strong, near → precise).
+/// Kick strength. kAuto picks by target distance (far → strong, near → precise), and kicks precise
+/// where the strong kick it picked is refused from the ball (docs/method.md, "Which leg, how strong").
 enum class KickMode : int { kAuto = 0, kPrecise, kStrong };
 
 /// Kicking leg. kAuto picks by ball side, and for a central ball by target side (cross kick).
