@@ -9,13 +9,13 @@
 # [deg/m], within the runs' largest offset from (u0, v0) (the planner turns the face against it), and the launch's
 # gain over the ball's offset u along the kick from the geometric placement: x (1 + g (u - u0)).
 provenance:
-  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-105,-45,45,105,135,150,165 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --mode-speeds precise:0.25/0.3/0.35/0.4/0.45/0.5/0.55/0.6/0.65/0.7/0.8/0.9 --regions models/kick_regions.yaml --keep strong:models/kick_distance.yaml --merge models/kick_distance.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 4 --seed 1 --duration 15
+  tool: tools/calibrate_distance.py --bearings -165,-150,-135,-90,-75,-45,-30,-15,15,30,45,75,90,135,150,165,180 --speeds 0.2,0.25,0.3,0.35,0.4,0.5,0.6,0.7,0.8,0.9,1.0,1.05,1.1,1.2,1.3,1.4,1.6,1.8,2.0 --regions models/kick_regions.yaml --keep precise:models/kick_distance.yaml --merge models/kick_distance.yaml --max-error 10 --min-share 0.75 --jitter 0.02 --no-launch-gain --samples 4 --seed 1 --duration 15
   date: 2026-12-25
-  commit: 26905ce
+  commit: 42d7eff
   scene_sha256_16: f6e384ce678a3ed5
-  runs: 465
-  kept: strong tables copied unmeasured from models/kick_distance.yaml (commit 4c50b3f, 2026-12-22)
-  merged: the tables at bearings other than +-(45, 105, 135, 150, 165) copied from models/kick_distance.yaml (commit 9d33d53, 2026-12-24)
+  runs: 1236
+  kept: precise tables copied unmeasured from models/kick_distance.yaml (commit 26905ce, 2026-12-25)
+  merged: the tables at bearings other than +-(15, 30, 45, 75, 90, 135, 150, 165, 180) copied from models/kick_distance.yaml (commit 26905ce, 2026-12-25; there the tables at bearings other than +-(45, 105, 135, 150, 165) copied from models/kick_distance.yaml (commit 9d33d53, 2026-12-24))
 ball:
   rolling_deceleration_m_s2: 0.13  # models/nao_facts.yaml spl_ball; the scene's carpet (sim_ball_roll_test)
 precise:
@@ -336,14 +336,42 @@ precise:
       reference_u_m: 0.0206
 strong:
   toe:
-    - bearing_deg: -15  # 17 runs
-      foot_speed_mps: [0.7, 0.8, 1, 1.8]
-      launch_speed_mps: [1.0891, 1.1825, 1.2181, 1.2526]
-      roll_fraction: 0.858
-      direction_spread_deg: 0.57
-      distance_spread: 0.066
+    - bearing_deg: -45  # 89 runs
+      foot_speed_mps: [0.7, 1.05, 1.1, 1.8, 2]
+      launch_speed_mps: [0.6484, 0.7807, 0.9373, 1.0605, 1.1154]
+      direction_bias_deg: [-0.69, -2.53, -0.77, -0.72, 1.16]
+      bias_gradient_deg_per_m: [59.3, -139.1]
+      bias_reference_uv_m: [-0.0316, -0.0713]
+      bias_radius_m: 0.0217
+      roll_fraction: 0.9919
+      direction_spread_deg: 3.01
+      distance_spread: 0.496
       launch_gain_per_m: 0
-      reference_u_m: 0.0055
+      reference_u_m: -0.0316
+    - bearing_deg: -30  # 93 runs
+      foot_speed_mps: [0.7, 1.1, 1.3, 1.4, 2]
+      launch_speed_mps: [0.9017, 0.9624, 0.9868, 1.0143, 1.0357]
+      direction_bias_deg: [-4.17, 2.66, -0.64, -0.26, -0.98]
+      bias_gradient_deg_per_m: [-299, -109.5]
+      bias_reference_uv_m: [-0.0296, -0.0643]
+      bias_radius_m: 0.0207
+      roll_fraction: 0.9956
+      direction_spread_deg: 4.32
+      distance_spread: 0.344
+      launch_gain_per_m: 0
+      reference_u_m: -0.0296
+    - bearing_deg: -15  # 58 runs
+      foot_speed_mps: [0.8, 1.2, 1.6]
+      launch_speed_mps: [1.1493, 1.1997, 1.2362]
+      direction_bias_deg: [-3.78, 0.37, 0.58]
+      bias_gradient_deg_per_m: [-5.4, -53.1]
+      bias_reference_uv_m: [0.0071, -0.0083]
+      bias_radius_m: 0.0206
+      roll_fraction: 0.8583
+      direction_spread_deg: 0.93
+      distance_spread: 0.085
+      launch_gain_per_m: 0
+      reference_u_m: 0.0071
     - bearing_deg: 0  # 10 runs
       foot_speed_mps: [0.7, 0.8, 0.9, 1]
       launch_speed_mps: [0.9767, 1.2784, 1.4742, 1.6782]
@@ -352,23 +380,55 @@ strong:
       distance_spread: 0.035
       launch_gain_per_m: 0
       reference_u_m: -0.0032
-    - bearing_deg: 15  # 17 runs
-      foot_speed_mps: [0.7, 0.8, 1, 1.8]
-      launch_speed_mps: [1.0891, 1.1825, 1.2181, 1.2526]
-      roll_fraction: 0.858
-      direction_spread_deg: 0.57
-      distance_spread: 0.066
+    - bearing_deg: 15  # 58 runs
+      foot_speed_mps: [0.8, 1.2, 1.6]
+      launch_speed_mps: [1.1493, 1.1997, 1.2362]
+      direction_bias_deg: [3.78, -0.37, -0.58]
+      bias_gradient_deg_per_m: [5.4, -53.1]
+      bias_reference_uv_m: [0.0071, 0.0083]
+      bias_radius_m: 0.0206
+      roll_fraction: 0.8583
+      direction_spread_deg: 0.93
+      distance_spread: 0.085
       launch_gain_per_m: 0
-      reference_u_m: 0.0055
+      reference_u_m: 0.0071
+    - bearing_deg: 30  # 93 runs
+      foot_speed_mps: [0.7, 1.1, 1.3, 1.4, 2]
+      launch_speed_mps: [0.9017, 0.9624, 0.9868, 1.0143, 1.0357]
+      direction_bias_deg: [4.17, -2.66, 0.64, 0.26, 0.98]
+      bias_gradient_deg_per_m: [299, -109.5]
+      bias_reference_uv_m: [-0.0296, 0.0643]
+      bias_radius_m: 0.0207
+      roll_fraction: 0.9956
+      direction_spread_deg: 4.32
+      distance_spread: 0.344
+      launch_gain_per_m: 0
+      reference_u_m: -0.0296
+    - bearing_deg: 45  # 89 runs
+      foot_speed_mps: [0.7, 1.05, 1.1, 1.8, 2]
+      launch_speed_mps: [0.6484, 0.7807, 0.9373, 1.0605, 1.1154]
+      direction_bias_deg: [0.69, 2.53, 0.77, 0.72, -1.16]
+      bias_gradient_deg_per_m: [-59.3, -139.1]
+      bias_reference_uv_m: [-0.0316, 0.0713]
+      bias_radius_m: 0.0217
+      roll_fraction: 0.9919
+      direction_spread_deg: 3.01
+      distance_spread: 0.496
+      launch_gain_per_m: 0
+      reference_u_m: -0.0316
   outside:
-    - bearing_deg: -135  # 37 runs
-      foot_speed_mps: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.05, 1.6]
-      launch_speed_mps: [0.3308, 0.3496, 0.5443, 0.6361, 0.8219, 0.848, 0.8667, 1.0524, 1.097, 1.1697]
-      roll_fraction: 0.8042
-      direction_spread_deg: 5
-      distance_spread: 0.193
+    - bearing_deg: -135  # 115 runs
+      foot_speed_mps: [0.4, 0.5, 0.6, 1, 1.3, 1.6, 2]
+      launch_speed_mps: [0.4955, 0.6142, 0.7476, 0.8035, 0.8403, 0.8685, 0.9278]
+      direction_bias_deg: [4.41, -0.72, -1.44, -2, -2.24, -2.98, -1.97]
+      bias_gradient_deg_per_m: [13.7, 121.4]
+      bias_reference_uv_m: [0.0002, 0.0384]
+      bias_radius_m: 0.0201
+      roll_fraction: 0.835
+      direction_spread_deg: 2.13
+      distance_spread: 0.343
       launch_gain_per_m: 0
-      reference_u_m: 0.0004
+      reference_u_m: 0.0002
     - bearing_deg: -120  # 5 runs
       foot_speed_mps: [0.35, 0.4, 0.5]
       launch_speed_mps: [0.5889, 0.6733, 0.7539]
@@ -377,22 +437,30 @@ strong:
       distance_spread: 0.262
       launch_gain_per_m: 0
       reference_u_m: -0.008
-    - bearing_deg: -90  # 6 runs
-      foot_speed_mps: [0.7, 0.8]
-      launch_speed_mps: [0.9909, 1.0444]
-      roll_fraction: 0.7975
-      direction_spread_deg: 1.89
-      distance_spread: 0.069
+    - bearing_deg: -90  # 16 runs
+      foot_speed_mps: [0.2, 0.25]
+      launch_speed_mps: [0.2021, 0.2934]
+      direction_bias_deg: [1.96, 1.04]
+      bias_gradient_deg_per_m: [143.1, 41.4]
+      bias_reference_uv_m: [-0, 0.0003]
+      bias_radius_m: 0.0187
+      roll_fraction: 0.9987
+      direction_spread_deg: 1.31
+      distance_spread: 0.517
       launch_gain_per_m: 0
-      reference_u_m: -0.0053
-    - bearing_deg: -75  # 18 runs
-      foot_speed_mps: [0.3, 0.4, 0.5, 0.6, 0.7]
-      launch_speed_mps: [0.5711, 0.6738, 0.8557, 0.9244, 0.9721]
-      roll_fraction: 0.8131
-      direction_spread_deg: 1.83
-      distance_spread: 0.096
+      reference_u_m: 0
+    - bearing_deg: -75  # 14 runs
+      foot_speed_mps: [0.5, 0.6]
+      launch_speed_mps: [0.7779, 0.9026]
+      direction_bias_deg: [0.89, -0.84]
+      bias_gradient_deg_per_m: [17.7, 136.1]
+      bias_reference_uv_m: [0.004, -0.0032]
+      bias_radius_m: 0.0154
+      roll_fraction: 0.8036
+      direction_spread_deg: 1.54
+      distance_spread: 0.15
       launch_gain_per_m: 0
-      reference_u_m: 0.0016
+      reference_u_m: 0.004
     - bearing_deg: -60  # 5 runs
       foot_speed_mps: [0.25, 0.3]
       launch_speed_mps: [0.3642, 0.5346]
@@ -401,22 +469,6 @@ strong:
       distance_spread: 0.077
       launch_gain_per_m: 0
       reference_u_m: 0.0148
-    - bearing_deg: -45  # 12 runs
-      foot_speed_mps: [0.9, 1.2]
-      launch_speed_mps: [0.8159, 0.8401]
-      roll_fraction: 0.899
-      direction_spread_deg: 1.7
-      distance_spread: 0.136
-      launch_gain_per_m: 0
-      reference_u_m: 0.0334
-    - bearing_deg: 45  # 12 runs
-      foot_speed_mps: [0.9, 1.2]
-      launch_speed_mps: [0.8159, 0.8401]
-      roll_fraction: 0.899
-      direction_spread_deg: 1.7
-      distance_spread: 0.136
-      launch_gain_per_m: 0
-      reference_u_m: 0.0334
     - bearing_deg: 60  # 5 runs
       foot_speed_mps: [0.25, 0.3]
       launch_speed_mps: [0.3642, 0.5346]
@@ -425,22 +477,30 @@ strong:
       distance_spread: 0.077
       launch_gain_per_m: 0
       reference_u_m: 0.0148
-    - bearing_deg: 75  # 18 runs
-      foot_speed_mps: [0.3, 0.4, 0.5, 0.6, 0.7]
-      launch_speed_mps: [0.5711, 0.6738, 0.8557, 0.9244, 0.9721]
-      roll_fraction: 0.8131
-      direction_spread_deg: 1.83
-      distance_spread: 0.096
+    - bearing_deg: 75  # 14 runs
+      foot_speed_mps: [0.5, 0.6]
+      launch_speed_mps: [0.7779, 0.9026]
+      direction_bias_deg: [-0.89, 0.84]
+      bias_gradient_deg_per_m: [-17.7, 136.1]
+      bias_reference_uv_m: [0.004, 0.0032]
+      bias_radius_m: 0.0154
+      roll_fraction: 0.8036
+      direction_spread_deg: 1.54
+      distance_spread: 0.15
       launch_gain_per_m: 0
-      reference_u_m: 0.0016
-    - bearing_deg: 90  # 6 runs
-      foot_speed_mps: [0.7, 0.8]
-      launch_speed_mps: [0.9909, 1.0444]
-      roll_fraction: 0.7975
-      direction_spread_deg: 1.89
-      distance_spread: 0.069
+      reference_u_m: 0.004
+    - bearing_deg: 90  # 16 runs
+      foot_speed_mps: [0.2, 0.25]
+      launch_speed_mps: [0.2021, 0.2934]
+      direction_bias_deg: [-1.96, -1.04]
+      bias_gradient_deg_per_m: [-143.1, 41.4]
+      bias_reference_uv_m: [-0, -0.0003]
+      bias_radius_m: 0.0187
+      roll_fraction: 0.9987
+      direction_spread_deg: 1.31
+      distance_spread: 0.517
       launch_gain_per_m: 0
-      reference_u_m: -0.0053
+      reference_u_m: 0
     - bearing_deg: 120  # 5 runs
       foot_speed_mps: [0.35, 0.4, 0.5]
       launch_speed_mps: [0.5889, 0.6733, 0.7539]
@@ -449,36 +509,76 @@ strong:
       distance_spread: 0.262
       launch_gain_per_m: 0
       reference_u_m: -0.008
-    - bearing_deg: 135  # 37 runs
-      foot_speed_mps: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.05, 1.6]
-      launch_speed_mps: [0.3308, 0.3496, 0.5443, 0.6361, 0.8219, 0.848, 0.8667, 1.0524, 1.097, 1.1697]
-      roll_fraction: 0.8042
-      direction_spread_deg: 5
-      distance_spread: 0.193
+    - bearing_deg: 135  # 115 runs
+      foot_speed_mps: [0.4, 0.5, 0.6, 1, 1.3, 1.6, 2]
+      launch_speed_mps: [0.4955, 0.6142, 0.7476, 0.8035, 0.8403, 0.8685, 0.9278]
+      direction_bias_deg: [-4.41, 0.72, 1.44, 2, 2.24, 2.98, 1.97]
+      bias_gradient_deg_per_m: [-13.7, 121.4]
+      bias_reference_uv_m: [0.0002, -0.0384]
+      bias_radius_m: 0.0201
+      roll_fraction: 0.835
+      direction_spread_deg: 2.13
+      distance_spread: 0.343
       launch_gain_per_m: 0
-      reference_u_m: 0.0004
+      reference_u_m: 0.0002
   heel:
-    - bearing_deg: -150  # 6 runs
-      foot_speed_mps: [0.2, 0.25, 0.3]
-      launch_speed_mps: [0.3851, 0.4544, 0.4784]
-      roll_fraction: 0.9047
-      direction_spread_deg: 1.71
-      distance_spread: 0.212
+    - bearing_deg: -165  # 70 runs
+      foot_speed_mps: [0.9, 1, 1.2, 1.6, 1.8]
+      launch_speed_mps: [0.5042, 0.5435, 0.569, 0.8466, 0.9277]
+      direction_bias_deg: [6.36, 5.73, 4.45, 1.07, 0.49]
+      bias_gradient_deg_per_m: [-80.4, -24.8]
+      bias_reference_uv_m: [0.0093, 0.0348]
+      bias_radius_m: 0.021
+      roll_fraction: 0.9936
+      direction_spread_deg: 4.23
+      distance_spread: 0.395
       launch_gain_per_m: 0
-      reference_u_m: 0.0082
-    - bearing_deg: 150  # 6 runs
-      foot_speed_mps: [0.2, 0.25, 0.3]
-      launch_speed_mps: [0.3851, 0.4544, 0.4784]
-      roll_fraction: 0.9047
-      direction_spread_deg: 1.71
-      distance_spread: 0.212
+      reference_u_m: 0.0093
+    - bearing_deg: -150  # 42 runs
+      foot_speed_mps: [0.5, 0.8, 0.9, 1.05, 1.1, 1.2]
+      launch_speed_mps: [0.5646, 0.5855, 0.6122, 0.6824, 0.7904, 0.8264]
+      direction_bias_deg: [7.62, 3.93, 1.84, 0.82, 0.24, -1.4]
+      bias_gradient_deg_per_m: [18.4, -69.3]
+      bias_reference_uv_m: [-0.0102, 0.0586]
+      bias_radius_m: 0.0188
+      roll_fraction: 0.9989
+      direction_spread_deg: 1.73
+      distance_spread: 0.289
       launch_gain_per_m: 0
-      reference_u_m: 0.0082
-    - bearing_deg: 180  # 6 runs
-      foot_speed_mps: [0.3, 0.35]
-      launch_speed_mps: [0.2972, 0.3411]
-      roll_fraction: 0.9516
-      direction_spread_deg: 4.84
-      distance_spread: 0.11
+      reference_u_m: -0.0102
+    - bearing_deg: 150  # 42 runs
+      foot_speed_mps: [0.5, 0.8, 0.9, 1.05, 1.1, 1.2]
+      launch_speed_mps: [0.5646, 0.5855, 0.6122, 0.6824, 0.7904, 0.8264]
+      direction_bias_deg: [-7.62, -3.93, -1.84, -0.82, -0.24, 1.4]
+      bias_gradient_deg_per_m: [-18.4, -69.3]
+      bias_reference_uv_m: [-0.0102, -0.0586]
+      bias_radius_m: 0.0188
+      roll_fraction: 0.9989
+      direction_spread_deg: 1.73
+      distance_spread: 0.289
       launch_gain_per_m: 0
-      reference_u_m: 0.004
+      reference_u_m: -0.0102
+    - bearing_deg: 165  # 70 runs
+      foot_speed_mps: [0.9, 1, 1.2, 1.6, 1.8]
+      launch_speed_mps: [0.5042, 0.5435, 0.569, 0.8466, 0.9277]
+      direction_bias_deg: [-6.36, -5.73, -4.45, -1.07, -0.49]
+      bias_gradient_deg_per_m: [80.4, -24.8]
+      bias_reference_uv_m: [0.0093, -0.0348]
+      bias_radius_m: 0.021
+      roll_fraction: 0.9936
+      direction_spread_deg: 4.23
+      distance_spread: 0.395
+      launch_gain_per_m: 0
+      reference_u_m: 0.0093
+    - bearing_deg: 180  # 8 runs
+      foot_speed_mps: [0.8, 0.9]
+      launch_speed_mps: [0.6051, 0.6676]
+      direction_bias_deg: [8.84, 7.63]
+      bias_gradient_deg_per_m: [27.6, 105.7]
+      bias_reference_uv_m: [0.0179, 0.023]
+      bias_radius_m: 0.019
+      roll_fraction: 0.9985
+      direction_spread_deg: 8.75
+      distance_spread: 0.21
+      launch_gain_per_m: 0
+      reference_u_m: 0.0179

@@ -24,8 +24,8 @@ from kick_run import run_kick  # noqa: E402
 from placements import around, region_placement, region_range  # noqa: E402
 
 
-def kick(kick_sim, ball, bearing, distance, extra):
-    _, s, err = run_kick(kick_sim, ball, bearing, distance, "auto", extra=extra, digits=4)
+def kick(kick_sim, ball, bearing, distance, extra, mode="auto"):
+    _, s, err = run_kick(kick_sim, ball, bearing, distance, mode, extra=extra, digits=4)
     if s is None:
         return {"bearing": bearing, "requested_m": distance, "status": "no summary", "error": err.strip()}
     b = s["ball"]
@@ -56,6 +56,8 @@ def main():
     ap.add_argument("--duration", type=float, default=15.0,
                     help="simulated seconds per kick [s]: long enough for the ball to come to rest")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--mode", choices=("auto", "precise", "strong"), default="auto",
+                    help="the strength asked for (kick_sim --kick), the ball at its placement (auto: the one auto kicks)")
     ap.add_argument("--json", help="write the rows here")
     ap.add_argument("--plot", help="write a PNG of requested vs reached distance here")
     ap.add_argument("kick_sim_args", nargs="*", help="after --: passed to kick_sim")
@@ -72,7 +74,7 @@ def main():
         # kick's for a request beyond the precise kick's range there (what --kick auto kicks)
         precise_top = region_range(region, b, "precise", a.model)[1]
         for dist in distances + (far if b == 0 else []):
-            mode = "strong" if precise_top > 0.0 and dist > precise_top else "precise"
+            mode = a.mode if a.mode != "auto" else "strong" if precise_top > 0.0 and dist > precise_top else "precise"
             ball = region_placement(region, b, mode, distance_model=a.model)
             if ball is None:
                 print(f"{b} deg {mode}: no placement")
@@ -81,7 +83,7 @@ def main():
                 jobs.append((around(ball, a.jitter, rng), b, dist))
     with ThreadPoolExecutor(a.jobs) as ex:
         rows = list(ex.map(lambda j: kick(kick_sim, *j, ["--distance-model", a.model, "--duration", f"{a.duration:g}"]
-                                           + a.kick_sim_args), jobs))
+                                           + a.kick_sim_args, a.mode), jobs))
     good = 0
     for r in rows:
         if "reached_m" not in r:
