@@ -104,9 +104,11 @@ struct KickEngine::Impl {
   KickRequest predicted_for;
   KickChoice predicted_choice;
   KickRefusal predicted_first_reason = KickRefusal::kNone;
-  // kAuto's fallback (FallBack): the strong kick it chose was refused from this ball, so the
-  // precise one is planned; the strong kick's choice and refusal, reported where that fails too
+  // kAuto's fallback (FallsBack): the strong kick it chose was refused from this ball, so the
+  // precise one is planned (in slices: on the next tick, pending); the strong kick's choice and
+  // refusal, reported where that fails too
   bool fell_back = false;
+  bool fall_back_pending = false;
   KickChoice preferred_choice;
   KickRefusal preferred_refusal = KickRefusal::kNone;
   int moved_out_ticks = 0;  // ticks in a row with a verdict other than kNone
@@ -492,7 +494,8 @@ struct KickEngine::Impl {
   // for the first tick's ball, leg and strength: a ball that moves meanwhile is followed (or the
   // kick aborted) once the kick is under way, as if it had moved just after the start (starting
   // over on a moved ball, a noisy one 1 cm unfiltered never got planned); a new request id, and
-  // the start gate holding the kick (Start: the ball rolls, the robot sways), start over. True
+  // the start gate holding the kick (Start: the ball rolls, the robot sways), start over. Where
+  // kAuto's strong kick is refused, the precise one is planned the same way (FallsBack). True
   // once `plan` is final (accepted or refused, for predicted_for and predicted_choice); false
   // while the kick waits for it.
   bool PlanSlice(const KickRequest& request, const KickChoice& choice) noexcept {
@@ -500,8 +503,13 @@ struct KickEngine::Impl {
       predicted_for = request;
       predicted_choice = choice;
       predicted_first_reason = KickRefusal::kNone;
-      fell_back = false;
+      fell_back = fall_back_pending = false;
       plan = planner.PlanFaces(request, choice, 0, false, &predicted_first_reason);
+    } else if (fall_back_pending) {
+      fall_back_pending = false;
+      predicted_choice = PreciseInstead(predicted_for, predicted_choice);
+      predicted_first_reason = KickRefusal::kNone;
+      plan = planner.PlanFaces(predicted_for, predicted_choice, 0, false, &predicted_first_reason);
     } else if (!prediction.Advance(config.tracking.slice_ticks)) {
       return false;
     } else if (planner.FinishPrediction(prediction, &plan)) {
@@ -512,12 +520,9 @@ struct KickEngine::Impl {
       plan = planner.PlanFaces(predicted_for, predicted_choice, plan.face_rank + 1, false, &predicted_first_reason);
     }
     if (!plan.accepted() && !fell_back && FallsBack(predicted_for, predicted_choice)) {
-      fell_back = true;
-      preferred_choice = predicted_choice;
-      preferred_refusal = plan.refusal;
-      predicted_choice = machine.Choose(predicted_for, std::numeric_limits<double>::infinity());
-      predicted_first_reason = KickRefusal::kNone;
-      plan = planner.PlanFaces(predicted_for, predicted_choice, 0, false, &predicted_first_reason);
+      // kAuto's precise kick instead, planned on the next tick (one PlanFaces call a tick)
+      fell_back = fall_back_pending = predicting = true;
+      return false;
     }
     if (!plan.accepted() && fell_back) ReportPreferred(&predicted_choice);
     predicting = plan.accepted();
@@ -531,6 +536,13 @@ struct KickEngine::Impl {
   // a refused precise one would go several times as far as asked.
   static bool FallsBack(const KickRequest& request, const KickChoice& choice) noexcept {
     return request.action == KickAction::kKick && request.mode == KickMode::kAuto && choice.strong;
+  }
+  // the precise choice for a request whose strong kick (`refused`, the plan's refusal) was refused;
+  // both kept for ReportPreferred
+  KickChoice PreciseInstead(const KickRequest& request, const KickChoice& refused) noexcept {
+    preferred_choice = refused;
+    preferred_refusal = plan.refusal;
+    return machine.Choose(request, std::numeric_limits<double>::infinity());
   }
   // where the precise kick is refused too: the strong kick's choice and refusal (the kick the
   // request asked for; the behaviour walks to its placement)
@@ -556,9 +568,7 @@ struct KickEngine::Impl {
     } else if (request.action == KickAction::kKick) {
       plan = planner.Plan(request, choice);
       if (!plan.accepted() && FallsBack(request, choice)) {
-        preferred_choice = choice;
-        preferred_refusal = plan.refusal;
-        choice = machine.Choose(request, std::numeric_limits<double>::infinity());
+        choice = PreciseInstead(request, choice);
         plan = planner.Plan(request, choice);
         if (!plan.accepted()) ReportPreferred(&choice);
       }

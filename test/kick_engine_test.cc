@@ -581,6 +581,54 @@ TEST_F(KickEngineTest, AutoFallsBackToThePreciseKickWhereTheStrongOneIsRefused) 
   EXPECT_EQ(automatic.refusal, asked.refusal);
 }
 
+// The fallback over seeded random balls around the feet and far targets in every direction:
+// kAuto kicks exactly where the strong or the precise kick is accepted, precise where only that
+// is, and where neither is it gives the strong kick's refusal.
+TEST_F(KickEngineTest, AutoKicksWhereEitherStrengthIsAccepted) {
+  // whether the engine started the request (after its planning ticks: three faces of each
+  // strength), and the command that ends the decision (its refusal where it refused)
+  struct Decision {
+    bool started;
+    JointCommand last;
+  };
+  auto decide = [&](const KickRequest& r) {
+    engine_.Reset(/*keep_last_command=*/false);
+    const Run run = RunKick(r, 3 * kDecideTicks);
+    const bool started = std::any_of(run.commands.begin(), run.commands.end(),
+                                     [](const JointCommand& c) { return c.status == KickStatus::kRunning; });
+    return Decision{started, run.commands.back()};
+  };
+  // the ball within 3 cm of the precise or of the strong kick's placement for a random bearing
+  std::mt19937 rng(20261225);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), bearing(-M_PI, M_PI);
+  int fell_back = 0, neither = 0;
+  for (int i = 0; i < 60; ++i) {
+    const double b = bearing(rng);
+    const KickPlacement at = engine_.Placement(b, i % 2 == 0 ? KickMode::kPrecise : KickMode::kStrong);
+    const double rad = 0.03 * std::sqrt(unit(rng)), a = 2.0 * M_PI * unit(rng);
+    const double bx = at.placement.x() + rad * std::cos(a), by = at.placement.y() + rad * std::sin(a);
+    KickRequest r = Kick(bx, by, bx + 6.0 * std::cos(b), by + 6.0 * std::sin(b));
+    r.mode = KickMode::kStrong;
+    const Decision strong = decide(r);
+    r.mode = KickMode::kPrecise;
+    const Decision precise = decide(r);
+    r.mode = KickMode::kAuto;
+    const Decision automatic = decide(r);
+    EXPECT_EQ(automatic.started, strong.started || precise.started) << bx << "," << by << " bearing " << b;
+    if (strong.started) {
+      EXPECT_TRUE(automatic.last.strong) << bx << "," << by;
+    } else if (precise.started) {
+      EXPECT_FALSE(automatic.last.strong) << bx << "," << by;
+      ++fell_back;
+    } else {
+      EXPECT_EQ(automatic.last.refusal, strong.last.refusal) << bx << "," << by;
+      ++neither;
+    }
+  }
+  EXPECT_GT(fell_back, 0) << "no ball where only the precise kick was accepted";
+  EXPECT_GT(neither, 0);
+}
+
 TEST_F(KickEngineTest, BallOutOfReachIsRefusedWithItsReason) {
   const Run run = RunKick(Kick(0.6, -0.05, 2.0, 0.0), 50);
   EXPECT_EQ(run.commands.back().status, KickStatus::kUnreachable);
